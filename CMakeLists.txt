@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(aoplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(AOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AOPLAN_BUILD_TESTS "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(AOPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+
+add_library(aoplan
+  src/and_or_graph.cpp
+  src/diagnosis.cpp
+  src/feasibility.cpp
+  src/goal_set.cpp
+  src/model.cpp
+  src/model_check.cpp
+  src/part_set.cpp
+  src/pieces.cpp
+  src/plan.cpp
+  src/replace_part.cpp
+  src/requirement.cpp
+  src/search_space.cpp
+  src/solution_tree.cpp
+  src/split_enumerator.cpp
+  src/tree_counter.cpp
+  src/tree_enumerator.cpp
+  src/io/dot_writer.cpp
+  src/io/json_writer.cpp
+  src/io/model_loader.cpp
+  src/io/text_writer.cpp
+)
+target_include_directories(aoplan PUBLIC include)
+target_link_libraries(aoplan PUBLIC nlohmann_json::nlohmann_json fmt::fmt PkgConfig::GMPXX)
+
+add_executable(aoplan_cli apps/aoplan.cpp)
+set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
+target_link_libraries(aoplan_cli PRIVATE aoplan CLI11::CLI11)
+
+if(AOPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

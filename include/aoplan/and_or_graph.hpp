@@ -1,0 +1,81 @@
+#pragma once
+// The AND/OR graph of a product in one mode (DESIGN §3): subassemblies as nodes, tasks as
+// hyperarcs to the two halves. Built lazily from the root: a node's hyperarcs are computed the
+// first time they are asked for, so a search that stops at goal nodes never pays for the
+// rest of the graph.
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "aoplan/feasibility.hpp"
+#include "aoplan/pieces.hpp"
+#include "aoplan/split_enumerator.hpp"
+
+namespace aoplan {
+
+using NodeId = std::uint32_t;
+
+struct Hyperarc {
+    NodeId parent;
+    NodeId first;   // the half that holds the lowest part of the parent
+    NodeId second;
+};
+
+// Indices into the graph's hyperarc list; stable while the graph grows.
+struct ArcRange {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+};
+
+class AndOrGraph {
+public:
+    // The graph of `root` (default: the whole product) in `mode`, never cutting a piece.
+    AndOrGraph(const Feasibility& feasibility, Mode mode, std::optional<Pieces> pieces = std::nullopt,
+               std::optional<PartSet> root = std::nullopt);
+    AndOrGraph(const AndOrGraph&) = delete;
+    AndOrGraph& operator=(const AndOrGraph&) = delete;
+
+    [[nodiscard]] NodeId root() const { return 0; }
+    [[nodiscard]] Mode mode() const { return mode_; }
+    [[nodiscard]] const Feasibility& feasibility() const { return feasibility_; }
+    [[nodiscard]] const Model& model() const { return feasibility_.model(); }
+    [[nodiscard]] const Pieces& pieces() const { return pieces_; }
+
+    [[nodiscard]] const PartSet& parts(NodeId n) const { return nodes_[n].parts; }
+    [[nodiscard]] std::optional<NodeId> find(const PartSet& s) const;
+    // Expands the node on first use.
+    ArcRange hyperarcs(NodeId n);
+    [[nodiscard]] const Hyperarc& hyperarc(std::size_t k) const { return arcs_[k]; }
+    [[nodiscard]] bool expanded(NodeId n) const { return nodes_[n].expanded; }
+
+    // Every split of the node into two admissible unions of pieces, tasks or not: what a
+    // diagnosis looks at to say why a node has no task.
+    [[nodiscard]] std::vector<Split> admissible_splits(NodeId n) const { return splitter_.admissible_splits(nodes_[n].parts); }
+
+    // Expands everything reachable from the root.
+    void expand_all();
+
+    // What has been built so far (everything after expand_all).
+    [[nodiscard]] std::size_t node_count() const { return nodes_.size(); }
+    [[nodiscard]] std::size_t hyperarc_count() const { return arcs_.size(); }
+
+private:
+    struct Node {
+        PartSet parts;
+        bool expanded = false;
+        ArcRange arcs;
+    };
+    NodeId intern(const PartSet& s);
+
+    const Feasibility& feasibility_;
+    Mode mode_;
+    Pieces pieces_;
+    SplitEnumerator splitter_;
+    std::vector<Node> nodes_;
+    std::vector<Hyperarc> arcs_;
+    std::unordered_map<PartSet, NodeId> index_;
+};
+
+}  // namespace aoplan

@@ -1,0 +1,90 @@
+#pragma once
+// The model compiled into bit masks for fast task tests (DESIGN §3): the connection graph,
+// per-direction blockers, attachments, annotations, stability, and the resources in force.
+// Geometric tests are word operations: the union of the blockers of one side, intersected
+// with the other side.
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "aoplan/model.hpp"
+#include "aoplan/part_set.hpp"
+#include "aoplan/requirement.hpp"
+
+namespace aoplan {
+
+// Why a split is, or is not, a task.
+enum class VerdictKind { task, not_admissible, annotated_infeasible, blocked, permanent, resources };
+
+struct Verdict {
+    VerdictKind kind = VerdictKind::task;
+    // For `permanent` and `resources`: the attachment that stops the task, or npos when the
+    // task annotation's own requirement does not fit.
+    std::size_t attachment = npos;
+    [[nodiscard]] bool is_task() const { return kind == VerdictKind::task; }
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+};
+
+// What a task does, for work orders: the two sides, which one moves and along which
+// directions, the attachments it releases (disassembly) or makes (assembly), what it needs.
+struct TaskDetails {
+    Mode mode = Mode::disassembly;
+    PartSet moving;
+    PartSet fixed;
+    // Disassembly: the directions along which `moving` can leave `fixed`.
+    // Assembly: the directions along which `moving` approaches `fixed` (the opposites).
+    std::vector<DirectionIndex> directions;
+    bool declared_feasible = false;  // an annotation says feasible: true
+    std::vector<std::size_t> attachments;
+    Requirement requirement;
+};
+
+class Feasibility {
+public:
+    // `resources`: the resources in force, or none (then every requirement fits).
+    Feasibility(const Model& model, std::optional<Resources> resources);
+
+    [[nodiscard]] const Model& model() const { return model_; }
+    [[nodiscard]] const std::optional<Resources>& resources() const { return resources_; }
+    [[nodiscard]] std::size_t part_count() const { return adjacency_.size(); }
+
+    [[nodiscard]] const PartSet& neighbors(PartIndex i) const { return adjacency_[i]; }
+    [[nodiscard]] bool connected(const PartSet& s) const;
+    [[nodiscard]] bool unstable(const PartSet& s) const { return unstable_.count(s) != 0; }
+    // Connected and not listed unstable; single parts always are.
+    [[nodiscard]] bool admissible(const PartSet& s) const;
+
+    // Rules 2 to 5 of DESIGN §3 for the split of a ∪ b into a and b, both already known to be
+    // admissible. Cheap: no allocation unless an annotation applies.
+    [[nodiscard]] bool is_task(const PartSet& a, const PartSet& b, Mode mode) const { return judge(a, b, mode).is_task(); }
+    [[nodiscard]] Verdict judge(const PartSet& a, const PartSet& b, Mode mode) const;
+
+    // Directions along which `moving` can be translated away from `fixed`.
+    [[nodiscard]] std::vector<DirectionIndex> free_directions(const PartSet& moving, const PartSet& fixed) const;
+    // For direction d: a part of `fixed` that `moving` collides with along d, if any.
+    [[nodiscard]] std::optional<std::pair<PartIndex, PartIndex>> blocker(const PartSet& moving, const PartSet& fixed,
+                                                                         DirectionIndex d) const;
+    // Attachments with parts on both sides.
+    [[nodiscard]] std::vector<std::size_t> crossing_attachments(const PartSet& a, const PartSet& b) const;
+    [[nodiscard]] const TaskAnnotation* annotation(const PartSet& a, const PartSet& b) const;
+
+    [[nodiscard]] TaskDetails details(const PartSet& a, const PartSet& b, Mode mode) const;
+    // A sentence saying why the split is not a task, naming the attachment, requirement or
+    // blocking; empty when it is a task.
+    [[nodiscard]] std::string explain(const PartSet& a, const PartSet& b, Mode mode) const;
+
+private:
+    const Model& model_;
+    std::optional<Resources> resources_;
+    std::vector<PartSet> adjacency_;
+    std::vector<std::vector<PartSet>> blockers_;  // [direction][part]: what the part hits along it
+    std::vector<PartSet> attachment_parts_;
+    std::vector<bool> attachment_fits_[2];  // [mode][attachment]
+    std::unordered_set<PartSet> unstable_;
+    std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
+};
+
+}  // namespace aoplan

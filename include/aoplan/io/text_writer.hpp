@@ -1,0 +1,15 @@
+#pragma once
+// Plans as work orders for people: numbered tasks saying what is separated from what, which
+// side moves along which direction, which attachments are released or fastened, what is needed.
+
+#include <ostream>
+
+#include "aoplan/model.hpp"
+#include "aoplan/plan.hpp"
+
+namespace aoplan {
+
+void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number);
+void write_text(std::ostream& out, const Model& model, const AssemblyPlan& plan, std::size_t number);
+
+}  // namespace aoplan

@@ -1,0 +1,92 @@
+#pragma once
+// The product as the model file describes it (DESIGN §2), with part ids and direction names
+// resolved to indices. This is plain data: what it implies for tasks is compiled in
+// Feasibility.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aoplan/part_set.hpp"
+#include "aoplan/requirement.hpp"
+
+namespace aoplan {
+
+enum class Mode { assembly, disassembly };
+
+[[nodiscard]] const char* to_string(Mode m);
+
+using DirectionIndex = std::size_t;
+
+struct Direction {
+    std::string name;
+    std::array<double, 3> vector{};
+};
+
+struct Part {
+    std::string id;
+    std::string name;
+};
+
+// Per-mode requirements of an attachment or a task annotation.
+struct ModeRequirements {
+    Requirement assembly;
+    Requirement disassembly;
+    [[nodiscard]] const Requirement& operator[](Mode m) const { return m == Mode::assembly ? assembly : disassembly; }
+};
+
+struct Contact {
+    PartIndex first = 0;
+    PartIndex second = 0;
+    // When present: the only directions along which `first` may leave `second`.
+    std::optional<std::vector<DirectionIndex>> free;
+};
+
+struct Blocking {
+    PartIndex part = 0;
+    PartIndex by = 0;
+    std::vector<DirectionIndex> directions;
+};
+
+struct Attachment {
+    std::string id;
+    std::string type;
+    std::vector<PartIndex> parts;
+    bool permanent = false;
+    ModeRequirements requirements;
+};
+
+struct TaskAnnotation {
+    PartSet first;
+    PartSet second;
+    std::optional<bool> feasible;
+    ModeRequirements requirements;
+    std::string place;  // JSON pointer, for warnings
+};
+
+struct Model {
+    std::string file;  // where it was read from, for messages
+    std::string name;
+    std::vector<Direction> directions;
+    std::vector<DirectionIndex> opposite;  // opposite[d] is the direction -d
+    std::vector<Part> parts;
+    std::vector<Contact> contacts;
+    std::vector<Blocking> blocking;
+    std::vector<Attachment> attachments;
+    std::vector<TaskAnnotation> tasks;
+    std::vector<PartSet> unstable;
+    PartSet spares;
+    std::vector<PartSet> spare_modules;
+    std::optional<Resources> resources;
+
+    [[nodiscard]] std::size_t part_count() const { return parts.size(); }
+    [[nodiscard]] PartSet all_parts() const { return PartSet::first(parts.size()); }
+    [[nodiscard]] std::optional<PartIndex> find_part(const std::string& id) const;
+    [[nodiscard]] std::optional<DirectionIndex> find_direction(const std::string& name) const;
+    // Part ids in index order, e.g. "F M B"; used wherever a subassembly is shown.
+    [[nodiscard]] std::string label(const PartSet& s, const char* separator = " ") const;
+    [[nodiscard]] std::vector<std::string> ids(const PartSet& s) const;
+};
+
+}  // namespace aoplan

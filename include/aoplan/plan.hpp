@@ -1,0 +1,43 @@
+#pragma once
+// Plans as the writers see them: tasks in one valid order, each with what it does.
+
+#include <vector>
+
+#include "aoplan/and_or_graph.hpp"
+#include "aoplan/feasibility.hpp"
+#include "aoplan/solution_tree.hpp"
+
+namespace aoplan {
+
+struct TaskStep {
+    PartSet node;  // the subassembly split (disassembly) or made (assembly)
+    TaskDetails details;
+};
+
+// A full assembly or disassembly of the product: one solution tree, in one valid order.
+struct AssemblyPlan {
+    Mode mode = Mode::assembly;
+    std::vector<TaskStep> tasks;
+};
+
+enum class ReplacementKind { spare_part, spare_module, rebuilt_from_spares };
+
+[[nodiscard]] const char* to_string(ReplacementKind k);
+
+struct Replacement {
+    ReplacementKind kind = ReplacementKind::spare_part;
+    PartSet piece;  // R: the piece holding the faulty part, as taken out
+};
+
+struct RepairPlan {
+    PartIndex faulty = 0;
+    std::vector<TaskStep> disassembly;
+    std::vector<PartSet> removed;  // the pieces set aside, in the order they came off
+    Replacement replacement;
+    std::vector<TaskStep> reassembly;
+};
+
+// The tasks of a tree of `graph`, in the order SolutionTree::task_order gives for its mode.
+[[nodiscard]] std::vector<TaskStep> task_steps(const SolutionTree& tree, const AndOrGraph& graph);
+
+}  // namespace aoplan

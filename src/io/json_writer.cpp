@@ -1,0 +1,71 @@
+#include "aoplan/io/json_writer.hpp"
+
+namespace aoplan {
+
+using nlohmann::json;
+
+json to_json(const Model& model, const TaskStep& step) {
+    const TaskDetails& t = step.details;
+    json directions = json::array();
+    for (auto d : t.directions) directions.push_back(model.directions[d].name);
+    json attachments = json::array();
+    for (auto k : t.attachments) attachments.push_back(model.attachments[k].id);
+    json needs = json::object();
+    if (!t.requirement.tools.empty()) needs["tools"] = t.requirement.tools;
+    for (const auto& [name, value] : t.requirement.quantities) needs[name] = value;
+    return {{"mode", to_string(t.mode)},
+            {"node", model.ids(step.node)},
+            {"moving", model.ids(t.moving)},
+            {"fixed", model.ids(t.fixed)},
+            {"directions", directions},
+            {"declared_feasible", t.declared_feasible},
+            {t.mode == Mode::assembly ? "fastens" : "releases", attachments},
+            {"requires", needs}};
+}
+
+namespace {
+json tasks_json(const Model& model, const std::vector<TaskStep>& steps) {
+    json out = json::array();
+    for (const TaskStep& s : steps) out.push_back(to_json(model, s));
+    return out;
+}
+}  // namespace
+
+json to_json(const Model& model, const RepairPlan& plan) {
+    json removed = json::array();
+    for (const PartSet& p : plan.removed) removed.push_back(model.ids(p));
+    return {{"part", model.parts[plan.faulty].id},
+            {"disassembly", tasks_json(model, plan.disassembly)},
+            {"removed", removed},
+            {"replacement", {{"kind", to_string(plan.replacement.kind)}, {"piece", model.ids(plan.replacement.piece)}}},
+            {"reassembly", tasks_json(model, plan.reassembly)}};
+}
+
+json to_json(const Model& model, const AssemblyPlan& plan) {
+    return {{"mode", to_string(plan.mode)}, {"tasks", tasks_json(model, plan.tasks)}};
+}
+
+JsonField json_string(const std::string& key, const std::string& value) { return {key, json(value).dump()}; }
+JsonField json_count(const std::string& key, const Count& value) { return {key, value.get_str()}; }
+
+std::string json_object(const std::vector<JsonField>& fields) {
+    std::string out = "{";
+    for (std::size_t k = 0; k < fields.size(); ++k)
+        out += (k ? ", " : "") + json(fields[k].first).dump() + ": " + fields[k].second;
+    return out + "}";
+}
+
+void write_graph_json(std::ostream& out, const AndOrGraph& graph) {
+    const Model& model = graph.model();
+    out << "{\"mode\": \"" << to_string(graph.mode()) << "\", \"nodes\": [";
+    for (NodeId n = 0; n < graph.node_count(); ++n)
+        out << (n ? ", " : "") << json{{"id", n}, {"parts", model.ids(graph.parts(n))}}.dump();
+    out << "], \"hyperarcs\": [";
+    for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
+        const Hyperarc& h = graph.hyperarc(k);
+        out << (k ? ", " : "") << json{{"parent", h.parent}, {"children", {h.first, h.second}}}.dump();
+    }
+    out << "]}\n";
+}
+
+}  // namespace aoplan

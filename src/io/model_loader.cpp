@@ -1,0 +1,455 @@
+#include "aoplan/io/model_loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "aoplan/errors.hpp"
+
+namespace aoplan {
+namespace {
+
+using json = nlohmann::json;
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError(path, "", "cannot read the file");
+    return text.str();
+}
+
+std::string line_column(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return fmt::format("line {}, column {}", line, column);
+}
+
+std::string escape_pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+// JSON permits repeated keys and keeps the last; in a model a repeated key is almost always a
+// mistake that would silently drop data, so it is refused. nlohmann's parser callback sees
+// keys but not their place, so the place is tracked here as a JSON pointer.
+class DuplicateKeyFinder {
+public:
+    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start: frames_.push_back({false, 0, {}, {}}); break;
+            case json::parse_event_t::array_start: frames_.push_back({true, 0, {}, {}}); break;
+            case json::parse_event_t::key: {
+                Frame& top = frames_.back();
+                top.key = parsed.get<std::string>();
+                if (!top.keys.insert(top.key).second && duplicate_.empty()) duplicate_ = pointer();
+                break;
+            }
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                element_done();
+                break;
+            case json::parse_event_t::value: element_done(); break;
+        }
+        return true;
+    }
+    [[nodiscard]] const std::string& duplicate() const { return duplicate_; }
+
+private:
+    struct Frame {
+        bool is_array;
+        std::size_t index;
+        std::string key;
+        std::set<std::string> keys;
+    };
+    void element_done() {
+        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    }
+    std::string pointer() const {
+        std::string out;
+        for (const Frame& f : frames_) out += "/" + (f.is_array ? std::to_string(f.index) : escape_pointer_token(f.key));
+        return out;
+    }
+    std::vector<Frame> frames_;
+    std::string duplicate_;
+};
+
+json parse_json(const std::string& text, const std::string& file) {
+    DuplicateKeyFinder finder;
+    json doc;
+    try {
+        doc = json::parse(text, std::ref(finder));
+    } catch (const json::parse_error& e) {
+        // e.what() carries nlohmann's own prefix; keep only the description after "error: ".
+        std::string what = e.what();
+        const auto at = what.find("error: ");
+        if (at != std::string::npos) what = what.substr(at + 7);
+        throw InputError(file, line_column(text, e.byte == 0 ? 0 : e.byte - 1), "JSON syntax error: " + what);
+    }
+    if (!finder.duplicate().empty()) throw InputError(file, finder.duplicate(), "duplicate key");
+    return doc;
+}
+
+// Walks a parsed document, keeping the file name for messages. Each function takes the
+// value and its JSON pointer.
+class Reader {
+public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& place, const std::string& what) const {
+        throw InputError(file_, place.empty() ? "/" : place, what);
+    }
+
+    void require_object(const json& j, const std::string& at, std::initializer_list<const char*> allowed) const {
+        if (!j.is_object()) fail(at, "expected an object");
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            bool known = false;
+            for (const char* k : allowed) known = known || it.key() == k;
+            if (!known) {
+                std::string keys;
+                for (const char* k : allowed) keys += (keys.empty() ? "" : ", ") + std::string(k);
+                fail(at + "/" + escape_pointer_token(it.key()), "unknown key \"" + it.key() + "\" (allowed: " + keys + ")");
+            }
+        }
+    }
+    const json& require_array(const json& j, const std::string& at) const {
+        if (!j.is_array()) fail(at, "expected an array");
+        return j;
+    }
+    std::string require_string(const json& j, const std::string& at) const {
+        if (!j.is_string()) fail(at, "expected a string");
+        return j.get<std::string>();
+    }
+    double require_number(const json& j, const std::string& at) const {
+        if (!j.is_number()) fail(at, "expected a number");
+        const double v = j.get<double>();
+        if (!std::isfinite(v)) fail(at, "expected a finite number");
+        return v;
+    }
+    bool require_bool(const json& j, const std::string& at) const {
+        if (!j.is_boolean()) fail(at, "expected true or false");
+        return j.get<bool>();
+    }
+
+    Requirement requirement(const json& j, const std::string& at) const {
+        if (!j.is_object()) fail(at, "expected an object of tools and quantities");
+        Requirement r;
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            const std::string place = at + "/" + escape_pointer_token(it.key());
+            if (it.key() == "tools") {
+                require_array(*it, place);
+                for (std::size_t k = 0; k < it->size(); ++k) {
+                    const std::string tool = require_string((*it)[k], place + "/" + std::to_string(k));
+                    if (tool.empty()) fail(place + "/" + std::to_string(k), "empty tool name");
+                    if (!r.tools.insert(tool).second) fail(place + "/" + std::to_string(k), "tool \"" + tool + "\" listed twice");
+                }
+            } else {
+                if (it.key().empty()) fail(place, "empty quantity name");
+                const double v = require_number(*it, place);
+                if (v < 0) fail(place, fmt::format("negative quantity {} {:g}", it.key(), v));
+                r.quantities[it.key()] = v;
+            }
+        }
+        return r;
+    }
+
+    ModeRequirements mode_requirements(const json& j, const std::string& at) const {
+        require_object(j, at, {"assembly", "disassembly"});
+        ModeRequirements r;
+        if (j.contains("assembly")) r.assembly = requirement(j["assembly"], at + "/assembly");
+        if (j.contains("disassembly")) r.disassembly = requirement(j["disassembly"], at + "/disassembly");
+        return r;
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+};
+
+class ModelParser {
+public:
+    ModelParser(const json& doc, std::string file) : doc_(doc), in_(std::move(file)) { model_.file = in_.file(); }
+
+    Model parse() {
+        in_.require_object(doc_, "", {"name", "directions", "parts", "contacts", "blocking", "attachments", "tasks",
+                                      "unstable", "spares", "spare_modules", "resources"});
+        if (doc_.contains("name")) model_.name = in_.require_string(doc_["name"], "/name");
+        directions();
+        parts();
+        contacts();
+        blocking();
+        attachments();
+        tasks();
+        unstable();
+        spares();
+        if (doc_.contains("resources")) model_.resources = in_.requirement(doc_["resources"], "/resources");
+        return std::move(model_);
+    }
+
+private:
+    void directions() {
+        if (!doc_.contains("directions")) {
+            const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+            for (int k = 0; k < 6; ++k) {
+                Direction d{names[k], {0, 0, 0}};
+                d.vector[static_cast<std::size_t>(k / 2)] = k % 2 == 0 ? 1.0 : -1.0;
+                model_.directions.push_back(d);
+            }
+        } else {
+            const json& ds = doc_["directions"];
+            if (!ds.is_object()) in_.fail("/directions", "expected an object of direction names to [x, y, z] vectors");
+            if (ds.empty()) in_.fail("/directions", "no directions");
+            for (auto it = ds.begin(); it != ds.end(); ++it) {
+                const std::string at = "/directions/" + escape_pointer_token(it.key());
+                if (it.key().empty()) in_.fail(at, "empty direction name");
+                if (!it->is_array() || it->size() != 3) in_.fail(at, "expected a vector [x, y, z]");
+                Direction d{it.key(), {}};
+                double norm = 0;
+                for (std::size_t k = 0; k < 3; ++k) {
+                    d.vector[k] = in_.require_number((*it)[k], at + "/" + std::to_string(k));
+                    norm += d.vector[k] * d.vector[k];
+                }
+                if (norm == 0) in_.fail(at, "zero vector is not a direction");
+                norm = std::sqrt(norm);
+                for (auto& c : d.vector) c /= norm;
+                model_.directions.push_back(d);
+            }
+        }
+        const auto& ds = model_.directions;
+        auto same = [](const Direction& a, const Direction& b, double sign) {
+            double err = 0;
+            for (std::size_t k = 0; k < 3; ++k) err += std::abs(a.vector[k] - sign * b.vector[k]);
+            return err < 1e-9;
+        };
+        model_.opposite.assign(ds.size(), 0);
+        for (DirectionIndex a = 0; a < ds.size(); ++a) {
+            bool found = false;
+            for (DirectionIndex b = 0; b < ds.size(); ++b) {
+                if (b != a && same(ds[a], ds[b], 1.0))
+                    in_.fail("/directions/" + escape_pointer_token(ds[b].name),
+                             "direction \"" + ds[b].name + "\" is the same as \"" + ds[a].name + "\"");
+                if (same(ds[a], ds[b], -1.0)) {
+                    model_.opposite[a] = b;
+                    found = true;
+                }
+            }
+            if (!found)
+                in_.fail("/directions/" + escape_pointer_token(ds[a].name),
+                         "the direction set is not closed under negation: \"" + ds[a].name + "\" has no opposite");
+        }
+    }
+
+    void parts() {
+        if (!doc_.contains("parts")) in_.fail("", "missing \"parts\"");
+        const json& ps = in_.require_array(doc_["parts"], "/parts");
+        if (ps.empty()) in_.fail("/parts", "a product needs at least one part");
+        for (std::size_t k = 0; k < ps.size(); ++k) {
+            const std::string at = "/parts/" + std::to_string(k);
+            in_.require_object(ps[k], at, {"id", "name"});
+            if (!ps[k].contains("id")) in_.fail(at, "missing \"id\"");
+            Part p;
+            p.id = in_.require_string(ps[k]["id"], at + "/id");
+            if (p.id.empty()) in_.fail(at + "/id", "empty part id");
+            if (ps[k].contains("name")) p.name = in_.require_string(ps[k]["name"], at + "/name");
+            if (!index_.emplace(p.id, model_.parts.size()).second) in_.fail(at + "/id", "duplicate part id \"" + p.id + "\"");
+            model_.parts.push_back(std::move(p));
+        }
+    }
+
+    PartIndex part(const json& j, const std::string& at) const {
+        const std::string id = in_.require_string(j, at);
+        auto it = index_.find(id);
+        if (it == index_.end()) in_.fail(at, "unknown part \"" + id + "\"");
+        return it->second;
+    }
+
+    // A list of distinct part ids.
+    PartSet part_list(const json& j, const std::string& at, std::size_t at_least) const {
+        in_.require_array(j, at);
+        PartSet s;
+        for (std::size_t k = 0; k < j.size(); ++k) {
+            const PartIndex p = part(j[k], at + "/" + std::to_string(k));
+            if (s.contains(p)) in_.fail(at + "/" + std::to_string(k), "part \"" + model_.parts[p].id + "\" listed twice");
+            s.insert(p);
+        }
+        if (s.size() < at_least) in_.fail(at, fmt::format("expected at least {} part{}", at_least, at_least == 1 ? "" : "s"));
+        return s;
+    }
+
+    DirectionIndex direction(const json& j, const std::string& at) const {
+        const std::string name = in_.require_string(j, at);
+        auto d = model_.find_direction(name);
+        if (!d) in_.fail(at, "unknown direction \"" + name + "\"");
+        return *d;
+    }
+
+    std::vector<DirectionIndex> direction_list(const json& j, const std::string& at) const {
+        in_.require_array(j, at);
+        std::vector<DirectionIndex> out;
+        for (std::size_t k = 0; k < j.size(); ++k) {
+            const DirectionIndex d = direction(j[k], at + "/" + std::to_string(k));
+            for (auto e : out)
+                if (e == d) in_.fail(at + "/" + std::to_string(k), "direction \"" + model_.directions[d].name + "\" listed twice");
+            out.push_back(d);
+        }
+        return out;
+    }
+
+    // Two parts, distinct, in the given order.
+    std::pair<PartIndex, PartIndex> part_pair(const json& j, const std::string& at) const {
+        if (!j.is_array() || j.size() != 2) in_.fail(at, "expected two part ids");
+        const PartIndex a = part(j[0], at + "/0");
+        const PartIndex b = part(j[1], at + "/1");
+        if (a == b) in_.fail(at, "a part \"" + model_.parts[a].id + "\" cannot touch or block itself");
+        return {a, b};
+    }
+
+    void contacts() {
+        if (!doc_.contains("contacts")) return;
+        const json& cs = in_.require_array(doc_["contacts"], "/contacts");
+        std::set<std::pair<PartIndex, PartIndex>> seen;
+        for (std::size_t k = 0; k < cs.size(); ++k) {
+            const std::string at = "/contacts/" + std::to_string(k);
+            in_.require_object(cs[k], at, {"parts", "free"});
+            if (!cs[k].contains("parts")) in_.fail(at, "missing \"parts\"");
+            Contact c;
+            std::tie(c.first, c.second) = part_pair(cs[k]["parts"], at + "/parts");
+            if (!seen.insert(std::minmax(c.first, c.second)).second)
+                in_.fail(at + "/parts", "a second contact between \"" + model_.parts[c.first].id + "\" and \"" +
+                                            model_.parts[c.second].id + "\": give each pair one contact");
+            if (cs[k].contains("free")) c.free = direction_list(cs[k]["free"], at + "/free");
+            model_.contacts.push_back(std::move(c));
+        }
+    }
+
+    void blocking() {
+        if (!doc_.contains("blocking")) return;
+        const json& bs = in_.require_array(doc_["blocking"], "/blocking");
+        for (std::size_t k = 0; k < bs.size(); ++k) {
+            const std::string at = "/blocking/" + std::to_string(k);
+            in_.require_object(bs[k], at, {"part", "by", "directions"});
+            for (const char* key : {"part", "by", "directions"})
+                if (!bs[k].contains(key)) in_.fail(at, std::string("missing \"") + key + "\"");
+            Blocking b;
+            b.part = part(bs[k]["part"], at + "/part");
+            b.by = part(bs[k]["by"], at + "/by");
+            if (b.part == b.by) in_.fail(at, "a part \"" + model_.parts[b.part].id + "\" cannot block itself");
+            b.directions = direction_list(bs[k]["directions"], at + "/directions");
+            if (b.directions.empty()) in_.fail(at + "/directions", "no directions");
+            model_.blocking.push_back(std::move(b));
+        }
+    }
+
+    void attachments() {
+        if (!doc_.contains("attachments")) return;
+        const json& as = in_.require_array(doc_["attachments"], "/attachments");
+        std::unordered_set<std::string> ids;
+        for (std::size_t k = 0; k < as.size(); ++k) {
+            const std::string at = "/attachments/" + std::to_string(k);
+            in_.require_object(as[k], at, {"id", "type", "parts", "permanent", "requires"});
+            Attachment a;
+            a.id = as[k].contains("id") ? in_.require_string(as[k]["id"], at + "/id") : fmt::format("attachment-{}", k);
+            if (a.id.empty()) in_.fail(at + "/id", "empty attachment id");
+            if (!ids.insert(a.id).second) in_.fail(at + "/id", "duplicate attachment id \"" + a.id + "\"");
+            if (as[k].contains("type")) a.type = in_.require_string(as[k]["type"], at + "/type");
+            if (!as[k].contains("parts")) in_.fail(at, "missing \"parts\"");
+            a.parts = part_list(as[k]["parts"], at + "/parts", 2).indices();
+            if (as[k].contains("permanent")) a.permanent = in_.require_bool(as[k]["permanent"], at + "/permanent");
+            if (as[k].contains("requires")) a.requirements = in_.mode_requirements(as[k]["requires"], at + "/requires");
+            model_.attachments.push_back(std::move(a));
+        }
+    }
+
+    void tasks() {
+        if (!doc_.contains("tasks")) return;
+        const json& ts = in_.require_array(doc_["tasks"], "/tasks");
+        std::set<std::pair<PartSet, PartSet>> seen;
+        for (std::size_t k = 0; k < ts.size(); ++k) {
+            const std::string at = "/tasks/" + std::to_string(k);
+            in_.require_object(ts[k], at, {"split", "feasible", "requires"});
+            if (!ts[k].contains("split")) in_.fail(at, "missing \"split\"");
+            const json& split = ts[k]["split"];
+            if (!split.is_array() || split.size() != 2) in_.fail(at + "/split", "expected two lists of part ids");
+            TaskAnnotation t;
+            t.place = at;
+            t.first = part_list(split[0], at + "/split/0", 1);
+            t.second = part_list(split[1], at + "/split/1", 1);
+            if (t.first.intersects(t.second))
+                in_.fail(at + "/split", "the two sides overlap in " + model_.label(t.first & t.second, ", "));
+            if (ts[k].contains("feasible")) t.feasible = in_.require_bool(ts[k]["feasible"], at + "/feasible");
+            if (ts[k].contains("requires")) t.requirements = in_.mode_requirements(ts[k]["requires"], at + "/requires");
+            if (!seen.insert(std::minmax(t.first, t.second)).second)
+                in_.fail(at + "/split", "a second annotation of the same split: give each split one annotation");
+            model_.tasks.push_back(std::move(t));
+        }
+    }
+
+    void unstable() {
+        if (!doc_.contains("unstable")) return;
+        const json& us = in_.require_array(doc_["unstable"], "/unstable");
+        const PartSet all = model_.all_parts();
+        for (std::size_t k = 0; k < us.size(); ++k) {
+            const std::string at = "/unstable/" + std::to_string(k);
+            PartSet s = part_list(us[k], at, 1);
+            if (s.size() == 1) in_.fail(at, "a single part is always a subassembly; it cannot be unstable");
+            if (s == all) in_.fail(at, "the whole product cannot be unstable");
+            model_.unstable.push_back(std::move(s));
+        }
+    }
+
+    void spares() {
+        if (doc_.contains("spares")) model_.spares = part_list(doc_["spares"], "/spares", 0);
+        if (!doc_.contains("spare_modules")) return;
+        const json& ms = in_.require_array(doc_["spare_modules"], "/spare_modules");
+        for (std::size_t k = 0; k < ms.size(); ++k) {
+            const std::string at = "/spare_modules/" + std::to_string(k);
+            PartSet s = part_list(ms[k], at, 1);
+            if (s.size() == 1) in_.fail(at, "a spare module of one part is a spare part: list it in \"spares\"");
+            model_.spare_modules.push_back(std::move(s));
+        }
+    }
+
+    const json& doc_;
+    Reader in_;
+    Model model_;
+    std::unordered_map<std::string, PartIndex> index_;
+};
+
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& file) {
+    const json doc = parse_json(text, file);
+    return ModelParser(doc, file).parse();
+}
+
+Model load_model(const std::string& path) { return parse_model(read_file(path), path); }
+
+Resources parse_resources(const std::string& text, const std::string& file) {
+    const json doc = parse_json(text, file);
+    return Reader(file).requirement(doc, "");
+}
+
+Resources load_resources(const std::string& path) { return parse_resources(read_file(path), path); }
+
+}  // namespace aoplan

@@ -1,0 +1,28 @@
+#include "aoplan/model_check.hpp"
+
+#include <fmt/format.h>
+
+namespace aoplan {
+
+std::vector<Warning> model_warnings(const Feasibility& feasibility) {
+    const Model& model = feasibility.model();
+    std::vector<Warning> out;
+    if (!feasibility.connected(model.all_parts()))
+        out.push_back({"/contacts", "the connection graph is not connected: the product does not hold together, and "
+                                    "only splits into connected halves are tasks"});
+    for (const TaskAnnotation& t : model.tasks) {
+        for (const PartSet* side : {&t.first, &t.second})
+            if (!feasibility.admissible(*side))
+                out.push_back({t.place + "/split",
+                               fmt::format("{{{}}} is not a subassembly ({}), so this split is never a task",
+                                           model.label(*side), feasibility.connected(*side) ? "listed unstable" : "not connected")});
+    }
+    for (std::size_t k = 0; k < model.spare_modules.size(); ++k)
+        if (!feasibility.admissible(model.spare_modules[k]))
+            out.push_back({fmt::format("/spare_modules/{}", k),
+                           fmt::format("{{{}}} is not a subassembly, so this module can never be fitted",
+                                       model.label(model.spare_modules[k]))});
+    return out;
+}
+
+}  // namespace aoplan

@@ -1,0 +1,511 @@
+// The brute-force reference: see brute_force.hpp. Written for obviousness, not speed. The only
+// shortcut is remembering a node's task list and a node's trees while one enumeration runs.
+
+#include "brute_force.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+namespace aoplan::reference {
+
+// ---------------------------------------------------------------------------------------------
+// Conversions
+
+Mask part_bit(PartIndex i) {
+    if (i >= 64) throw std::invalid_argument("reference: part index " + std::to_string(i) + " past 63");
+    return Mask{1} << i;
+}
+
+Mask to_mask(const PartSet& s) {
+    Mask out = 0;
+    s.for_each([&](PartIndex i) { out |= part_bit(i); });
+    return out;
+}
+
+namespace {
+
+void check_size(const Model& m) {
+    if (m.parts.size() > kMaxParts)
+        throw std::invalid_argument("reference: " + std::to_string(m.parts.size()) + " parts, at most " +
+                                    std::to_string(kMaxParts));
+}
+
+bool has(Mask s, PartIndex i) { return (s & part_bit(i)) != 0; }
+
+bool both_sides(const std::vector<PartIndex>& parts, Mask s1, Mask s2) {
+    bool in1 = false;
+    bool in2 = false;
+    for (PartIndex p : parts) {
+        if (has(s1, p)) in1 = true;
+        if (has(s2, p)) in2 = true;
+    }
+    return in1 && in2;
+}
+
+// Annotations whose sides are exactly {s1, s2}, in either order.
+std::vector<const TaskAnnotation*> annotations_of(const Model& m, Mask s1, Mask s2) {
+    std::vector<const TaskAnnotation*> out;
+    for (const TaskAnnotation& a : m.tasks) {
+        const Mask f = to_mask(a.first);
+        const Mask s = to_mask(a.second);
+        if ((f == s1 && s == s2) || (f == s2 && s == s1)) out.push_back(&a);
+    }
+    return out;
+}
+
+void unite(Requirement& into, const Requirement& r) {
+    for (const std::string& t : r.tools) into.tools.insert(t);
+    for (const auto& [name, value] : r.quantities) {
+        auto it = into.quantities.find(name);
+        if (it == into.quantities.end())
+            into.quantities[name] = value;
+        else if (value > it->second)
+            it->second = value;
+    }
+}
+
+}  // namespace
+
+Mask whole_product(const Model& m) {
+    check_size(m);
+    Mask all = 0;
+    for (PartIndex i = 0; i < m.parts.size(); ++i) all |= part_bit(i);
+    return all;
+}
+
+std::string mask_label(const Model& m, Mask s) {
+    std::string out;
+    for (PartIndex i = 0; i < m.parts.size(); ++i) {
+        if (!has(s, i)) continue;
+        if (!out.empty()) out += ' ';
+        out += m.parts[i].id;
+    }
+    return out;
+}
+
+std::string tree_label(const Model& m, const Tree& t) {
+    std::string out;
+    for (const auto& [parent, children] : t) {
+        if (!out.empty()) out += "; ";
+        out += "{" + mask_label(m, parent) + "}->{" + mask_label(m, children.first) + "}+{" +
+               mask_label(m, children.second) + "}";
+    }
+    return out.empty() ? std::string("(trivial)") : out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// DESIGN §3
+
+bool connected(const Model& m, Mask s) {
+    if (s == 0) return false;
+    Mask reached = part_bit(static_cast<PartIndex>(std::countr_zero(s)));
+    bool grew = true;
+    while (grew) {
+        grew = false;
+        for (const Contact& c : m.contacts) {
+            if (!has(s, c.first) || !has(s, c.second)) continue;
+            if (has(reached, c.first) != has(reached, c.second)) {
+                reached |= part_bit(c.first) | part_bit(c.second);
+                grew = true;
+            }
+        }
+        for (const Attachment& a : m.attachments) {
+            // Pairwise: every two of its parts inside s are joined.
+            Mask inside = 0;
+            for (PartIndex p : a.parts)
+                if (has(s, p)) inside |= part_bit(p);
+            if ((inside & reached) != 0 && (inside & ~reached) != 0) {
+                reached |= inside;
+                grew = true;
+            }
+        }
+    }
+    return reached == s;
+}
+
+bool admissible(const Model& m, Mask s) {
+    if (s == 0) return false;
+    if (std::popcount(s) == 1) return true;
+    if (!connected(m, s)) return false;
+    for (const PartSet& u : m.unstable)
+        if (to_mask(u) == s) return false;
+    return true;
+}
+
+bool blocked(const Model& m, PartIndex i, PartIndex j, DirectionIndex d) {
+    for (const Contact& c : m.contacts) {
+        if (!c.free) continue;  // no free list: constrains no motion
+        const std::vector<DirectionIndex>& free = *c.free;
+        // `first` is blocked by `second` along every direction not listed...
+        if (c.first == i && c.second == j && std::find(free.begin(), free.end(), d) == free.end()) return true;
+        // ...and so `second` is blocked by `first` along the negations of those.
+        if (c.second == i && c.first == j) {
+            for (DirectionIndex e = 0; e < m.directions.size(); ++e) {
+                if (std::find(free.begin(), free.end(), e) != free.end()) continue;
+                if (m.opposite.at(e) == d) return true;
+            }
+        }
+    }
+    for (const Blocking& b : m.blocking) {
+        for (DirectionIndex e : b.directions) {
+            if (b.part == i && b.by == j && e == d) return true;
+            if (b.by == i && b.part == j && m.opposite.at(e) == d) return true;
+        }
+    }
+    return false;
+}
+
+Requirement task_requirement(const Model& m, Mode mode, Mask s1, Mask s2) {
+    Requirement need;
+    for (const Attachment& a : m.attachments)
+        if (both_sides(a.parts, s1, s2)) unite(need, a.requirements[mode]);
+    for (const TaskAnnotation* a : annotations_of(m, s1, s2)) unite(need, a->requirements[mode]);
+    return need;
+}
+
+bool requirement_fits(const Requirement& need, const Resources& have) {
+    for (const std::string& t : need.tools)
+        if (have.tools.count(t) == 0) return false;
+    for (const auto& [name, value] : need.quantities) {
+        auto it = have.quantities.find(name);
+        if (it == have.quantities.end()) return false;
+        if (value > it->second) return false;
+    }
+    return true;
+}
+
+namespace {
+
+// S1 can be translated away from S2 along d: no i in S1, j in S2 with blocked(i, j, d).
+bool moves_away(const Model& m, Mask s1, Mask s2, DirectionIndex d) {
+    for (PartIndex i = 0; i < m.parts.size(); ++i) {
+        if (!has(s1, i)) continue;
+        for (PartIndex j = 0; j < m.parts.size(); ++j) {
+            if (!has(s2, j)) continue;
+            if (blocked(m, i, j, d)) return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+bool is_task(const Model& m, Mode mode, Mask s1, Mask s2, const std::optional<Resources>& resources) {
+    // 1. disjoint, non-empty, both admissible.
+    if (s1 == 0 || s2 == 0 || (s1 & s2) != 0) return false;
+    if (!admissible(m, s1) || !admissible(m, s2)) return false;
+    const std::vector<const TaskAnnotation*> notes = annotations_of(m, s1, s2);
+    // 2. no annotation says feasible: false.
+    for (const TaskAnnotation* a : notes)
+        if (a->feasible.has_value() && !*a->feasible) return false;
+    // 3. geometric.
+    bool declared = false;
+    for (const TaskAnnotation* a : notes)
+        if (a->feasible.has_value() && *a->feasible) declared = true;
+    if (!declared) {
+        bool some_direction = false;
+        for (DirectionIndex d = 0; d < m.directions.size(); ++d)
+            if (moves_away(m, s1, s2, d) || moves_away(m, s2, s1, d)) some_direction = true;
+        if (!some_direction) return false;
+    }
+    // 4. mechanical.
+    if (mode == Mode::disassembly) {
+        for (const Attachment& a : m.attachments)
+            if (a.permanent && both_sides(a.parts, s1, s2)) return false;
+    }
+    // 5. resources.
+    if (resources.has_value() && !requirement_fits(task_requirement(m, mode, s1, s2), *resources)) return false;
+    return true;
+}
+
+std::vector<std::pair<Mask, Mask>> tasks_of(const Model& m, Mode mode, Mask s,
+                                            const std::optional<Resources>& resources) {
+    check_size(m);
+    std::vector<std::pair<Mask, Mask>> out;
+    // Every subset `sub` of s, each unordered pair once (sub < its complement).
+    for (Mask sub = 0; sub <= s; ++sub) {
+        if ((sub & ~s) != 0) continue;
+        const Mask rest = s & ~sub;
+        if (sub == 0 || rest == 0 || !(sub < rest)) continue;
+        if (is_task(m, mode, sub, rest, resources)) out.emplace_back(sub, rest);
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Linear orders
+
+mpz_class linear_orders(const Tree& t, Mode mode) {
+    const std::vector<Hyperarc> tasks(t.begin(), t.end());
+    const std::size_t k = tasks.size();
+    if (k > 20) throw std::invalid_argument("reference: tree too large for linear_orders");
+    // before[x] = the tasks that must come before task x.
+    std::vector<std::vector<std::size_t>> before(k);
+    for (std::size_t x = 0; x < k; ++x) {
+        for (std::size_t y = 0; y < k; ++y) {
+            if (x == y) continue;
+            const Mask px = tasks[x].first;
+            const Mask py = tasks[y].first;
+            const auto& cx = tasks[x].second;
+            const auto& cy = tasks[y].second;
+            if (mode == Mode::disassembly) {
+                // x splits a node that y produced.
+                if (cy.first == px || cy.second == px) before[x].push_back(y);
+            } else {
+                // y built one of x's inputs.
+                if (cx.first == py || cx.second == py) before[x].push_back(y);
+            }
+        }
+    }
+    // ways[done] = the number of ways to order the tasks not in `done`, given `done` happened.
+    const std::size_t states = std::size_t{1} << k;
+    std::vector<mpz_class> ways(states, 0);
+    ways[states - 1] = 1;
+    for (std::size_t done = states - 1; done-- > 0;) {
+        mpz_class total = 0;
+        for (std::size_t x = 0; x < k; ++x) {
+            if ((done >> x) & 1U) continue;
+            bool ready = true;
+            for (std::size_t y : before[x])
+                if (((done >> y) & 1U) == 0) ready = false;
+            if (ready) total += ways[done | (std::size_t{1} << x)];
+        }
+        ways[done] = total;
+    }
+    return ways[0];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solution trees
+
+namespace {
+
+// One enumeration in one mode: remembers each node's tasks (they depend on nothing else).
+class Graph {
+public:
+    Graph(const Model& m, Mode mode, const std::optional<Resources>& resources)
+        : model_(m), mode_(mode), resources_(resources) {
+        check_size(m);
+    }
+
+    const std::vector<std::pair<Mask, Mask>>& tasks(Mask s) {
+        auto it = tasks_.find(s);
+        if (it == tasks_.end()) it = tasks_.emplace(s, tasks_of(model_, mode_, s, resources_)).first;
+        return it->second;
+    }
+
+    // SOLVE-ASSEMBLY: every solution tree of node s for the goal predicate.
+    std::vector<Tree> solve(Mask s, const std::function<bool(Mask)>& goal) {
+        std::map<Mask, std::vector<Tree>> memo;
+        return solve(s, goal, memo);
+    }
+
+private:
+    std::vector<Tree> solve(Mask s, const std::function<bool(Mask)>& goal, std::map<Mask, std::vector<Tree>>& memo) {
+        if (auto it = memo.find(s); it != memo.end()) return it->second;
+        std::vector<Tree> out;
+        if (goal(s)) {
+            out.emplace_back();  // the trivial tree {s}
+        } else {
+            for (const auto& [a, b] : tasks(s)) {
+                const std::vector<Tree> left = solve(a, goal, memo);
+                const std::vector<Tree> right = solve(b, goal, memo);
+                for (const Tree& l : left) {
+                    for (const Tree& r : right) {
+                        Tree t = l;
+                        t.insert(r.begin(), r.end());
+                        t.insert({s, {a, b}});
+                        out.push_back(std::move(t));
+                    }
+                }
+            }
+        }
+        memo[s] = out;
+        return out;
+    }
+
+    const Model& model_;
+    Mode mode_;
+    std::optional<Resources> resources_;
+    std::map<Mask, std::vector<std::pair<Mask, Mask>>> tasks_;
+};
+
+bool single_part(Mask s) { return std::popcount(s) == 1; }
+
+}  // namespace
+
+std::vector<Mask> reachable_nodes(const Model& m, Mode mode, const std::optional<Resources>& resources) {
+    Graph g(m, mode, resources);
+    std::set<Mask> seen{whole_product(m)};
+    std::vector<Mask> todo{whole_product(m)};
+    while (!todo.empty()) {
+        const Mask s = todo.back();
+        todo.pop_back();
+        for (const auto& [a, b] : g.tasks(s)) {
+            for (Mask c : {a, b})
+                if (seen.insert(c).second) todo.push_back(c);
+        }
+    }
+    return {seen.begin(), seen.end()};
+}
+
+std::vector<Tree> full_trees(const Model& m, Mode mode, const std::optional<Resources>& resources) {
+    Graph g(m, mode, resources);
+    std::vector<Tree> trees = g.solve(whole_product(m), single_part);
+    std::sort(trees.begin(), trees.end());
+    return trees;
+}
+
+GraphCounts full_counts(const Model& m, Mode mode, const std::optional<Resources>& resources) {
+    GraphCounts out;
+    const std::vector<Mask> nodes = reachable_nodes(m, mode, resources);
+    out.nodes = nodes.size();
+    for (Mask s : nodes) out.hyperarcs += tasks_of(m, mode, s, resources).size();
+    const std::vector<Tree> trees = full_trees(m, mode, resources);
+    out.trees = static_cast<unsigned long>(trees.size());
+    out.sequences = 0;
+    for (const Tree& t : trees) out.sequences += linear_orders(t, mode);
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Repair
+
+const char* to_string(ReplacementKind k) {
+    switch (k) {
+        case ReplacementKind::spare_part: return "spare_part";
+        case ReplacementKind::spare_module: return "spare_module";
+        case ReplacementKind::rebuilt: return "rebuilt";
+    }
+    return "?";
+}
+
+bool operator<(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y) {
+    return std::tie(x.disassembly, x.replaced, x.replacement, x.reassembly) <
+           std::tie(y.disassembly, y.replaced, y.replacement, y.reassembly);
+}
+
+namespace {
+
+struct RepairSetting {
+    const Model& model;
+    PartIndex faulty;
+    Mask spared;  // model.spares | extra | {f}
+    std::vector<Mask> modules;
+    bool use_modules;
+
+    bool is_spare_module(Mask s) const { return std::find(modules.begin(), modules.end(), s) != modules.end(); }
+
+    // DESIGN §4: disassembly goal nodes.
+    bool disassembly_goal(Mask s) const {
+        const Mask f = part_bit(faulty);
+        if (s == f) return true;
+        if ((s & f) == 0) return true;
+        if (use_modules) {
+            if ((s & ~spared) == 0) return true;  // contains f, every part spared
+            if (is_spare_module(s)) return true;  // a spare module containing f
+        }
+        return false;
+    }
+};
+
+RepairSetting setting(const Model& m, PartIndex faulty, Mask extra, bool modules) {
+    check_size(m);
+    if (faulty >= m.parts.size()) throw std::invalid_argument("reference: no part " + std::to_string(faulty));
+    RepairSetting s{m, faulty, to_mask(m.spares) | extra | part_bit(faulty), {}, modules};
+    for (const PartSet& p : m.spare_modules) s.modules.push_back(to_mask(p));
+    return s;
+}
+
+// Walks a disassembly tree from the root: the chain of (piece holding f, removed piece), and R.
+std::pair<std::vector<std::pair<Mask, Mask>>, Mask> chain_of(const Tree& t, Mask root, PartIndex faulty) {
+    std::map<Mask, std::pair<Mask, Mask>> at;
+    for (const auto& [parent, children] : t) at[parent] = children;
+    const Mask f = part_bit(faulty);
+    std::vector<std::pair<Mask, Mask>> chain;
+    Mask holder = root;
+    while (at.count(holder) != 0) {
+        const auto [a, b] = at[holder];
+        const Mask keep = (a & f) != 0 ? a : b;
+        const Mask removed = (a & f) != 0 ? b : a;
+        if (at.count(removed) != 0) throw std::logic_error("reference: a removed piece was split further");
+        chain.emplace_back(holder, removed);
+        holder = keep;
+    }
+    if (chain.size() != t.size()) throw std::logic_error("reference: disassembly tree is not a chain");
+    return {chain, holder};
+}
+
+template <class F>
+std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool modules,
+                          const std::optional<Resources>& resources, F&& emit) {
+    const RepairSetting rs = setting(m, faulty, extra, modules);
+    const Mask root = whole_product(m);
+    Graph dis(m, Mode::disassembly, resources);
+    Graph as(m, Mode::assembly, resources);
+    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); });
+    std::sort(dtrees.begin(), dtrees.end());
+    for (const Tree& dt : dtrees) {
+        const auto [chain, r] = chain_of(dt, root, faulty);
+        std::vector<ReplacementKind> options;
+        if (r == part_bit(faulty)) {
+            options.push_back(ReplacementKind::spare_part);
+        } else {
+            if (rs.is_spare_module(r)) options.push_back(ReplacementKind::spare_module);
+            if ((r & ~rs.spared) == 0) options.push_back(ReplacementKind::rebuilt);
+        }
+        for (ReplacementKind kind : options) {
+            std::set<Mask> goals;
+            for (const auto& step : chain) goals.insert(step.second);
+            if (kind == ReplacementKind::rebuilt) {
+                for (PartIndex i = 0; i < m.parts.size(); ++i)
+                    if (has(r, i)) goals.insert(part_bit(i));
+            } else {
+                goals.insert(r);
+            }
+            const std::vector<Tree> rtrees = as.solve(root, [&](Mask s) { return goals.count(s) != 0; });
+            for (const Tree& rt : rtrees) emit(ReferenceRepairPlan{chain, r, kind, rt});
+        }
+    }
+    return dtrees.size();
+}
+
+}  // namespace
+
+std::vector<Tree> disassembly_trees(const Model& m, PartIndex faulty, Mask extra_spares_mask, bool modules,
+                                    const std::optional<Resources>& resources) {
+    const RepairSetting rs = setting(m, faulty, extra_spares_mask, modules);
+    Graph dis(m, Mode::disassembly, resources);
+    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); });
+    std::sort(dtrees.begin(), dtrees.end());
+    return dtrees;
+}
+
+RepairCounts repair_counts(const Model& m, PartIndex faulty, Mask extra_spares_mask, bool modules,
+                           const std::optional<Resources>& resources) {
+    RepairCounts out;
+    out.plans = 0;
+    out.sequences = 0;
+    const std::size_t d = for_each_plan(m, faulty, extra_spares_mask, modules, resources,
+                                        [&](const ReferenceRepairPlan& p) {
+                                            out.plans += 1;
+                                            out.sequences += linear_orders(p.reassembly, Mode::assembly);
+                                        });
+    out.disassembly_trees = static_cast<unsigned long>(d);
+    return out;
+}
+
+std::vector<ReferenceRepairPlan> repair_plans(const Model& m, PartIndex faulty, Mask extra_spares_mask,
+                                              bool modules, const std::optional<Resources>& resources) {
+    std::vector<ReferenceRepairPlan> out;
+    for_each_plan(m, faulty, extra_spares_mask, modules, resources,
+                  [&](const ReferenceRepairPlan& p) { out.push_back(p); });
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace aoplan::reference

@@ -1,0 +1,263 @@
+#include "random_model.hpp"
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace aoplan::reference {
+
+namespace {
+
+const std::vector<std::string> kDirections{"+x", "-x", "+y", "-y", "+z", "-z"};
+const std::vector<std::string> kTools{"hex-4", "hex-5", "torx-20"};
+const std::vector<std::string> kTypes{"bolt", "screw", "clip", "weld", "glue"};
+
+class Random {
+public:
+    explicit Random(std::uint64_t seed) : engine_(seed) {}
+    // Uniform-enough integer in [lo, hi]; portable (no std::uniform_int_distribution).
+    std::size_t between(std::size_t lo, std::size_t hi) {
+        return lo + static_cast<std::size_t>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
+    }
+    bool coin(double p) { return static_cast<double>(engine_() >> 11) * 0x1.0p-53 < p; }
+    template <class T>
+    const T& pick(const std::vector<T>& v) {
+        return v[between(0, v.size() - 1)];
+    }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+std::string number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string part_id(std::size_t i) { return "p" + std::to_string(i); }
+
+std::string id_list(const std::vector<std::size_t>& parts) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? ", " : "") + quoted(part_id(parts[k]));
+    return out + "]";
+}
+
+std::string string_list(const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + quoted(v[k]);
+    return out + "]";
+}
+
+std::vector<std::size_t> members(std::uint64_t mask, std::size_t n) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < n; ++i)
+        if ((mask >> i) & 1U) out.push_back(i);
+    return out;
+}
+
+// A random subset of the directions; non-empty unless allowed.
+std::vector<std::string> direction_subset(Random& r, double p, bool allow_empty) {
+    std::vector<std::string> out;
+    for (const std::string& d : kDirections)
+        if (r.coin(p)) out.push_back(d);
+    if (out.empty() && !allow_empty) out.push_back(r.pick(kDirections));
+    return out;
+}
+
+// A requirement object body, e.g. {"torque": 4.5, "tools": ["hex-4"]}; "" when empty.
+std::string requirement(Random& r, const std::string& quantity, const std::vector<double>& values,
+                        double quantity_p) {
+    std::vector<std::string> fields;
+    if (r.coin(quantity_p)) fields.push_back(quoted(quantity) + ": " + number(r.pick(values)));
+    if (r.coin(0.15)) fields.push_back(quoted("force") + ": " + number(r.pick(std::vector<double>{10, 20})));
+    std::vector<std::string> tools;
+    for (const std::string& t : kTools)
+        if (r.coin(0.25)) tools.push_back(t);
+    if (!tools.empty()) fields.push_back(quoted("tools") + ": " + string_list(tools));
+    if (fields.empty()) return "";
+    std::string out = "{";
+    for (std::size_t k = 0; k < fields.size(); ++k) out += (k ? ", " : "") + fields[k];
+    return out + "}";
+}
+
+// {"disassembly": {...}, "assembly": {...}} with each mode present at random; "" when empty.
+std::string per_mode(Random& r, const std::string& quantity, const std::vector<double>& values) {
+    std::vector<std::string> fields;
+    for (const char* mode : {"disassembly", "assembly"}) {
+        if (!r.coin(0.6)) continue;
+        const std::string body = requirement(r, quantity, values, 0.7);
+        if (!body.empty()) fields.push_back(quoted(mode) + ": " + body);
+    }
+    if (fields.empty()) return "";
+    std::string out = "{";
+    for (std::size_t k = 0; k < fields.size(); ++k) out += (k ? ", " : "") + fields[k];
+    return out + "}";
+}
+
+// A random subset of {0..n-1} with a size in [lo, hi].
+std::uint64_t random_subset(Random& r, std::size_t n, std::size_t lo, std::size_t hi) {
+    const std::size_t size = r.between(lo, hi);
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[r.between(0, i - 1)]);
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < size; ++k) mask |= std::uint64_t{1} << order[k];
+    return mask;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& indent) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < items.size(); ++k) out += (k ? ",\n" : "\n") + indent + items[k];
+    return out + (items.empty() ? "]" : "\n  ]");
+}
+
+}  // namespace
+
+std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
+    Random r(seed);
+    const std::size_t lo = std::max<std::size_t>(o.min_parts, 2);
+    const std::size_t n = r.between(lo, std::max(lo, o.max_parts));
+    std::vector<std::pair<std::string, std::string>> keys;  // in output order
+
+    keys.emplace_back("name", quoted("random model " + std::to_string(seed)));
+
+    if (r.coin(o.explicit_directions_probability)) {
+        keys.emplace_back("directions",
+                          "{\"+x\": [1, 0, 0], \"-x\": [-1, 0, 0], \"+y\": [0, 1, 0], \"-y\": [0, -1, 0], "
+                          "\"+z\": [0, 0, 1], \"-z\": [0, 0, -1]}");
+    }
+
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < n; ++i)
+        parts.push_back("{\"id\": " + quoted(part_id(i)) + ", \"name\": " + quoted("part " + std::to_string(i)) + "}");
+    keys.emplace_back("parts", join(parts, "    "));
+
+    // Contacts: a random spanning tree, perhaps less one edge, plus extra pairs.
+    std::set<std::pair<std::size_t, std::size_t>> pairs;
+    for (std::size_t i = 1; i < n; ++i) pairs.insert({r.between(0, i - 1), i});
+    if (r.coin(o.disconnect_probability) && !pairs.empty()) {
+        auto it = pairs.begin();
+        std::advance(it, static_cast<long>(r.between(0, pairs.size() - 1)));
+        pairs.erase(it);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+            if (pairs.count({i, j}) == 0 && r.coin(o.extra_contact_probability)) pairs.insert({i, j});
+    std::vector<std::string> contacts;
+    for (auto [i, j] : pairs) {
+        if (r.coin(0.5)) std::swap(i, j);
+        std::string c = "{\"parts\": [" + quoted(part_id(i)) + ", " + quoted(part_id(j)) + "]";
+        if (r.coin(o.free_probability)) c += ", \"free\": " + string_list(direction_subset(r, 0.35, o.allow_empty_free));
+        contacts.push_back(c + "}");
+    }
+    keys.emplace_back("contacts", join(contacts, "    "));
+
+    // Blocking: distinct (part, by) pairs, part != by.
+    std::vector<std::string> blocking;
+    std::set<std::pair<std::size_t, std::size_t>> blocking_pairs;
+    const std::size_t nb = r.between(0, o.max_blocking);
+    for (std::size_t k = 0; k < nb; ++k) {
+        const std::size_t part = r.between(0, n - 1);
+        const std::size_t by = (part + r.between(1, n - 1)) % n;
+        if (!blocking_pairs.insert({part, by}).second) continue;
+        blocking.push_back("{\"part\": " + quoted(part_id(part)) + ", \"by\": " + quoted(part_id(by)) +
+                           ", \"directions\": " + string_list(direction_subset(r, 0.3, false)) + "}");
+    }
+    if (!blocking.empty() || r.coin(0.3)) keys.emplace_back("blocking", join(blocking, "    "));
+
+    // Attachments of 2 or 3 parts.
+    std::vector<std::string> attachments;
+    const std::size_t na = r.between(0, o.max_attachments);
+    for (std::size_t k = 0; k < na; ++k) {
+        const std::size_t size = n >= 3 && r.coin(0.35) ? 3 : 2;
+        const std::vector<std::size_t> ps = members(random_subset(r, n, size, size), n);
+        std::string a = "{\"id\": " + quoted("f" + std::to_string(k)) + ", \"type\": " + quoted(r.pick(kTypes)) +
+                        ", \"parts\": " + id_list(ps);
+        if (r.coin(o.permanent_probability))
+            a += ", \"permanent\": true";
+        else if (r.coin(0.3))
+            a += ", \"permanent\": false";
+        const std::string req = per_mode(r, "torque", {1, 2.5, 4, 4.5, 6});
+        if (!req.empty()) a += ", \"requires\": " + req;
+        attachments.push_back(a + "}");
+    }
+    if (!attachments.empty()) keys.emplace_back("attachments", join(attachments, "    "));
+
+    // Task annotations: disjoint non-empty sides, each unordered split at most once.
+    std::vector<std::string> tasks;
+    std::set<std::pair<std::uint64_t, std::uint64_t>> splits;
+    const std::size_t nt = r.between(0, o.max_task_annotations);
+    for (std::size_t k = 0; k < nt; ++k) {
+        const std::uint64_t s = random_subset(r, n, 2, n);
+        const std::vector<std::size_t> ms = members(s, n);
+        std::uint64_t first = 0;
+        while (first == 0 || first == s) {
+            first = 0;
+            for (std::size_t i : ms)
+                if (r.coin(0.5)) first |= std::uint64_t{1} << i;
+        }
+        const std::uint64_t second = s & ~first;
+        if (!splits.insert({std::min(first, second), std::max(first, second)}).second) continue;
+        std::string t = "{\"split\": [" + id_list(members(first, n)) + ", " + id_list(members(second, n)) + "]";
+        const std::size_t kind = r.between(0, 3);  // false, true, requires only, true + requires
+        if (kind == 0) t += ", \"feasible\": false";
+        if (kind == 1 || kind == 3) t += ", \"feasible\": true";
+        if (kind >= 2) {
+            std::string req = per_mode(r, "gripper_opening", {100, 200, 300});
+            if (req.empty()) req = "{\"disassembly\": {\"gripper_opening\": 200}}";
+            t += ", \"requires\": " + req;
+        }
+        tasks.push_back(t + "}");
+    }
+    if (!tasks.empty()) keys.emplace_back("tasks", join(tasks, "    "));
+
+    // Unstable sets: never a single part, never the whole product.
+    if (n >= 3) {
+        std::vector<std::string> unstable;
+        std::set<std::uint64_t> seen;
+        const std::size_t nu = r.between(0, o.max_unstable);
+        for (std::size_t k = 0; k < nu; ++k) {
+            const std::uint64_t s = random_subset(r, n, 2, n - 1);
+            if (seen.insert(s).second) unstable.push_back(id_list(members(s, n)));
+        }
+        if (!unstable.empty()) keys.emplace_back("unstable", join(unstable, "    "));
+    }
+
+    std::vector<std::size_t> spares;
+    for (std::size_t i = 0; i < n; ++i)
+        if (r.coin(o.spare_probability)) spares.push_back(i);
+    if (!spares.empty()) keys.emplace_back("spares", id_list(spares));
+
+    std::vector<std::string> modules;
+    std::set<std::uint64_t> seen_modules;
+    const std::size_t nm = r.between(0, o.max_spare_modules);
+    for (std::size_t k = 0; k < nm; ++k) {
+        const std::uint64_t s = random_subset(r, n, 2, n);
+        if (seen_modules.insert(s).second) modules.push_back(id_list(members(s, n)));
+    }
+    if (!modules.empty()) keys.emplace_back("spare_modules", join(modules, "    "));
+
+    if (r.coin(o.resources_probability)) {
+        std::string res = "{\"torque\": " + number(r.pick(std::vector<double>{2, 4, 5, 10}));
+        if (r.coin(0.7)) res += ", \"gripper_opening\": " + number(r.pick(std::vector<double>{150, 250, 400}));
+        if (r.coin(0.4)) res += ", \"force\": " + number(r.pick(std::vector<double>{15, 30}));
+        std::vector<std::string> tools;
+        for (const std::string& t : kTools)
+            if (r.coin(0.6)) tools.push_back(t);
+        res += ", \"tools\": " + string_list(tools) + "}";
+        keys.emplace_back("resources", res);
+    }
+
+    std::string out = "{\n";
+    for (std::size_t k = 0; k < keys.size(); ++k)
+        out += "  " + quoted(keys[k].first) + ": " + keys[k].second + (k + 1 < keys.size() ? ",\n" : "\n");
+    return out + "}\n";
+}
+
+}  // namespace aoplan::reference

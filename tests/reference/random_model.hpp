@@ -1,0 +1,41 @@
+#pragma once
+// Random small models in the model-file format (DESIGN §2), for comparing the engine with the
+// brute-force reference. Deterministic: the same seed and options give the same text on every
+// platform (std::mt19937_64 and portable arithmetic on its output, no std::*_distribution).
+//
+// What is generated: parts "p0".."p<n-1>" (n in [min_parts, max_parts]) with the default six
+// axis directions (sometimes written out explicitly); a random spanning tree of contacts (so
+// products are connected most of the time; with `disconnect_probability` one tree edge is
+// dropped) plus extra contacts, some with random `free` lists; random `blocking`; attachments of
+// 2-3 parts, sometimes permanent, with random per-mode requirements (torque, force, tools from a
+// small pool); task annotations with disjoint non-empty sides (admissible or not) that say
+// feasible true or false, or only add requirements; unstable sets (never a single part, never
+// the whole product); spares and spare modules; and sometimes resources.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace aoplan::reference {
+
+struct RandomModelOptions {
+    std::size_t min_parts = 2;
+    std::size_t max_parts = 7;
+    double explicit_directions_probability = 0.2;  // write the six directions out
+    double disconnect_probability = 0.08;          // drop one edge of the spanning tree
+    double extra_contact_probability = 0.3;        // per pair not in the tree
+    double free_probability = 0.35;                // a contact gets a `free` list
+    bool allow_empty_free = false;                 // `"free": []` (blocked along every direction)
+    std::size_t max_blocking = 2;
+    std::size_t max_attachments = 3;
+    double permanent_probability = 0.2;
+    std::size_t max_task_annotations = 3;
+    std::size_t max_unstable = 2;
+    double spare_probability = 0.4;  // per part
+    std::size_t max_spare_modules = 2;
+    double resources_probability = 0.4;
+};
+
+[[nodiscard]] std::string random_model_json(std::uint64_t seed, const RandomModelOptions& options = {});
+
+}  // namespace aoplan::reference
