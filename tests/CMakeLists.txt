@@ -17,3 +17,4 @@ endfunction()
 
 include(GoogleTest)
 aoplan_test(tree_counter_test tree_counter_test.cpp)
+aoplan_test(replace_part_test replace_part_test.cpp)
