@@ -1,0 +1,143 @@
+// Every class of bad input of DESIGN §2 gets an InputError naming the file, the place and
+// the problem; and what is valid loads to what it says.
+
+#include <gtest/gtest.h>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/io/model_loader.hpp"
+
+namespace aoplan {
+namespace {
+
+struct Expected {
+    const char* place;
+    const char* words;
+};
+
+void expect_error(const std::string& text, Expected e) {
+    try {
+        (void)parse_model(text, "m.json");
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& err) {
+        EXPECT_EQ(err.file(), "m.json");
+        EXPECT_EQ(err.place(), e.place) << err.what();
+        EXPECT_NE(std::string(err.what()).find(e.words), std::string::npos) << err.what();
+    }
+}
+
+const std::string parts = R"("parts": [{"id": "A"}, {"id": "B"}, {"id": "C"}])";
+
+std::string model(const std::string& rest) { return "{" + parts + (rest.empty() ? "" : ", " + rest) + "}"; }
+
+TEST(ModelLoader, LoadsWhatItSays) {
+    const Model m = parse_model(model(R"("name": "n",
+        "contacts": [{"parts": ["A", "B"], "free": ["+z", "-x"]}, {"parts": ["B", "C"]}],
+        "blocking": [{"part": "C", "by": "A", "directions": ["+y"]}],
+        "attachments": [{"id": "s", "type": "screw", "parts": ["A", "B", "C"], "permanent": true,
+                         "requires": {"disassembly": {"torque": 2, "tools": ["t"]}}}],
+        "tasks": [{"split": [["A"], ["B", "C"]], "feasible": true, "requires": {"assembly": {"force": 3}}}],
+        "unstable": [["B", "C"]], "spares": ["A"], "spare_modules": [["B", "C"]],
+        "resources": {"torque": 5, "tools": ["t"]})"),
+                                "m.json");
+    EXPECT_EQ(m.name, "n");
+    ASSERT_EQ(m.parts.size(), 3u);
+    ASSERT_EQ(m.directions.size(), 6u);
+    EXPECT_EQ(m.directions[m.opposite[*m.find_direction("+z")]].name, "-z");
+    ASSERT_EQ(m.contacts.size(), 2u);
+    ASSERT_TRUE(m.contacts[0].free);
+    EXPECT_EQ(m.contacts[0].free->size(), 2u);
+    EXPECT_FALSE(m.contacts[1].free);
+    EXPECT_EQ(m.blocking[0].part, 2u);
+    EXPECT_EQ(m.blocking[0].by, 0u);
+    EXPECT_TRUE(m.attachments[0].permanent);
+    EXPECT_EQ(m.attachments[0].parts.size(), 3u);
+    EXPECT_EQ(m.attachments[0].requirements.disassembly.quantities.at("torque"), 2.0);
+    EXPECT_TRUE(m.attachments[0].requirements.assembly.empty());
+    EXPECT_EQ(m.tasks[0].feasible, true);
+    EXPECT_EQ(m.tasks[0].requirements.assembly.quantities.at("force"), 3.0);
+    EXPECT_EQ(m.unstable.size(), 1u);
+    EXPECT_TRUE(m.spares.contains(0));
+    EXPECT_EQ(m.spare_modules.size(), 1u);
+    ASSERT_TRUE(m.resources);
+    EXPECT_EQ(m.resources->tools.count("t"), 1u);
+}
+
+TEST(ModelLoader, CustomDirectionsMustBeClosedUnderNegation) {
+    const Model m = parse_model(model(R"("directions": {"up": [0, 0, 2], "down": [0, 0, -1]})"), "m.json");
+    EXPECT_EQ(m.directions.size(), 2u);
+    EXPECT_EQ(m.opposite[0], 1u);
+    expect_error(model(R"("directions": {"up": [0, 0, 1], "side": [1, 0, 0], "down": [0, 0, -1]})"),
+                 {"/directions/side", "not closed under negation"});
+    expect_error(model(R"("directions": {"up": [0, 0, 0]})"), {"/directions/up", "zero vector"});
+    expect_error(model(R"("directions": {"up": [0, 0, 1], "down": [0, 0, -1], "up2": [0, 0, 3]})"),
+                 {"/directions/up2", "same as"});
+    expect_error(model(R"("directions": {"up": [0, 1]})"), {"/directions/up", "vector"});
+}
+
+TEST(ModelLoader, SyntaxErrorsGiveLineAndColumn) {
+    expect_error("{\n  \"parts\": [\n    {\"id\": \"A\"},\n  ]\n}", {"line 4, column 3", "syntax error"});
+    expect_error("", {"line 1, column 1", "syntax error"});
+}
+
+TEST(ModelLoader, RefusesEachKindOfBadInput) {
+    expect_error(R"([1, 2])", {"/", "expected an object"});
+    expect_error(R"({"name": "x"})", {"/", "missing \"parts\""});
+    expect_error(R"({"parts": []})", {"/parts", "at least one part"});
+    expect_error(model(R"("colour": "red")"), {"/colour", "unknown key"});
+    expect_error(R"({"parts": [{"id": "A", "mass": 3}]})", {"/parts/0/mass", "unknown key"});
+    expect_error(R"({"parts": [{"id": ""}]})", {"/parts/0/id", "empty part id"});
+    expect_error(R"({"parts": [{"id": 7}]})", {"/parts/0/id", "expected a string"});
+    expect_error(R"({"parts": [{"id": "A"}, {"id": "A"}]})", {"/parts/1/id", "duplicate part id"});
+    expect_error(model(R"("contacts": [{"parts": ["A", "Q"]}])"), {"/contacts/0/parts/1", "unknown part \"Q\""});
+    expect_error(model(R"("contacts": [{"parts": ["A", "A"]}])"), {"/contacts/0/parts", "itself"});
+    expect_error(model(R"("contacts": [{"parts": ["A", "B", "C"]}])"), {"/contacts/0/parts", "two part ids"});
+    expect_error(model(R"("contacts": [{"parts": ["A", "B"]}, {"parts": ["B", "A"]}])"),
+                 {"/contacts/1/parts", "second contact"});
+    expect_error(model(R"("contacts": [{"parts": ["A", "B"], "free": ["+w"]}])"),
+                 {"/contacts/0/free/0", "unknown direction \"+w\""});
+    expect_error(model(R"("contacts": [{"parts": ["A", "B"], "free": ["+x", "+x"]}])"),
+                 {"/contacts/0/free/1", "listed twice"});
+    expect_error(model(R"("blocking": [{"part": "A", "by": "A", "directions": ["+x"]}])"), {"/blocking/0", "itself"});
+    expect_error(model(R"("blocking": [{"part": "A", "by": "B"}])"), {"/blocking/0", "missing \"directions\""});
+    expect_error(model(R"("blocking": [{"part": "A", "by": "B", "directions": []}])"),
+                 {"/blocking/0/directions", "no directions"});
+    expect_error(model(R"("attachments": [{"id": "s", "parts": ["A"]}])"), {"/attachments/0/parts", "at least 2"});
+    expect_error(model(R"("attachments": [{"id": "s", "parts": ["A", "B"]}, {"id": "s", "parts": ["B", "C"]}])"),
+                 {"/attachments/1/id", "duplicate attachment id"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "permanent": "yes"}])"),
+                 {"/attachments/0/permanent", "true or false"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "requires": {"disassembly": {"torque": -1}}}])"),
+                 {"/attachments/0/requires/disassembly/torque", "negative quantity"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "requires": {"repair": {}}}])"),
+                 {"/attachments/0/requires/repair", "unknown key"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "requires": {"assembly": {"tools": "hex"}}}])"),
+                 {"/attachments/0/requires/assembly/tools", "expected an array"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "requires": {"assembly": {"torque": "high"}}}])"),
+                 {"/attachments/0/requires/assembly/torque", "expected a number"});
+    expect_error(model(R"("tasks": [{"split": [["A", "B"], ["B", "C"]]}])"), {"/tasks/0/split", "overlap"});
+    expect_error(model(R"("tasks": [{"split": [["A"], []]}])"), {"/tasks/0/split/1", "at least 1"});
+    expect_error(model(R"("tasks": [{"split": [["A"], ["B"]]}, {"split": [["B"], ["A"]], "feasible": false}])"),
+                 {"/tasks/1/split", "second annotation"});
+    expect_error(model(R"("unstable": [["A"]])"), {"/unstable/0", "single part"});
+    expect_error(model(R"("unstable": [["A", "B", "C"]])"), {"/unstable/0", "whole product"});
+    expect_error(model(R"("spares": ["Z"])"), {"/spares/0", "unknown part"});
+    expect_error(model(R"("spare_modules": [["A"]])"), {"/spare_modules/0", "spare part"});
+    expect_error(model(R"("resources": {"torque": -2})"), {"/resources/torque", "negative quantity"});
+    expect_error(model(R"("resources": {"torque": 1, "torque": 2})"), {"/resources/torque", "duplicate key"});
+}
+
+TEST(ModelLoader, ResourcesFiles) {
+    const Resources r = parse_resources(R"({"torque": 3, "tools": ["a", "b"]})", "r.json");
+    EXPECT_EQ(r.quantities.at("torque"), 3.0);
+    EXPECT_EQ(r.tools.size(), 2u);
+    try {
+        (void)parse_resources(R"({"tools": [1]})", "r.json");
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.place(), "/tools/0");
+    }
+    EXPECT_THROW((void)load_resources("/nonexistent/r.json"), InputError);
+}
+
+}  // namespace
+}  // namespace aoplan
