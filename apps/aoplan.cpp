@@ -181,7 +181,7 @@ int run_plan(const Options& o) {
         }
     }
     if (format == Format::json) out << "]}\n";
-    if (listed == 0) {
+    if (listed == 0 && !space.solvable(graph.root())) {
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
                                  explain_no_solution(space, graph.root()));
         return no_plan;
@@ -237,11 +237,12 @@ int run_replace(const Options& o) {
         if (!first && !o.draw.empty()) first = std::move(plan);
     }
     if (format == Format::json) out << "]}\n";
-    if (listed == 0) {
+    // With --limit 0 nothing is listed, but whether a plan exists still decides the status.
+    if (listed == 0 && (o.limit != 0 || !repair.next_plan())) {
         std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
         return no_plan;
     }
-    if (!o.draw.empty()) {
+    if (!o.draw.empty() && first) {
         // The whole graph is drawn only while it stays readable; otherwise just the plan.
         AndOrGraph graph(l.feasibility, Mode::assembly);
         if (l.model.part_count() <= 8) graph.expand_all();

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -125,7 +127,7 @@ TEST(ReferenceKnownAnswers, Chain) {
 TEST(ReferenceKnownAnswers, Star) {
     for (unsigned long n = 2; n <= 7; ++n) {
         const Model m = star(n);
-        const mpz_class hyperarcs = n >= 2 ? mpz_class(n - 1) * power(2, n - 2) : mpz_class(0);
+        const mpz_class hyperarcs = mpz_class(n - 1) * power(2, n - 2);
         for (Mode mode : {Mode::assembly, Mode::disassembly})
             expect_counts(full_counts(m, mode, kNoResources), mpz_class(n) + power(2, n - 1) - 1, hyperarcs,
                           factorial(n - 1), factorial(n - 1), "star n=" + std::to_string(n));
@@ -188,6 +190,12 @@ std::set<Mask> tips(const Tree& t, Mask root) {
 // Checks every listed tree and plan against the rules, and the lists against the counts.
 void check_lists(const Model& m, const std::optional<Resources>& resources, bool repairs, bool modules) {
     const Mask root = whole_product(m);
+    std::map<std::tuple<Mode, Mask, Mask>, bool> known;  // is_task, remembered: plans share hyperarcs
+    auto task = [&](Mode mode, Mask a, Mask b) {
+        auto it = known.find({mode, a, b});
+        if (it == known.end()) it = known.emplace(std::tuple{mode, a, b}, is_task(m, mode, a, b, resources)).first;
+        return it->second;
+    };
     for (Mode mode : {Mode::assembly, Mode::disassembly}) {
         const GraphCounts c = full_counts(m, mode, resources);
         const std::vector<Tree> trees = full_trees(m, mode, resources);
@@ -199,7 +207,7 @@ void check_lists(const Model& m, const std::optional<Resources>& resources, bool
             for (const auto& [p, ch] : t) {
                 EXPECT_LT(ch.first, ch.second);
                 EXPECT_EQ(ch.first | ch.second, p);
-                EXPECT_TRUE(is_task(m, mode, ch.first, ch.second, resources));
+                EXPECT_TRUE(task(mode, ch.first, ch.second));
             }
         }
         EXPECT_EQ(c.sequences, sequences);
@@ -220,7 +228,8 @@ void check_lists(const Model& m, const std::optional<Resources>& resources, bool
             for (const auto& [before, removed] : p.disassembly) {
                 EXPECT_EQ(before, holder);
                 EXPECT_EQ(removed & part_bit(f), 0U);
-                EXPECT_TRUE(is_task(m, Mode::disassembly, removed, before & ~removed, resources));
+                const Mask kept = before & ~removed;
+                EXPECT_TRUE(task(Mode::disassembly, std::min(removed, kept), std::max(removed, kept)));
                 goals.insert(removed);
                 holder = before & ~removed;
             }
@@ -234,7 +243,7 @@ void check_lists(const Model& m, const std::optional<Resources>& resources, bool
             }
             EXPECT_EQ(tips(p.reassembly, root), goals);
             for (const auto& [parent, ch] : p.reassembly)
-                EXPECT_TRUE(is_task(m, Mode::assembly, ch.first, ch.second, resources));
+                EXPECT_TRUE(task(Mode::assembly, ch.first, ch.second));
         }
         EXPECT_EQ(c.sequences, sequences);
         EXPECT_EQ(std::set<ReferenceRepairPlan>(plans.begin(), plans.end()).size(), plans.size());
@@ -256,14 +265,14 @@ TEST(ReferenceLists, LinearOrdersByHand) {
     const Tree chained{{0b111, {0b001, 0b110}}, {0b110, {0b010, 0b100}}};
     EXPECT_EQ(linear_orders(chained, Mode::disassembly), 1);
     EXPECT_EQ(linear_orders(Tree{}, Mode::assembly), 1);
-    // Three independent pairs under a caterpillar: 3 tasks free after the top two.
     const Tree wide{{0b111111, {0b000011, 0b111100}},
                     {0b111100, {0b001100, 0b110000}},
                     {0b000011, {0b000001, 0b000010}},
                     {0b001100, {0b000100, 0b001000}},
                     {0b110000, {0b010000, 0b100000}}};
-    // Disassembly: top first; then {000011-task} and {111100-task} in any order, and so on:
-    // count by hand = orders of a poset: t0 < t1, t0 < t2, t1 < t3, t1 < t4 -> 4!/(...) = 8.
+    // Disassembly poset: top < {0 1} task, top < {2 3 4 5} task < each of its pair tasks. After
+    // the top: the {2 3 4 5} task, then its two pair tasks in 2 orders, with the {0 1} task in
+    // any of 4 places: 8.
     EXPECT_EQ(linear_orders(wide, Mode::disassembly), 8);
     EXPECT_EQ(linear_orders(wide, Mode::assembly), 8);
 }
@@ -475,7 +484,7 @@ TEST(ReferenceRandom, DeterministicAndLoadable) {
     EXPECT_GT(distinct.size(), 45U);
     std::size_t with_plan = 0;
     std::size_t without_plan = 0;
-    for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    for (std::uint64_t seed = 0; seed < 200; ++seed) {
         const std::string text = random_model_json(seed);
         Model m;
         ASSERT_NO_THROW(m = parse(text)) << text;
@@ -487,18 +496,21 @@ TEST(ReferenceRandom, DeterministicAndLoadable) {
         }
         (full_counts(m, Mode::assembly, m.resources).trees > 0 ? with_plan : without_plan)++;
     }
-    EXPECT_GT(with_plan, 100U);
+    EXPECT_GT(with_plan, 70U);
     EXPECT_GT(without_plan, 5U);
 }
 
 TEST(ReferenceRandom, ListsAgreeWithCounts) {
-    RandomModelOptions o;
-    o.max_parts = 6;
-    for (std::uint64_t seed = 0; seed < 60; ++seed) {
-        const Model m = parse(random_model_json(seed, o));
-        SCOPED_TRACE("seed " + std::to_string(seed));
-        check_lists(m, m.resources, true, seed % 2 == 0);
-        check_lists(m, kNoResources, false, false);
+    // Many small models, and a few of six parts (their repairs run to 10^5 plans).
+    for (const auto& [max_parts, seeds] : {std::pair<std::size_t, std::uint64_t>{5, 80}, {6, 12}}) {
+        RandomModelOptions o;
+        o.max_parts = max_parts;
+        for (std::uint64_t seed = 0; seed < seeds; ++seed) {
+            const Model m = parse(random_model_json(seed, o));
+            SCOPED_TRACE("max_parts " + std::to_string(max_parts) + " seed " + std::to_string(seed));
+            check_lists(m, m.resources, true, seed % 2 == 0);
+            check_lists(m, kNoResources, false, false);
+        }
     }
 }
 

@@ -14,13 +14,13 @@ Drawing drawing_of(const AndOrGraph& graph, std::string title) {
     for (NodeId n = 0; n < graph.node_count(); ++n) d.nodes.push_back(graph.parts(n));
     for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
         const Hyperarc& h = graph.hyperarc(k);
-        d.arcs.push_back({graph.parts(h.parent), graph.parts(h.first), graph.parts(h.second), -1});
+        d.arcs.push_back({graph.parts(h.parent), graph.parts(h.first), graph.parts(h.second), 0});
     }
     return d;
 }
 
 void highlight(Drawing& drawing, const std::vector<TaskStep>& tasks, std::string label, std::string color) {
-    const int index = static_cast<int>(drawing.trees.size());
+    const unsigned bit = 1u << drawing.trees.size();
     drawing.trees.push_back({std::move(label), std::move(color)});
     std::unordered_set<PartSet> nodes(drawing.nodes.begin(), drawing.nodes.end());
     auto add_node = [&](const PartSet& s) {
@@ -35,11 +35,10 @@ void highlight(Drawing& drawing, const std::vector<TaskStep>& tasks, std::string
         bool found = false;
         for (Drawing::Arc& a : drawing.arcs)
             if (a.parent == step.node && (a.first == moving || a.second == moving)) {
-                // An arc already in another tree keeps that colour.
-                if (a.tree < 0) a.tree = index;
+                a.trees |= bit;
                 found = true;
             }
-        if (!found) drawing.arcs.push_back({step.node, fixed, moving, index});
+        if (!found) drawing.arcs.push_back({step.node, fixed, moving, bit});
     }
 }
 
@@ -66,12 +65,16 @@ void write_dot(std::ostream& out, const Model& model, const Drawing& drawing) {
     }
     for (std::size_t k = 0; k < drawing.arcs.size(); ++k) {
         const Drawing::Arc& a = drawing.arcs[k];
-        const bool lit = a.tree >= 0;
-        const std::string color = lit ? drawing.trees[static_cast<std::size_t>(a.tree)].color : "gray40";
+        const bool lit = a.trees != 0;
+        // An arc in several trees is drawn as parallel lines, one colour each.
+        std::string color;
+        for (std::size_t t = 0; t < drawing.trees.size(); ++t)
+            if ((a.trees >> t) & 1u) color += (color.empty() ? "" : ":") + drawing.trees[t].color;
+        if (color.empty()) color = "gray40";
         const std::string width = lit ? "2.5" : "1";
         // The junction point joins the two halves of one task: the hyperarc of the paper.
         out << fmt::format("  h{} [shape=point, width={}, color={}, label=\"\"];\n", k, lit ? "0.12" : "0.06",
-                           quote(color));
+                           quote(color.substr(0, color.find(':'))));
         out << fmt::format("  n{} -> h{} [color={}, penwidth={}];\n", id.at(a.parent), k, quote(color), width);
         out << fmt::format("  h{} -> n{} [color={}, penwidth={}, arrowhead=normal, arrowsize=0.6];\n", k,
                            id.at(a.first), quote(color), width);

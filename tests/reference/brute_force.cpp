@@ -305,15 +305,17 @@ public:
     }
 
 private:
-    std::vector<Tree> solve(Mask s, const std::function<bool(Mask)>& goal, std::map<Mask, std::vector<Tree>>& memo) {
+    // The trees of s, remembered in `memo` for this goal predicate (std::map keeps references valid).
+    const std::vector<Tree>& solve(Mask s, const std::function<bool(Mask)>& goal,
+                                   std::map<Mask, std::vector<Tree>>& memo) {
         if (auto it = memo.find(s); it != memo.end()) return it->second;
         std::vector<Tree> out;
         if (goal(s)) {
             out.emplace_back();  // the trivial tree {s}
         } else {
             for (const auto& [a, b] : tasks(s)) {
-                const std::vector<Tree> left = solve(a, goal, memo);
-                const std::vector<Tree> right = solve(b, goal, memo);
+                const std::vector<Tree>& left = solve(a, goal, memo);
+                const std::vector<Tree>& right = solve(b, goal, memo);
                 for (const Tree& l : left) {
                     for (const Tree& r : right) {
                         Tree t = l;
@@ -324,8 +326,7 @@ private:
                 }
             }
         }
-        memo[s] = out;
-        return out;
+        return memo[s] = std::move(out);
     }
 
     const Model& model_;

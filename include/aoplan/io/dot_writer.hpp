@@ -15,7 +15,7 @@ namespace aoplan {
 struct Drawing {
     struct Arc {
         PartSet parent, first, second;
-        int tree = -1;  // index into `trees`, or -1 when not highlighted
+        unsigned trees = 0;  // bit k set: the arc is in trees[k]
     };
     struct Tree {
         std::string label;  // e.g. "disassembly"
