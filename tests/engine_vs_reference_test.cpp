@@ -1,0 +1,179 @@
+// The engine against the brute-force reference (tests/reference/), on hundreds of small random
+// products: graph sizes, tree and sequence counts, repair counts, and for small cases the
+// enumerated plans themselves, compared as sets (so every listed plan is valid, none is
+// repeated, and none is missing).
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "aoplan/and_or_graph.hpp"
+#include "aoplan/io/model_loader.hpp"
+#include "aoplan/replace_part.hpp"
+#include "aoplan/search_space.hpp"
+#include "aoplan/tree_counter.hpp"
+#include "aoplan/tree_enumerator.hpp"
+#include "reference/brute_force.hpp"
+#include "reference/random_model.hpp"
+
+namespace aoplan {
+namespace {
+
+namespace ref = reference;
+
+constexpr std::uint64_t kProducts = 400;
+constexpr std::size_t kMaxListed = 3000;  // compare plan lists only when the reference has at most this many
+// The reference counts repair plans by listing them, which takes seconds for the few products
+// with a million plans; those are compared only when they have few disassembly trees (the
+// closed-form tests cover large counts).
+constexpr std::size_t kMaxReferenceDisassemblyTrees = 250;
+
+ref::Hyperarc arc_of(const TaskStep& step) {
+    const ref::Mask a = ref::to_mask(step.details.moving), b = ref::to_mask(step.details.fixed);
+    return {ref::to_mask(step.node), {std::min(a, b), std::max(a, b)}};
+}
+
+ref::Tree tree_of(const std::vector<TaskStep>& steps) {
+    ref::Tree t;
+    for (const TaskStep& s : steps) t.insert(arc_of(s));
+    return t;
+}
+
+ref::ReplacementKind kind_of(ReplacementKind k) {
+    switch (k) {
+        case ReplacementKind::spare_part: return ref::ReplacementKind::spare_part;
+        case ReplacementKind::spare_module: return ref::ReplacementKind::spare_module;
+        case ReplacementKind::rebuilt_from_spares: return ref::ReplacementKind::rebuilt;
+    }
+    return ref::ReplacementKind::spare_part;
+}
+
+ref::ReferenceRepairPlan reference_form(const RepairPlan& plan) {
+    ref::ReferenceRepairPlan r;
+    for (std::size_t k = 0; k < plan.disassembly.size(); ++k)
+        r.disassembly.emplace_back(ref::to_mask(plan.disassembly[k].node), ref::to_mask(plan.removed[k]));
+    r.replaced = ref::to_mask(plan.replacement.piece);
+    r.replacement = kind_of(plan.replacement.kind);
+    r.reassembly = tree_of(plan.reassembly);
+    return r;
+}
+
+// Each order the engine gives must respect its tree: in disassembly a task after the task that
+// made its subassembly, in assembly after the tasks that made both its inputs.
+void expect_valid_order(const std::vector<TaskStep>& steps, Mode mode, ref::Mask root) {
+    if (mode == Mode::disassembly) {
+        std::set<ref::Mask> available{root};
+        for (const TaskStep& s : steps) {
+            EXPECT_EQ(available.erase(ref::to_mask(s.node)), 1u) << "split before it was made";
+            available.insert(ref::to_mask(s.details.moving));
+            available.insert(ref::to_mask(s.details.fixed));
+        }
+        return;
+    }
+    std::map<ref::Mask, std::size_t> made_at;  // inputs no task makes are tips, at hand from the start
+    for (std::size_t k = 0; k < steps.size(); ++k) made_at[ref::to_mask(steps[k].node)] = k;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+        for (const PartSet* input : {&steps[k].details.moving, &steps[k].details.fixed}) {
+            auto it = made_at.find(ref::to_mask(*input));
+            if (it != made_at.end()) {
+                EXPECT_LT(it->second, k) << "joined before it was made";
+            }
+        }
+    EXPECT_TRUE(steps.empty() || ref::to_mask(steps.back().node) == root) << "the last task must make the product";
+}
+
+struct Engine {
+    explicit Engine(const std::string& text) : model(parse_model(text, "random.json")), feasibility(model, model.resources) {}
+    Model model;
+    Feasibility feasibility;
+};
+
+TEST(EngineVsReference, FullGraphCountsAndTrees) {
+    std::size_t with_plans = 0;
+    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
+        const std::string text = ref::random_model_json(seed);
+        const Engine e(text);
+        for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+            SCOPED_TRACE(testing::Message() << "seed " << seed << " " << to_string(mode) << "\n" << text);
+            AndOrGraph graph(e.feasibility, mode);
+            graph.expand_all();
+            SinglePartGoals goals;
+            SearchSpace space(graph, goals);
+            const TreeCounts counts = TreeCounter(space).count(graph.root());
+            const ref::GraphCounts expected = ref::full_counts(e.model, mode, e.model.resources);
+            ASSERT_EQ(graph.node_count(), expected.nodes);
+            ASSERT_EQ(graph.hyperarc_count(), expected.hyperarcs);
+            ASSERT_EQ(counts.trees, expected.trees);
+            ASSERT_EQ(counts.sequences, expected.sequences);
+            with_plans += counts.trees > 0 ? 1 : 0;
+
+            if (expected.trees > kMaxListed) continue;
+            AndOrGraph lazy(e.feasibility, mode);  // enumeration on a graph expanded only on demand
+            SearchSpace lazy_space(lazy, goals);
+            TreeEnumerator trees(lazy_space, lazy.root());
+            std::vector<ref::Tree> listed;
+            while (auto t = trees.next()) {
+                const std::vector<TaskStep> steps = task_steps(*t, lazy);
+                expect_valid_order(steps, mode, ref::whole_product(e.model));
+                listed.push_back(tree_of(steps));
+            }
+            std::sort(listed.begin(), listed.end());
+            ASSERT_EQ(listed, ref::full_trees(e.model, mode, e.model.resources));
+        }
+    }
+    // The comparison means something only if many products have plans.
+    EXPECT_GT(with_plans, kProducts / 2);
+}
+
+TEST(EngineVsReference, RepairCountsAndPlans) {
+    std::size_t with_plans = 0, compared_lists = 0, cases = 0, compared_counts = 0;
+    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
+        const std::string text = ref::random_model_json(seed);
+        const Engine e(text);
+        const std::size_t n = e.model.part_count();
+        for (PartIndex part = 0; part < n; ++part) {
+            for (bool modules : {false, true}) {
+                // Every third case also spares one more part from the command line.
+                const ref::Mask extra = (seed + part) % 3 == 0 ? ref::part_bit((part + 1) % n) : 0;
+                SCOPED_TRACE(testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
+                                                << " extra " << extra << "\n" << text);
+                RepairRequest request{part, {}, modules};
+                if (extra) request.extra_spares.insert((part + 1) % n);
+                ++cases;
+                if (ref::disassembly_trees(e.model, part, extra, modules, e.model.resources).size() >
+                    kMaxReferenceDisassemblyTrees)
+                    continue;
+                ++compared_counts;
+                ReplacePart engine(e.feasibility, request);
+                const RepairCounts got = engine.count();
+                const ref::RepairCounts expected = ref::repair_counts(e.model, part, extra, modules, e.model.resources);
+                ASSERT_EQ(got.disassembly_trees, expected.disassembly_trees);
+                ASSERT_EQ(got.plans, expected.plans);
+                ASSERT_EQ(got.sequences, expected.sequences);
+                with_plans += got.plans > 0 ? 1 : 0;
+
+                if (expected.plans > kMaxListed) continue;
+                ++compared_lists;
+                std::vector<ref::ReferenceRepairPlan> listed;
+                while (auto plan = engine.next_plan()) {
+                    expect_valid_order(plan->disassembly, Mode::disassembly, ref::whole_product(e.model));
+                    expect_valid_order(plan->reassembly, Mode::assembly, ref::whole_product(e.model));
+                    listed.push_back(reference_form(*plan));
+                }
+                std::sort(listed.begin(), listed.end());
+                ASSERT_EQ(listed, ref::repair_plans(e.model, part, extra, modules, e.model.resources));
+                if (got.plans == 0) {
+                    EXPECT_FALSE(engine.why_no_plan().empty());
+                }
+            }
+        }
+    }
+    EXPECT_GT(with_plans, kProducts);
+    EXPECT_GT(compared_lists, kProducts);
+    EXPECT_GT(compared_counts, cases * 8 / 10);
+}
+
+}  // namespace
+}  // namespace aoplan
