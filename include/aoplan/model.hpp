@@ -36,6 +36,21 @@ struct ModeRequirements {
     [[nodiscard]] const Requirement& operator[](Mode m) const { return m == Mode::assembly ? assembly : disassembly; }
 };
 
+// Seconds per mode (DESIGN §9).
+struct ModeTimes {
+    double assembly = 0;
+    double disassembly = 0;
+    [[nodiscard]] double operator[](Mode m) const { return m == Mode::assembly ? assembly : disassembly; }
+};
+
+// What tasks and changes cost (DESIGN §9). Defaults: 1 s per task in each mode, 0 for the rest.
+struct Costs {
+    ModeTimes task{1, 1};
+    double replace = 0;
+    double tool_change = 0;
+    double direction_change = 0;
+};
+
 struct Contact {
     PartIndex first = 0;
     PartIndex second = 0;
@@ -55,6 +70,7 @@ struct Attachment {
     std::vector<PartIndex> parts;
     bool permanent = false;
     ModeRequirements requirements;
+    ModeTimes time;
 };
 
 struct TaskAnnotation {
@@ -62,6 +78,7 @@ struct TaskAnnotation {
     PartSet second;
     std::optional<bool> feasible;
     ModeRequirements requirements;
+    ModeTimes time;
     std::string place;  // JSON pointer, for warnings
 };
 
@@ -79,6 +96,7 @@ struct Model {
     PartSet spares;
     std::vector<PartSet> spare_modules;
     std::optional<Resources> resources;
+    Costs costs;
 
     [[nodiscard]] std::size_t part_count() const { return parts.size(); }
     [[nodiscard]] PartSet all_parts() const { return PartSet::first(parts.size()); }

@@ -181,6 +181,20 @@ public:
         return r;
     }
 
+    double seconds(const json& j, const std::string& at) const {
+        const double v = require_number(j, at);
+        if (v < 0) fail(at, fmt::format("negative time {:g}", v));
+        return v;
+    }
+
+    // {"assembly": s, "disassembly": s}, either optional, starting from `defaults`.
+    ModeTimes mode_times(const json& j, const std::string& at, ModeTimes defaults = {}) const {
+        require_object(j, at, {"assembly", "disassembly"});
+        if (j.contains("assembly")) defaults.assembly = seconds(j["assembly"], at + "/assembly");
+        if (j.contains("disassembly")) defaults.disassembly = seconds(j["disassembly"], at + "/disassembly");
+        return defaults;
+    }
+
     const std::string& file() const { return file_; }
 
 private:
@@ -193,7 +207,7 @@ public:
 
     Model parse() {
         in_.require_object(doc_, "", {"name", "directions", "parts", "contacts", "blocking", "attachments", "tasks",
-                                      "unstable", "spares", "spare_modules", "resources"});
+                                      "unstable", "spares", "spare_modules", "resources", "costs"});
         if (doc_.contains("name")) model_.name = in_.require_string(doc_["name"], "/name");
         directions();
         parts();
@@ -204,6 +218,7 @@ public:
         unstable();
         spares();
         if (doc_.contains("resources")) model_.resources = in_.requirement(doc_["resources"], "/resources");
+        costs();
         return std::move(model_);
     }
 
@@ -367,7 +382,7 @@ private:
         std::unordered_set<std::string> ids;
         for (std::size_t k = 0; k < as.size(); ++k) {
             const std::string at = "/attachments/" + std::to_string(k);
-            in_.require_object(as[k], at, {"id", "type", "parts", "permanent", "requires"});
+            in_.require_object(as[k], at, {"id", "type", "parts", "permanent", "requires", "time"});
             Attachment a;
             a.id = as[k].contains("id") ? in_.require_string(as[k]["id"], at + "/id") : fmt::format("attachment-{}", k);
             if (a.id.empty()) in_.fail(at + "/id", "empty attachment id");
@@ -377,6 +392,7 @@ private:
             a.parts = part_list(as[k]["parts"], at + "/parts", 2).indices();
             if (as[k].contains("permanent")) a.permanent = in_.require_bool(as[k]["permanent"], at + "/permanent");
             if (as[k].contains("requires")) a.requirements = in_.mode_requirements(as[k]["requires"], at + "/requires");
+            if (as[k].contains("time")) a.time = in_.mode_times(as[k]["time"], at + "/time");
             model_.attachments.push_back(std::move(a));
         }
     }
@@ -387,7 +403,7 @@ private:
         std::set<std::pair<PartSet, PartSet>> seen;
         for (std::size_t k = 0; k < ts.size(); ++k) {
             const std::string at = "/tasks/" + std::to_string(k);
-            in_.require_object(ts[k], at, {"split", "feasible", "requires"});
+            in_.require_object(ts[k], at, {"split", "feasible", "requires", "time"});
             if (!ts[k].contains("split")) in_.fail(at, "missing \"split\"");
             const json& split = ts[k]["split"];
             if (!split.is_array() || split.size() != 2) in_.fail(at + "/split", "expected two lists of part ids");
@@ -399,6 +415,7 @@ private:
                 in_.fail(at + "/split", "the two sides overlap in " + model_.label(t.first & t.second, ", "));
             if (ts[k].contains("feasible")) t.feasible = in_.require_bool(ts[k]["feasible"], at + "/feasible");
             if (ts[k].contains("requires")) t.requirements = in_.mode_requirements(ts[k]["requires"], at + "/requires");
+            if (ts[k].contains("time")) t.time = in_.mode_times(ts[k]["time"], at + "/time");
             if (!seen.insert(std::minmax(t.first, t.second)).second)
                 in_.fail(at + "/split", "a second annotation of the same split: give each split one annotation");
             model_.tasks.push_back(std::move(t));
@@ -428,6 +445,17 @@ private:
             if (s.size() == 1) in_.fail(at, "a spare module of one part is a spare part: list it in \"spares\"");
             model_.spare_modules.push_back(std::move(s));
         }
+    }
+
+    void costs() {
+        if (!doc_.contains("costs")) return;
+        const json& c = doc_["costs"];
+        in_.require_object(c, "/costs", {"task", "replace", "tool_change", "direction_change"});
+        Costs& out = model_.costs;
+        if (c.contains("task")) out.task = in_.mode_times(c["task"], "/costs/task", out.task);
+        if (c.contains("replace")) out.replace = in_.seconds(c["replace"], "/costs/replace");
+        if (c.contains("tool_change")) out.tool_change = in_.seconds(c["tool_change"], "/costs/tool_change");
+        if (c.contains("direction_change")) out.direction_change = in_.seconds(c["direction_change"], "/costs/direction_change");
     }
 
     const json& doc_;

@@ -126,6 +126,32 @@ TEST(ModelLoader, RefusesEachKindOfBadInput) {
     expect_error(model(R"("resources": {"torque": 1, "torque": 2})"), {"/resources/torque", "duplicate key"});
 }
 
+TEST(ModelLoader, CostsAndTimes) {
+    const Model d = parse_model(model(""), "m.json");
+    EXPECT_EQ(d.costs.task[Mode::assembly], 1.0);  // defaults of DESIGN §9
+    EXPECT_EQ(d.costs.task[Mode::disassembly], 1.0);
+    EXPECT_EQ(d.costs.replace, 0.0);
+    const Model m = parse_model(model(R"("costs": {"task": {"assembly": 2}, "replace": 30, "tool_change": 5, "direction_change": 1.5},
+        "attachments": [{"parts": ["A", "B"], "time": {"disassembly": 12}}],
+        "tasks": [{"split": [["A"], ["B"]], "time": {"assembly": 4, "disassembly": 3}}])"),
+                                "m.json");
+    EXPECT_EQ(m.costs.task[Mode::assembly], 2.0);
+    EXPECT_EQ(m.costs.task[Mode::disassembly], 1.0);  // not given: stays the default
+    EXPECT_EQ(m.costs.replace, 30.0);
+    EXPECT_EQ(m.costs.tool_change, 5.0);
+    EXPECT_EQ(m.costs.direction_change, 1.5);
+    EXPECT_EQ(m.attachments[0].time[Mode::disassembly], 12.0);
+    EXPECT_EQ(m.attachments[0].time[Mode::assembly], 0.0);
+    EXPECT_EQ(m.tasks[0].time[Mode::assembly], 4.0);
+    expect_error(model(R"("costs": {"replace": -1})"), {"/costs/replace", "negative time"});
+    expect_error(model(R"("costs": {"task": {"assembly": -2}})"), {"/costs/task/assembly", "negative time"});
+    expect_error(model(R"("costs": {"setup": 3})"), {"/costs/setup", "unknown key"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "time": {"disassembly": -3}}])"),
+                 {"/attachments/0/time/disassembly", "negative time"});
+    expect_error(model(R"("tasks": [{"split": [["A"], ["B"]], "time": {"assembly": "slow"}}])"),
+                 {"/tasks/0/time/assembly", "expected a number"});
+}
+
 TEST(ModelLoader, ResourcesFiles) {
     const Resources r = parse_resources(R"({"torque": 3, "tools": ["a", "b"]})", "r.json");
     EXPECT_EQ(r.quantities.at("torque"), 3.0);
