@@ -27,6 +27,7 @@ struct Direction {
 struct Part {
     std::string id;
     std::string name;
+    std::string mesh;  // optional: the part's mesh file (written by import-meshes)
 };
 
 // Per-mode requirements of an attachment or a task annotation.

@@ -281,12 +281,13 @@ private:
         if (ps.empty()) in_.fail("/parts", "a product needs at least one part");
         for (std::size_t k = 0; k < ps.size(); ++k) {
             const std::string at = "/parts/" + std::to_string(k);
-            in_.require_object(ps[k], at, {"id", "name"});
+            in_.require_object(ps[k], at, {"id", "name", "mesh"});
             if (!ps[k].contains("id")) in_.fail(at, "missing \"id\"");
             Part p;
             p.id = in_.require_string(ps[k]["id"], at + "/id");
             if (p.id.empty()) in_.fail(at + "/id", "empty part id");
             if (ps[k].contains("name")) p.name = in_.require_string(ps[k]["name"], at + "/name");
+            if (ps[k].contains("mesh")) p.mesh = in_.require_string(ps[k]["mesh"], at + "/mesh");
             if (!index_.emplace(p.id, model_.parts.size()).second) in_.fail(at + "/id", "duplicate part id \"" + p.id + "\"");
             model_.parts.push_back(std::move(p));
         }
