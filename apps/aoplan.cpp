@@ -192,12 +192,12 @@ int run_plan(const Options& o) {
 int run_replace(const Options& o) {
     Loaded l(o);
     RepairRequest request;
-    request.faulty = part_named(l.model, o.part, "--part");
+    request.faulty.insert(part_named(l.model, o.part, "--part"));
     std::stringstream spares(o.spares);
     for (std::string id; std::getline(spares, id, ',');)
         if (!id.empty()) request.extra_spares.insert(part_named(l.model, id, "--spares"));
     request.use_modules = o.modules;
-    const std::string& part = l.model.parts[request.faulty].id;
+    const std::string part = l.model.label(request.faulty, ",");
 
     if (o.count) {
         ReplacePart repair(l.feasibility, request);

@@ -1,10 +1,12 @@
 #include "aoplan/replace_part.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <fmt/format.h>
 
 #include "aoplan/diagnosis.hpp"
+#include "aoplan/errors.hpp"
 
 namespace aoplan {
 
@@ -21,64 +23,168 @@ struct ReplacePart::Reassembly {
     TreeEnumerator trees;
 };
 
+// Every combination of one tree per root, like an odometer (the last root fastest).
+struct ReplacePart::Forests {
+    Forests(SearchSpace& space, std::vector<NodeId> roots) : space_(space), roots_(std::move(roots)) {}
+
+    std::optional<std::vector<SolutionTree>> next() {
+        if (finished_) return std::nullopt;
+        if (!started_) {
+            started_ = true;
+            for (NodeId r : roots_) {
+                enumerators_.emplace_back(space_, r);
+                auto t = enumerators_.back().next();
+                if (!t) return finish();
+                trees_.push_back(std::move(*t));
+            }
+            if (roots_.empty()) finished_ = true;  // the one empty forest
+            return trees_;
+        }
+        for (std::size_t i = roots_.size(); i-- > 0;) {
+            if (auto t = enumerators_[i].next()) {
+                trees_[i] = std::move(*t);
+                for (std::size_t j = i + 1; j < roots_.size(); ++j) {
+                    enumerators_[j] = TreeEnumerator(space_, roots_[j]);
+                    trees_[j] = *enumerators_[j].next();
+                }
+                return trees_;
+            }
+        }
+        return finish();
+    }
+
+private:
+    std::nullopt_t finish() {
+        finished_ = true;
+        return std::nullopt;
+    }
+    SearchSpace& space_;
+    std::vector<NodeId> roots_;
+    std::vector<TreeEnumerator> enumerators_;
+    std::vector<SolutionTree> trees_;
+    bool started_ = false;
+    bool finished_ = false;
+};
+
+namespace {
+
+// Advances an odometer of choices; false after the last combination.
+bool advance(std::vector<std::size_t>& choice, const std::vector<std::vector<ReplacementKind>>& options) {
+    for (std::size_t i = choice.size(); i-- > 0;) {
+        if (++choice[i] < options[i].size()) return true;
+        choice[i] = 0;
+    }
+    return false;
+}
+
+std::vector<ReplacementKind> kinds(const std::vector<std::size_t>& choice,
+                                   const std::vector<std::vector<ReplacementKind>>& options) {
+    std::vector<ReplacementKind> out;
+    for (std::size_t i = 0; i < choice.size(); ++i) out.push_back(options[i][choice[i]]);
+    return out;
+}
+
+}  // namespace
+
 ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request)
     : feasibility_(feasibility),
       request_(std::move(request)),
-      spared_(feasibility.model().spares | request_.extra_spares | PartSet::single(request_.faulty)),
+      spared_(feasibility.model().spares | request_.extra_spares | request_.faulty),
       disassembly_goals_(request_.faulty, spared_, feasibility.model().spare_modules, request_.use_modules),
       disassembly_graph_(feasibility, Mode::disassembly),
-      disassembly_space_(disassembly_graph_, disassembly_goals_),
-      chains_(disassembly_space_, disassembly_graph_.root()) {}
+      disassembly_space_(disassembly_graph_, disassembly_goals_) {
+    if (request_.bench.empty()) request_.bench.push_back(feasibility.model().all_parts());
+    if (!request_.replaced)
+        for (const PartSet& piece : request_.bench) {
+            const NodeId n = disassembly_graph_.node(piece);
+            if (!disassembly_space_.is_goal(n)) roots_.push_back(n);
+        }
+    forests_ = std::make_unique<Forests>(disassembly_space_, roots_);
+}
 
 ReplacePart::~ReplacePart() = default;
 
-ReplacePart::Chain ReplacePart::chain_of(SolutionTree tree) const {
-    Chain c;
-    for (std::size_t k : tree.task_order(Mode::disassembly)) {
-        const Hyperarc& h = disassembly_graph_.hyperarc(tree.vertices[k].arc);
-        const PartSet& a = disassembly_graph_.parts(h.first);
-        const PartSet& b = disassembly_graph_.parts(h.second);
-        c.removed.push_back(a.contains(request_.faulty) ? b : a);
+Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
+    Disassembly d;
+    d.roots = roots_;
+    for (const SolutionTree& tree : trees) {
+        for (TaskStep& step : task_steps(tree, disassembly_graph_)) {
+            const PartSet& a = step.details.moving;
+            const PartSet& b = step.details.fixed;
+            d.removed.push_back(!a.intersects(request_.faulty) ? a : !b.intersects(request_.faulty) ? b : PartSet{});
+            d.steps.push_back(std::move(step));
+        }
+        for (NodeId tip : tree.tips()) d.pieces.push_back(disassembly_graph_.parts(tip));
     }
-    for (NodeId tip : tree.tips())
-        if (disassembly_graph_.parts(tip).contains(request_.faulty)) c.held = disassembly_graph_.parts(tip);
-    if (c.held.size() == 1) {
-        c.options.push_back(ReplacementKind::spare_part);
-    } else {
-        const auto& modules = feasibility_.model().spare_modules;
-        if (std::find(modules.begin(), modules.end(), c.held) != modules.end())
-            c.options.push_back(ReplacementKind::spare_module);
-        if (c.held.is_subset_of(spared_)) c.options.push_back(ReplacementKind::rebuilt_from_spares);
+    for (const PartSet& piece : request_.bench) {
+        const bool taken_apart = std::any_of(roots_.begin(), roots_.end(),
+                                             [&](NodeId r) { return disassembly_graph_.parts(r) == piece; });
+        if (!taken_apart) d.pieces.push_back(piece);
     }
-    c.tree = std::move(tree);
-    return c;
+    if (!request_.replaced)
+        for (const PartSet& p : d.pieces)
+            if (p.intersects(request_.faulty)) d.held.push_back(p);
+    d.trees = std::move(trees);
+    return d;
 }
 
-std::vector<PartSet> ReplacePart::reassembly_pieces(const Chain& chain, ReplacementKind option) const {
-    std::vector<PartSet> pieces = chain.removed;
-    if (option == ReplacementKind::rebuilt_from_spares)
-        chain.held.for_each([&](PartIndex i) { pieces.push_back(PartSet::single(i)); });
-    else
-        pieces.push_back(chain.held);
+std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly& d) const {
+    std::vector<std::vector<ReplacementKind>> out;
+    const auto& modules = feasibility_.model().spare_modules;
+    for (const PartSet& held : d.held) {
+        std::vector<ReplacementKind> o;
+        if (held.size() == 1) {
+            o.push_back(ReplacementKind::spare_part);
+        } else {
+            if (std::find(modules.begin(), modules.end(), held) != modules.end()) o.push_back(ReplacementKind::spare_module);
+            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::rebuilt_from_spares);
+        }
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
+std::vector<PartSet> ReplacePart::reassembly_pieces(const Disassembly& d, const std::vector<ReplacementKind>& choice) const {
+    std::vector<PartSet> pieces;
+    for (const PartSet& p : d.pieces)
+        if (std::find(d.held.begin(), d.held.end(), p) == d.held.end()) pieces.push_back(p);
+    for (std::size_t i = 0; i < d.held.size(); ++i) {
+        if (choice[i] == ReplacementKind::rebuilt_from_spares)
+            d.held[i].for_each([&](PartIndex p) { pieces.push_back(PartSet::single(p)); });
+        else
+            pieces.push_back(d.held[i]);
+    }
     return pieces;
 }
 
-std::unique_ptr<ReplacePart::Reassembly> ReplacePart::reassembly(const Chain& chain, ReplacementKind option) const {
-    return std::make_unique<Reassembly>(feasibility_, reassembly_pieces(chain, option));
+RepairPlan ReplacePart::plan_of(const Disassembly& d, const std::vector<ReplacementKind>& choice,
+                                std::vector<TaskStep> reassembly) const {
+    RepairPlan plan;
+    plan.faulty = request_.faulty;
+    plan.disassembly = d.steps;
+    plan.removed = d.removed;
+    for (std::size_t i = 0; i < d.held.size(); ++i) plan.replacements.push_back({choice[i], d.held[i]});
+    plan.reassembly = std::move(reassembly);
+    return plan;
 }
 
 RepairCounts ReplacePart::count() {
     RepairCounts out;
     TreeCounter dis(disassembly_space_);
-    out.disassembly_trees = dis.count(disassembly_graph_.root()).trees;
+    out.disassembly_trees = 1;
+    for (NodeId r : roots_) out.disassembly_trees *= dis.count(r).trees;
+    if (out.disassembly_trees == 0) return out;
     // The reassembly count depends only on the pieces on the bench, and different disassembly
     // orders often leave the same pieces: count each set of pieces once.
     std::map<std::vector<PartSet>, TreeCounts> by_pieces;
-    TreeEnumerator chains(disassembly_space_, disassembly_graph_.root());
-    while (auto tree = chains.next()) {
-        const Chain chain = chain_of(std::move(*tree));
-        for (ReplacementKind option : chain.options) {
-            std::vector<PartSet> pieces = reassembly_pieces(chain, option);
+    Forests forests(disassembly_space_, roots_);
+    while (auto trees = forests.next()) {
+        const Count orders = linear_orders(*trees);
+        const Disassembly d = disassembly_of(std::move(*trees));
+        const auto opts = options(d);
+        std::vector<std::size_t> choice(opts.size(), 0);
+        do {
+            std::vector<PartSet> pieces = reassembly_pieces(d, kinds(choice, opts));
             std::sort(pieces.begin(), pieces.end());
             auto it = by_pieces.find(pieces);
             if (it == by_pieces.end()) {
@@ -86,8 +192,8 @@ RepairCounts ReplacePart::count() {
                 it = by_pieces.emplace(std::move(pieces), TreeCounter(r.space).count(r.graph.root())).first;
             }
             out.plans += it->second.trees;
-            out.sequences += it->second.sequences;
-        }
+            out.sequences += orders * it->second.sequences;
+        } while (advance(choice, opts));
     }
     return out;
 }
@@ -95,43 +201,42 @@ RepairCounts ReplacePart::count() {
 std::optional<RepairPlan> ReplacePart::next_plan() {
     for (;;) {
         if (current_) {
-            if (auto tree = current_->trees.next()) {
-                RepairPlan plan;
-                plan.faulty = request_.faulty;
-                plan.disassembly = task_steps(chain_->tree, disassembly_graph_);
-                plan.removed = chain_->removed;
-                plan.replacement = {chain_->options[option_], chain_->held};
-                plan.reassembly = task_steps(*tree, current_->graph);
-                return plan;
-            }
+            if (auto tree = current_->trees.next())
+                return plan_of(*current_disassembly_, kinds(choice_, options_), task_steps(*tree, current_->graph));
             current_.reset();
-            if (++option_ < chain_->options.size()) {
-                current_ = reassembly(*chain_, chain_->options[option_]);
+            if (advance(choice_, options_)) {
+                current_ = std::make_unique<Reassembly>(
+                    feasibility_, reassembly_pieces(*current_disassembly_, kinds(choice_, options_)));
                 continue;
             }
         }
-        auto tree = chains_.next();
-        if (!tree) return std::nullopt;
-        chain_ = chain_of(std::move(*tree));
-        option_ = 0;
-        current_ = reassembly(*chain_, chain_->options[0]);
+        auto trees = forests_->next();
+        if (!trees) return std::nullopt;
+        current_disassembly_ = disassembly_of(std::move(*trees));
+        options_ = options(*current_disassembly_);
+        choice_.assign(options_.size(), 0);
+        current_ = std::make_unique<Reassembly>(feasibility_, reassembly_pieces(*current_disassembly_, kinds(choice_, options_)));
     }
 }
 
 std::string ReplacePart::why_no_plan() {
     const Model& model = feasibility_.model();
-    const std::string& part = model.parts[request_.faulty].id;
-    if (!disassembly_space_.solvable(disassembly_graph_.root()))
-        return fmt::format("no disassembly frees {}{}:\n{}", part, request_.use_modules ? " or a spared subassembly holding it" : "",
-                           explain_no_solution(disassembly_space_, disassembly_graph_.root()));
-    TreeEnumerator chains(disassembly_space_, disassembly_graph_.root());
-    auto tree = chains.next();
-    const Chain chain = chain_of(std::move(*tree));
-    Reassembly r(feasibility_, reassembly_pieces(chain, chain.options.front()));
+    const std::string parts = model.label(request_.faulty, ", ");
+    for (NodeId r : roots_)
+        if (!disassembly_space_.solvable(r))
+            return fmt::format("no disassembly frees {}{}:\n{}", parts,
+                               request_.use_modules ? " (or a spared subassembly holding it)" : "",
+                               explain_no_solution(disassembly_space_, r));
+    Forests forests(disassembly_space_, roots_);
+    auto trees = forests.next();
+    if (!trees) return "no disassembly exists\n";
+    const Disassembly d = disassembly_of(std::move(*trees));
+    const auto opts = options(d);
+    Reassembly r(feasibility_, reassembly_pieces(d, kinds(std::vector<std::size_t>(opts.size(), 0), opts)));
     std::string pieces;
     for (const PartSet& p : r.graph.pieces().all()) pieces += fmt::format(" {{{}}}", model.label(p));
     return fmt::format(
-        "{} can be freed, but the product cannot be put back together; for example from the pieces{}:\n{}", part,
+        "{} can be freed, but the product cannot be put back together; for example from the pieces{}:\n{}", parts,
         pieces, explain_no_solution(r.space, r.graph.root()));
 }
 

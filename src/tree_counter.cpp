@@ -1,6 +1,37 @@
 #include "aoplan/tree_counter.hpp"
 
 namespace aoplan {
+namespace {
+
+// Orders and task count of the subtree at vertex k.
+std::pair<Count, std::size_t> orders_below(const SolutionTree& t, std::size_t k) {
+    const SolutionTree::Vertex& v = t.vertices[k];
+    if (v.arc == SolutionTree::tip) return {Count(1), 0};
+    auto [a, ta] = orders_below(t, static_cast<std::size_t>(v.first));
+    auto [b, tb] = orders_below(t, static_cast<std::size_t>(v.second));
+    Count choose;
+    mpz_bin_uiui(choose.get_mpz_t(), ta + tb, ta);
+    return {choose * a * b, ta + tb + 1};
+}
+
+}  // namespace
+
+Count linear_orders(const SolutionTree& tree) {
+    return tree.vertices.empty() ? Count(1) : orders_below(tree, 0).first;
+}
+
+Count linear_orders(const std::vector<SolutionTree>& forest) {
+    Count out = 1;
+    std::size_t tasks = 0;
+    for (const SolutionTree& t : forest) {
+        auto [orders, n] = t.vertices.empty() ? std::pair<Count, std::size_t>{1, 0} : orders_below(t, 0);
+        Count choose;
+        mpz_bin_uiui(choose.get_mpz_t(), tasks + n, n);
+        out *= choose * orders;
+        tasks += n;
+    }
+    return out;
+}
 
 TreeCounts TreeCounter::count(NodeId n) {
     const Tally& t = tally(n);

@@ -85,7 +85,7 @@ TEST_F(Cli, ReplaceJsonlStreamsOnePlanPerLineAndObeysLimit) {
     for (std::string line; std::getline(lines, line); ++n) {
         const auto plan = nlohmann::json::parse(line);
         EXPECT_EQ(plan["part"], "b");
-        EXPECT_EQ(plan["replacement"]["kind"], "spare_part");
+        EXPECT_EQ(plan["replacements"][0]["kind"], "spare_part");
         EXPECT_FALSE(plan["disassembly"].empty());
     }
     EXPECT_EQ(n, 40u);

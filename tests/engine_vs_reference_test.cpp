@@ -54,8 +54,8 @@ ref::ReferenceRepairPlan reference_form(const RepairPlan& plan) {
     ref::ReferenceRepairPlan r;
     for (std::size_t k = 0; k < plan.disassembly.size(); ++k)
         r.disassembly.emplace_back(ref::to_mask(plan.disassembly[k].node), ref::to_mask(plan.removed[k]));
-    r.replaced = ref::to_mask(plan.replacement.piece);
-    r.replacement = kind_of(plan.replacement.kind);
+    r.replaced = ref::to_mask(plan.replacements.at(0).piece);
+    r.replacement = kind_of(plan.replacements.at(0).kind);
     r.reassembly = tree_of(plan.reassembly);
     return r;
 }
@@ -139,7 +139,7 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
                 const ref::Mask extra = (seed + part) % 3 == 0 ? ref::part_bit((part + 1) % n) : 0;
                 SCOPED_TRACE(testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
                                                 << " extra " << extra << "\n" << text);
-                RepairRequest request{part, {}, modules};
+                RepairRequest request{PartSet::single(part), {}, modules};
                 if (extra) request.extra_spares.insert((part + 1) % n);
                 ++cases;
                 if (ref::disassembly_trees(e.model, part, extra, modules, e.model.resources).size() >

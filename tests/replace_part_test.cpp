@@ -16,7 +16,7 @@ namespace {
 using testing::Loaded;
 
 RepairCounts repair(const Loaded& p, const std::string& part, bool modules = false) {
-    ReplacePart r(p.feasibility, {*p.model.find_part(part), {}, modules});
+    ReplacePart r(p.feasibility, {PartSet::single(*p.model.find_part(part)), {}, modules});
     return r.count();
 }
 
@@ -56,7 +56,7 @@ TEST(ReplacePart, FourPartProductOfThePaper) {
 
 TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
     const Loaded p(testing::complete_product(5));
-    ReplacePart r(p.feasibility, {2, {}, false});
+    ReplacePart r(p.feasibility, {PartSet::single(2), {}, false});
     std::set<std::string> seen;
     std::size_t n = 0;
     while (auto plan = r.next_plan()) {
@@ -67,7 +67,8 @@ TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
         for (const auto& t : plan->reassembly) key += p.model.label(t.node) + "<" + p.model.label(t.details.moving) + "|";
         // Reassembly orders are one valid order of the tree; the tree is the set of its tasks.
         EXPECT_TRUE(seen.insert(key).second) << key;
-        EXPECT_EQ(plan->replacement.piece, PartSet::single(2));
+        ASSERT_EQ(plan->replacements.size(), 1u);
+        EXPECT_EQ(plan->replacements[0].piece, PartSet::single(2));
     }
     EXPECT_EQ(n, 3103u);
 }
@@ -76,7 +77,7 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     const Model model = load_model(testing::examples_dir() + "/satellite.json");
     const Feasibility f(model, model.resources);
     auto count = [&](const char* part, bool modules) {
-        ReplacePart r(f, {*model.find_part(part), {}, modules});
+        ReplacePart r(f, {PartSet::single(*model.find_part(part)), {}, modules});
         return r.count();
     };
     const RepairCounts m = count("M", false);
@@ -87,15 +88,16 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     EXPECT_EQ(a.disassembly_trees, 1);
     EXPECT_EQ(a.plans, 1);
 
-    ReplacePart swap(f, {*model.find_part("A"), {}, true});
+    ReplacePart swap(f, {PartSet::single(*model.find_part("A")), {}, true});
     auto plan = swap.next_plan();
     ASSERT_TRUE(plan);
-    EXPECT_EQ(plan->replacement.kind, ReplacementKind::spare_module);
-    EXPECT_EQ(model.label(plan->replacement.piece), "P A");
+    ASSERT_EQ(plan->replacements.size(), 1u);
+    EXPECT_EQ(plan->replacements[0].kind, ReplacementKind::spare_module);
+    EXPECT_EQ(model.label(plan->replacements[0].piece), "P A");
 
     const Resources weak = load_resources(testing::examples_dir() + "/satellite-weak-robot.json");
     const Feasibility weak_f(model, weak);
-    ReplacePart none(weak_f, {*model.find_part("M"), {}, false});
+    ReplacePart none(weak_f, {PartSet::single(*model.find_part("M")), {}, false});
     EXPECT_EQ(none.count().plans, 0);
     const std::string why = none.why_no_plan();
     EXPECT_NE(why.find("bolts-M"), std::string::npos) << why;

@@ -45,6 +45,9 @@ public:
 
     [[nodiscard]] const PartSet& parts(NodeId n) const { return nodes_[n].parts; }
     [[nodiscard]] std::optional<NodeId> find(const PartSet& s) const;
+    // The node of a subassembly, added if new: a second entry point (replanning starts from the
+    // pieces on the bench, not from the whole product).
+    NodeId node(const PartSet& s) { return intern(s); }
     // Expands the node on first use.
     ArcRange hyperarcs(NodeId n);
     [[nodiscard]] const Hyperarc& hyperarc(std::size_t k) const { return arcs_[k]; }

@@ -32,16 +32,16 @@ private:
     const Pieces& pieces_;
 };
 
-// Disassembly for repair: the faulty part alone and every subassembly without it; with
-// modules also every subassembly holding it whose parts are all spared, and every spare
-// module holding it.
+// Disassembly for repair: each faulty part alone and every subassembly without a faulty part;
+// with modules also every subassembly holding one whose parts are all spared, and every spare
+// module holding one.
 class RepairGoals final : public GoalSet {
 public:
-    RepairGoals(PartIndex faulty, PartSet spared, std::vector<PartSet> modules, bool use_modules);
+    RepairGoals(PartSet faulty, PartSet spared, std::vector<PartSet> modules, bool use_modules);
     [[nodiscard]] bool is_goal(const PartSet& s) const override;
 
 private:
-    PartIndex faulty_;
+    PartSet faulty_;
     PartSet spared_;
     std::unordered_set<PartSet> modules_;
     bool use_modules_;

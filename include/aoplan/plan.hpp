@@ -26,14 +26,16 @@ enum class ReplacementKind { spare_part, spare_module, rebuilt_from_spares };
 
 struct Replacement {
     ReplacementKind kind = ReplacementKind::spare_part;
-    PartSet piece;  // R: the piece holding the faulty part, as taken out
+    PartSet piece;  // R: a piece holding a faulty part, as taken out
 };
 
 struct RepairPlan {
-    PartIndex faulty = 0;
+    PartSet faulty;
     std::vector<TaskStep> disassembly;
-    std::vector<PartSet> removed;  // the pieces set aside, in the order they came off
-    Replacement replacement;
+    // Per disassembly task, the piece it set aside (holding no faulty part); empty for a task
+    // that split a piece into two that both still hold faulty parts.
+    std::vector<PartSet> removed;
+    std::vector<Replacement> replacements;  // one per piece holding faulty parts
     std::vector<TaskStep> reassembly;
 };
 

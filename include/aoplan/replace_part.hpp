@@ -1,9 +1,13 @@
 #pragma once
 // REPLACE-PART (figure 3 of the paper, DESIGN §4): every plan that takes the product apart far
-// enough to free the faulty part, replaces it, and puts the product back together; streamed
+// enough to free the faulty parts, replaces them, and puts the product back together; streamed
 // one plan at a time, and counted exactly.
+//
+// Generalised to several faulty parts and to replanning from where the work stands
+// (docs/REPAIR.md): the disassembly starts from each piece on the bench that holds a faulty
+// part and is not a goal, so it is a forest; each piece holding faulty parts at its tips gets a
+// replacement option; reassembly joins all pieces into the product.
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,15 +23,30 @@
 namespace aoplan {
 
 struct RepairRequest {
-    PartIndex faulty = 0;
+    PartSet faulty;            // one or more faulty parts
     PartSet extra_spares;      // added to the model's spares (from the command line)
     bool use_modules = false;  // --modules: stop at spared subassemblies and spare modules
+    // Replanning: the pieces lying apart now (a partition of the product). Empty: the whole
+    // product, untouched.
+    std::vector<PartSet> bench;
+    // Replanning: the replacements are in; only reassembly of the bench remains.
+    bool replaced = false;
 };
 
 struct RepairCounts {
     Count disassembly_trees;
     Count plans;
     Count sequences;
+};
+
+// One way to take the product apart: a tree per piece that needed taking apart, in bench order.
+struct Disassembly {
+    std::vector<NodeId> roots;
+    std::vector<SolutionTree> trees;
+    std::vector<TaskStep> steps;   // the trees' tasks, one tree after another
+    std::vector<PartSet> removed;  // per step, the piece it set aside (or empty)
+    std::vector<PartSet> pieces;   // all tips: the bench after the disassembly
+    std::vector<PartSet> held;     // the tips holding faulty parts (R1..Rm)
 };
 
 class ReplacePart {
@@ -37,27 +56,36 @@ public:
     ReplacePart(const ReplacePart&) = delete;
     ReplacePart& operator=(const ReplacePart&) = delete;
 
-    // Parts with a replacement: the model's spares, the extra ones, and the faulty part.
+    [[nodiscard]] const RepairRequest& request() const { return request_; }
+    [[nodiscard]] const Feasibility& feasibility() const { return feasibility_; }
+    // Parts with a replacement: the model's spares, the extra ones, and the faulty parts.
     [[nodiscard]] const PartSet& spared() const { return spared_; }
+    [[nodiscard]] AndOrGraph& disassembly_graph() { return disassembly_graph_; }
+    [[nodiscard]] SearchSpace& disassembly_space() { return disassembly_space_; }
+    // The bench pieces that must be taken apart further (graph nodes), in bench order.
+    [[nodiscard]] const std::vector<NodeId>& disassembly_roots() const { return roots_; }
 
     [[nodiscard]] RepairCounts count();
-    // The next plan, in a fixed order: disassembly trees in enumeration order, then the
-    // replacement options (spare part, spare module, rebuilt from spares), then reassembly trees.
+    // The next plan, in a fixed order: disassembly forests in enumeration order, then the
+    // replacement options (per piece: spare part, spare module, rebuilt from spares), then
+    // reassembly trees.
     [[nodiscard]] std::optional<RepairPlan> next_plan();
     // Why there is no plan; meaningful when count().plans is zero.
     [[nodiscard]] std::string why_no_plan();
 
+    // The parts of a plan, for searches that build plans their own way (best plans).
+    [[nodiscard]] Disassembly disassembly_of(std::vector<SolutionTree> trees) const;
+    // Each held piece's replacement options.
+    [[nodiscard]] std::vector<std::vector<ReplacementKind>> options(const Disassembly& d) const;
+    // The pieces reassembly starts from, for one choice of options.
+    [[nodiscard]] std::vector<PartSet> reassembly_pieces(const Disassembly& d,
+                                                         const std::vector<ReplacementKind>& choice) const;
+    [[nodiscard]] RepairPlan plan_of(const Disassembly& d, const std::vector<ReplacementKind>& choice,
+                                     std::vector<TaskStep> reassembly) const;
+
 private:
     struct Reassembly;
-    struct Chain {
-        SolutionTree tree;
-        std::vector<PartSet> removed;
-        PartSet held;  // R: the piece holding the faulty part
-        std::vector<ReplacementKind> options;
-    };
-    [[nodiscard]] Chain chain_of(SolutionTree tree) const;
-    [[nodiscard]] std::vector<PartSet> reassembly_pieces(const Chain& chain, ReplacementKind option) const;
-    [[nodiscard]] std::unique_ptr<Reassembly> reassembly(const Chain& chain, ReplacementKind option) const;
+    struct Forests;
 
     const Feasibility& feasibility_;
     RepairRequest request_;
@@ -65,11 +93,13 @@ private:
     RepairGoals disassembly_goals_;
     AndOrGraph disassembly_graph_;
     SearchSpace disassembly_space_;
+    std::vector<NodeId> roots_;
 
     // Streaming state.
-    TreeEnumerator chains_;
-    std::optional<Chain> chain_;
-    std::size_t option_ = 0;
+    std::unique_ptr<Forests> forests_;
+    std::optional<Disassembly> current_disassembly_;
+    std::vector<std::vector<ReplacementKind>> options_;
+    std::vector<std::size_t> choice_;  // index into options_ per held piece
     std::unique_ptr<Reassembly> current_;
 };
 

@@ -14,6 +14,7 @@
 #include <gmpxx.h>
 
 #include "aoplan/search_space.hpp"
+#include "aoplan/solution_tree.hpp"
 
 namespace aoplan {
 
@@ -23,6 +24,12 @@ struct TreeCounts {
     Count trees;
     Count sequences;
 };
+
+// The linear orders of one tree's tasks: C(a+b, a) times the orders of the two halves.
+[[nodiscard]] Count linear_orders(const SolutionTree& tree);
+// Orders of several independent trees interleaved: the multinomial of their task counts times
+// the product of their own orders.
+[[nodiscard]] Count linear_orders(const std::vector<SolutionTree>& forest);
 
 class TreeCounter {
 public:

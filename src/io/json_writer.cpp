@@ -31,13 +31,22 @@ json tasks_json(const Model& model, const std::vector<TaskStep>& steps) {
 }
 }  // namespace
 
+json faulty_json(const Model& model, const PartSet& faulty) {
+    if (faulty.size() == 1) return model.parts[faulty.lowest()].id;
+    return model.ids(faulty);
+}
+
 json to_json(const Model& model, const RepairPlan& plan) {
     json removed = json::array();
-    for (const PartSet& p : plan.removed) removed.push_back(model.ids(p));
-    return {{"part", model.parts[plan.faulty].id},
+    for (const PartSet& p : plan.removed)
+        if (!p.empty()) removed.push_back(model.ids(p));
+    json replacements = json::array();
+    for (const Replacement& r : plan.replacements)
+        replacements.push_back({{"kind", to_string(r.kind)}, {"piece", model.ids(r.piece)}});
+    return {{"part", faulty_json(model, plan.faulty)},
             {"disassembly", tasks_json(model, plan.disassembly)},
             {"removed", removed},
-            {"replacement", {{"kind", to_string(plan.replacement.kind)}, {"piece", model.ids(plan.replacement.piece)}}},
+            {"replacements", replacements},
             {"reassembly", tasks_json(model, plan.reassembly)}};
 }
 

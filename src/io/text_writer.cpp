@@ -40,26 +40,32 @@ void write_task(std::ostream& out, const Model& model, const TaskStep& step, std
 }  // namespace
 
 void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number) {
-    const std::string& part = model.parts[plan.faulty].id;
-    out << fmt::format("Plan {}: replace {}{}\n", number, part,
-                       model.parts[plan.faulty].name.empty() ? "" : " (" + model.parts[plan.faulty].name + ")");
+    std::string parts;
+    plan.faulty.for_each([&](PartIndex i) {
+        parts += (parts.empty() ? "" : ", ") + model.parts[i].id;
+        if (!model.parts[i].name.empty()) parts += " (" + model.parts[i].name + ")";
+    });
+    out << fmt::format("Plan {}: replace {}\n", number, parts);
     std::size_t step = 0;
     out << "  Disassembly\n";
     if (plan.disassembly.empty()) out << "       (none)\n";
     for (const TaskStep& t : plan.disassembly) write_task(out, model, t, ++step);
     out << "  Replacement\n";
-    const std::string piece = braces(model, plan.replacement.piece);
-    switch (plan.replacement.kind) {
-        case ReplacementKind::spare_part:
-            out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, part);
-            break;
-        case ReplacementKind::spare_module:
-            out << fmt::format("  {:>3}. Replace the module {} with the spare module.\n", ++step, piece);
-            break;
-        case ReplacementKind::rebuilt_from_spares:
-            out << fmt::format("  {:>3}. Set {} aside; put in spares of {} (assembled below).\n", ++step, piece,
-                               model.label(plan.replacement.piece, ", "));
-            break;
+    if (plan.replacements.empty()) out << "       (done)\n";
+    for (const Replacement& r : plan.replacements) {
+        const std::string piece = braces(model, r.piece);
+        switch (r.kind) {
+            case ReplacementKind::spare_part:
+                out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.label(r.piece));
+                break;
+            case ReplacementKind::spare_module:
+                out << fmt::format("  {:>3}. Replace the module {} with the spare module.\n", ++step, piece);
+                break;
+            case ReplacementKind::rebuilt_from_spares:
+                out << fmt::format("  {:>3}. Set {} aside; put in spares of {} (assembled below).\n", ++step, piece,
+                                   model.label(r.piece, ", "));
+                break;
+        }
     }
     out << "  Reassembly\n";
     if (plan.reassembly.empty()) out << "       (none)\n";

@@ -17,6 +17,8 @@
 namespace aoplan {
 
 [[nodiscard]] nlohmann::json to_json(const Model& model, const TaskStep& step);
+// The faulty part's id, or an array of ids when there are several.
+[[nodiscard]] nlohmann::json faulty_json(const Model& model, const PartSet& faulty);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const RepairPlan& plan);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const AssemblyPlan& plan);
 
