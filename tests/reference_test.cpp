@@ -475,6 +475,38 @@ TEST(ReferenceRepair, ReassemblyNeedNotMirror) {
     EXPECT_EQ(c.sequences, 4);
 }
 
+TEST(ReferenceRepair, PlansCarryBothForms) {
+    // Single-fault plans carry the ordered form and the general form, and a plan given in its
+    // ordered form only (as converted from the engine's output) compares equal to it.
+    const Model m = chain(3);
+    for (const ReferenceRepairPlan& p : repair_plans(m, 1, 0, false, kNoResources)) {
+        ASSERT_EQ(p.replaced_pieces.size(), 1U);
+        EXPECT_EQ(p.replaced_pieces[0], std::make_pair(p.replaced, p.replacement));
+        ReferenceRepairPlan ordered;
+        ordered.disassembly = p.disassembly;
+        ordered.replaced = p.replaced;
+        ordered.replacement = p.replacement;
+        ordered.reassembly = p.reassembly;
+        EXPECT_EQ(general_form(ordered).disassembly_tree, p.disassembly_tree);
+        EXPECT_EQ(ordered, p);
+        EXPECT_FALSE(ordered < p);
+        EXPECT_FALSE(p < ordered);
+        // The chain in another order is another plan.
+        if (p.disassembly.size() == 2) {
+            ReferenceRepairPlan swapped = ordered;
+            std::swap(swapped.disassembly[0], swapped.disassembly[1]);
+            EXPECT_NE(swapped, p);
+        }
+    }
+    const std::vector<ReferenceRepairPlan> plans = repair_plans(m, 1, 0, false, kNoResources);
+    // Sorted by the general form first: the tree whose first hyperarc splits {p0 p1}.
+    EXPECT_EQ(plan_label(m, plans[0]),
+              "disassembly {p0 p1}->{p0}+{p1}; {p0 p1 p2}->{p0 p1}+{p2}; replace {p1} by spare_part; "
+              "reassembly {p0 p1}->{p0}+{p1}; {p0 p1 p2}->{p0 p1}+{p2}");
+    EXPECT_EQ(tips_of(plans[0].disassembly_tree, 0b111), (std::vector<Mask>{0b001, 0b010, 0b100}));
+    EXPECT_EQ(tips_of(Tree{}, 0b111), (std::vector<Mask>{0b111}));
+}
+
 // --- random models --------------------------------------------------------------------------------
 
 TEST(ReferenceRandom, DeterministicAndLoadable) {

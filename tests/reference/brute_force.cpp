@@ -91,8 +91,14 @@ std::string tree_label(const Model& m, const Tree& t) {
     std::string out;
     for (const auto& [parent, children] : t) {
         if (!out.empty()) out += "; ";
-        out += "{" + mask_label(m, parent) + "}->{" + mask_label(m, children.first) + "}+{" +
-               mask_label(m, children.second) + "}";
+        // Appended piece by piece (g++ 12 warns falsely, -Wrestrict, on "{" + std::string at -O3).
+        out += '{';
+        out += mask_label(m, parent);
+        out += "}->{";
+        out += mask_label(m, children.first);
+        out += "}+{";
+        out += mask_label(m, children.second);
+        out += '}';
     }
     return out.empty() ? std::string("(trivial)") : out;
 }
@@ -385,54 +391,138 @@ const char* to_string(ReplacementKind k) {
     return "?";
 }
 
+namespace {
+
+auto key(const ReferenceRepairPlan& p) {
+    return std::tie(p.disassembly_tree, p.replaced_pieces, p.reassembly, p.disassembly, p.replaced, p.replacement);
+}
+
+}  // namespace
+
+ReferenceRepairPlan general_form(const ReferenceRepairPlan& p) {
+    if (!p.replaced_pieces.empty()) return p;
+    ReferenceRepairPlan out = p;
+    out.disassembly_tree.clear();
+    for (const auto& [before, removed] : p.disassembly) {
+        const Mask kept = before & ~removed;
+        out.disassembly_tree.insert({before, {std::min(removed, kept), std::max(removed, kept)}});
+    }
+    out.replaced_pieces = {{p.replaced, p.replacement}};
+    return out;
+}
+
+namespace {
+
+// Compares general forms, copying only plans that need theirs derived.
+template <class Compare>
+bool compare_general(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y, Compare compare) {
+    std::optional<ReferenceRepairPlan> dx;
+    std::optional<ReferenceRepairPlan> dy;
+    if (x.replaced_pieces.empty()) dx = general_form(x);
+    if (y.replaced_pieces.empty()) dy = general_form(y);
+    return compare(key(dx ? *dx : x), key(dy ? *dy : y));
+}
+
+}  // namespace
+
+bool operator==(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y) {
+    return compare_general(x, y, [](const auto& a, const auto& b) { return a == b; });
+}
+
 bool operator<(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y) {
-    return std::tie(x.disassembly, x.replaced, x.replacement, x.reassembly) <
-           std::tie(y.disassembly, y.replaced, y.replacement, y.reassembly);
+    return compare_general(x, y, [](const auto& a, const auto& b) { return a < b; });
+}
+
+std::string plan_label(const Model& m, const ReferenceRepairPlan& p) {
+    const ReferenceRepairPlan g = general_form(p);
+    std::string out = "disassembly " + tree_label(m, g.disassembly_tree) + "; replace";
+    for (const auto& [piece, kind] : g.replaced_pieces) {
+        out += " {";
+        out += mask_label(m, piece);
+        out += "} by ";
+        out += to_string(kind);
+    }
+    return out + "; reassembly " + tree_label(m, g.reassembly);
+}
+
+std::vector<Mask> tips_of(const Tree& t, Mask root) {
+    std::set<Mask> parents;
+    std::set<Mask> children{root};
+    for (const auto& [parent, split] : t) {
+        parents.insert(parent);
+        children.insert(split.first);
+        children.insert(split.second);
+    }
+    std::vector<Mask> out;
+    for (Mask c : children)
+        if (parents.count(c) == 0) out.push_back(c);
+    return out;
 }
 
 namespace {
 
 struct RepairSetting {
     const Model& model;
-    PartIndex faulty;
-    Mask spared;  // model.spares | extra | {f}
+    Mask faulty;  // F, one bit or more
+    Mask spared;  // model.spares | extra | F
     std::vector<Mask> modules;
     bool use_modules;
 
     bool is_spare_module(Mask s) const { return std::find(modules.begin(), modules.end(), s) != modules.end(); }
 
-    // DESIGN §4: disassembly goal nodes.
+    // Disassembly goal nodes: DESIGN §4 for one faulty part, the header's generalisation for several.
     bool disassembly_goal(Mask s) const {
-        const Mask f = part_bit(faulty);
-        if (s == f) return true;
-        if ((s & f) == 0) return true;
+        if (std::popcount(s) == 1 && (s & faulty) != 0) return true;  // a faulty part alone
+        if ((s & faulty) == 0) return true;                           // holds no faulty part
         if (use_modules) {
-            if ((s & ~spared) == 0) return true;  // contains f, every part spared
-            if (is_spare_module(s)) return true;  // a spare module containing f
+            if ((s & ~spared) == 0) return true;  // holds a faulty part, every part spared
+            if (is_spare_module(s)) return true;  // a spare module holding a faulty part
         }
         return false;
     }
+
+    // The replacement options of a tip holding faulty parts.
+    std::vector<ReplacementKind> options(Mask r) const {
+        std::vector<ReplacementKind> out;
+        if ((r & faulty) == 0) return out;
+        if (std::popcount(r) == 1) {
+            out.push_back(ReplacementKind::spare_part);
+            return out;
+        }
+        if (!use_modules) return out;
+        if (is_spare_module(r)) out.push_back(ReplacementKind::spare_module);
+        if ((r & ~spared) == 0) out.push_back(ReplacementKind::rebuilt);
+        return out;
+    }
 };
 
-RepairSetting setting(const Model& m, PartIndex faulty, Mask extra, bool modules) {
-    check_size(m);
-    if (faulty >= m.parts.size()) throw std::invalid_argument("reference: no part " + std::to_string(faulty));
-    RepairSetting s{m, faulty, to_mask(m.spares) | extra | part_bit(faulty), {}, modules};
+RepairSetting setting(const Model& m, Mask faulty, Mask extra, bool modules) {
+    const Mask all = whole_product(m);  // checks the size
+    if (faulty == 0) throw std::invalid_argument("reference: no faulty part");
+    if ((faulty & ~all) != 0) throw std::invalid_argument("reference: a faulty part past the product's parts");
+    RepairSetting s{m, faulty, to_mask(m.spares) | extra | faulty, {}, modules};
     for (const PartSet& p : m.spare_modules) s.modules.push_back(to_mask(p));
     return s;
 }
 
-// Walks a disassembly tree from the root: the chain of (piece holding f, removed piece), and R.
-std::pair<std::vector<std::pair<Mask, Mask>>, Mask> chain_of(const Tree& t, Mask root, PartIndex faulty) {
+RepairSetting single_setting(const Model& m, PartIndex faulty, Mask extra, bool modules) {
+    check_size(m);
+    if (faulty >= m.parts.size()) throw std::invalid_argument("reference: no part " + std::to_string(faulty));
+    return setting(m, part_bit(faulty), extra, modules);
+}
+
+// Walks a disassembly tree from the root: the chain of (piece holding F, removed piece), and R.
+// Throws std::logic_error when the tree is not such a chain.
+std::pair<std::vector<std::pair<Mask, Mask>>, Mask> chain_of(const Tree& t, Mask root, Mask faulty) {
     std::map<Mask, std::pair<Mask, Mask>> at;
     for (const auto& [parent, children] : t) at[parent] = children;
-    const Mask f = part_bit(faulty);
     std::vector<std::pair<Mask, Mask>> chain;
     Mask holder = root;
     while (at.count(holder) != 0) {
         const auto [a, b] = at[holder];
-        const Mask keep = (a & f) != 0 ? a : b;
-        const Mask removed = (a & f) != 0 ? b : a;
+        if ((a & faulty) != 0 && (b & faulty) != 0) throw std::logic_error("reference: both sides hold faulty parts");
+        const Mask keep = (a & faulty) != 0 ? a : b;
+        const Mask removed = (a & faulty) != 0 ? b : a;
         if (at.count(removed) != 0) throw std::logic_error("reference: a removed piece was split further");
         chain.emplace_back(holder, removed);
         holder = keep;
@@ -444,14 +534,14 @@ std::pair<std::vector<std::pair<Mask, Mask>>, Mask> chain_of(const Tree& t, Mask
 template <class F>
 std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool modules,
                           const std::optional<Resources>& resources, F&& emit) {
-    const RepairSetting rs = setting(m, faulty, extra, modules);
+    const RepairSetting rs = single_setting(m, faulty, extra, modules);
     const Mask root = whole_product(m);
     Graph dis(m, Mode::disassembly, resources);
     Graph as(m, Mode::assembly, resources);
     std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
     for (const Tree& dt : dtrees) {
-        const auto [chain, r] = chain_of(dt, root, faulty);
+        const auto [chain, r] = chain_of(dt, root, part_bit(faulty));
         std::vector<ReplacementKind> options;
         if (r == part_bit(faulty)) {
             options.push_back(ReplacementKind::spare_part);
@@ -469,7 +559,16 @@ std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool mod
                 goals.insert(r);
             }
             const std::vector<Tree> rtrees = as.solve(root, [&](Mask s) { return goals.count(s) != 0; });
-            for (const Tree& rt : rtrees) emit(ReferenceRepairPlan{chain, r, kind, rt});
+            for (const Tree& rt : rtrees) {
+                ReferenceRepairPlan p;
+                p.disassembly = chain;
+                p.replaced = r;
+                p.replacement = kind;
+                p.reassembly = rt;
+                p.disassembly_tree = dt;
+                p.replaced_pieces = {{r, kind}};
+                emit(p);
+            }
         }
     }
     return dtrees.size();
@@ -479,7 +578,7 @@ std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool mod
 
 std::vector<Tree> disassembly_trees(const Model& m, PartIndex faulty, Mask extra_spares_mask, bool modules,
                                     const std::optional<Resources>& resources) {
-    const RepairSetting rs = setting(m, faulty, extra_spares_mask, modules);
+    const RepairSetting rs = single_setting(m, faulty, extra_spares_mask, modules);
     Graph dis(m, Mode::disassembly, resources);
     std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
@@ -507,6 +606,106 @@ std::vector<ReferenceRepairPlan> repair_plans(const Model& m, PartIndex faulty, 
                   [&](const ReferenceRepairPlan& p) { out.push_back(p); });
     std::sort(out.begin(), out.end());
     return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Repair of several faulty parts (the generalisation in the header)
+
+namespace {
+
+// Calls emit(plan, disassembly orders) for every plan; returns the number of disassembly trees.
+template <class F>
+std::size_t for_each_general_plan(const Model& m, Mask faulty, Mask extra, bool modules,
+                                  const std::optional<Resources>& resources, F&& emit) {
+    const RepairSetting rs = setting(m, faulty, extra, modules);
+    const Mask root = whole_product(m);
+    Graph dis(m, Mode::disassembly, resources);
+    Graph as(m, Mode::assembly, resources);
+    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); });
+    std::sort(dtrees.begin(), dtrees.end());
+    for (const Tree& dt : dtrees) {
+        const mpz_class dt_orders = linear_orders(dt, Mode::disassembly);
+        std::vector<Mask> removed;
+        std::vector<Mask> held;  // R1..Rm, ascending
+        for (Mask tip : tips_of(dt, root)) ((tip & faulty) != 0 ? held : removed).push_back(tip);
+        std::vector<std::vector<ReplacementKind>> options;
+        for (Mask r : held) {
+            options.push_back(rs.options(r));
+            if (options.back().empty()) throw std::logic_error("reference: a tip holding faulty parts has no option");
+        }
+        // Every choice of one option per piece, like an odometer.
+        std::vector<std::size_t> choice(held.size(), 0);
+        while (true) {
+            std::set<Mask> goals(removed.begin(), removed.end());
+            std::vector<std::pair<Mask, ReplacementKind>> pieces;
+            for (std::size_t k = 0; k < held.size(); ++k) {
+                const ReplacementKind kind = options[k][choice[k]];
+                pieces.emplace_back(held[k], kind);
+                if (kind == ReplacementKind::rebuilt) {
+                    for (PartIndex i = 0; i < m.parts.size(); ++i)
+                        if (has(held[k], i)) goals.insert(part_bit(i));
+                } else {
+                    goals.insert(held[k]);
+                }
+            }
+            ReferenceRepairPlan p;
+            p.disassembly_tree = dt;
+            p.replaced_pieces = pieces;
+            if (held.size() == 1) {
+                p.disassembly = chain_of(dt, root, faulty).first;
+                p.replaced = held[0];
+                p.replacement = pieces[0].second;
+            }
+            const std::vector<Tree> rtrees = as.solve(root, [&](Mask s) { return goals.count(s) != 0; });
+            for (const Tree& rt : rtrees) {
+                p.reassembly = rt;
+                emit(p, dt_orders);
+            }
+            std::size_t k = 0;
+            while (k < held.size() && ++choice[k] == options[k].size()) choice[k++] = 0;
+            if (k == held.size()) break;
+        }
+    }
+    return dtrees.size();
+}
+
+}  // namespace
+
+std::vector<Tree> disassembly_trees(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                                    const std::optional<Resources>& resources) {
+    const RepairSetting rs = setting(m, faulty.parts, extra_spares_mask, modules);
+    Graph dis(m, Mode::disassembly, resources);
+    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); });
+    std::sort(dtrees.begin(), dtrees.end());
+    return dtrees;
+}
+
+RepairCounts repair_counts(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                           const std::optional<Resources>& resources) {
+    RepairCounts out;
+    out.plans = 0;
+    out.sequences = 0;
+    const std::size_t d = for_each_general_plan(m, faulty.parts, extra_spares_mask, modules, resources,
+                                                [&](const ReferenceRepairPlan& p, const mpz_class& dt_orders) {
+                                                    out.plans += 1;
+                                                    out.sequences += dt_orders * linear_orders(p.reassembly, Mode::assembly);
+                                                });
+    out.disassembly_trees = static_cast<unsigned long>(d);
+    return out;
+}
+
+std::vector<ReferenceRepairPlan> repair_plans(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                              bool modules, const std::optional<Resources>& resources) {
+    std::vector<ReferenceRepairPlan> out;
+    for_each_general_plan(m, faulty.parts, extra_spares_mask, modules, resources,
+                          [&](const ReferenceRepairPlan& p, const mpz_class&) { out.push_back(p); });
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<ReplacementKind> replacement_options(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                                 bool modules, Mask piece) {
+    return setting(m, faulty.parts, extra_spares_mask, modules).options(piece);
 }
 
 }  // namespace aoplan::reference

@@ -13,9 +13,13 @@
 //   both modes: in assembly, a and b are the two inputs that are joined into parent.
 // - Tree: std::set<Hyperarc>, the hyperarcs chosen at the tree's non-goal nodes. The trivial
 //   tree of a goal root is the empty set.
-// - ReferenceRepairPlan: the disassembly chain in order, root first, as (piece holding the
-//   faulty part before the task, piece removed by the task) pairs; the piece R that holds the
-//   faulty part at the end; how R is replaced; and the reassembly Tree (assembly mode).
+// - ReferenceRepairPlan (one faulty part or several): the disassembly Tree (disassembly mode),
+//   the pieces R1..Rm that hold faulty parts at its tips, each with how it is replaced (sorted by
+//   piece), and the reassembly Tree (assembly mode). When there is exactly one such piece the
+//   disassembly tree is a chain, and the plan also carries its ordered form: the chain in
+//   order, root first, as (piece holding the faulty parts before the task, piece removed by the
+//   task) pairs, the piece R, and how R is replaced. Code written for one faulty part may fill
+//   only the ordered form; plans compare through general_form(), which derives the rest.
 // Lists returned are sorted ascending (std::set / operator< order), so they can be compared
 // with sorted engine output directly.
 //
@@ -111,14 +115,33 @@ enum class ReplacementKind {
 [[nodiscard]] const char* to_string(ReplacementKind k);
 
 struct ReferenceRepairPlan {
+    // The ordered form, present when exactly one piece holds faulty parts (empty otherwise).
     std::vector<std::pair<Mask, Mask>> disassembly;  // (piece holding f before, removed piece), in order
     Mask replaced = 0;                               // R, the piece holding f at the end
     ReplacementKind replacement = ReplacementKind::spare_part;
+    // Both forms.
     Tree reassembly;  // assembly-mode solution tree of the root
+    // The general form.
+    Tree disassembly_tree;                                           // disassembly-mode solution tree of the root
+    std::vector<std::pair<Mask, ReplacementKind>> replaced_pieces;  // (Ri, how), sorted
 
-    friend bool operator==(const ReferenceRepairPlan&, const ReferenceRepairPlan&) = default;
+    // Equality and order are those of general_form(x) (all fields, the general ones derived
+    // where only the ordered form was filled).
+    friend bool operator==(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y);
     friend bool operator<(const ReferenceRepairPlan& x, const ReferenceRepairPlan& y);
 };
+
+// The plan with its general form filled: when replaced_pieces is empty, disassembly_tree is
+// derived from the chain ({before -> removed + (before - removed)} per step) and
+// replaced_pieces is {(replaced, replacement)}. A plan whose general form is filled is
+// returned as it is.
+[[nodiscard]] ReferenceRepairPlan general_form(const ReferenceRepairPlan& p);
+// "disassembly ...; replace {..} by ...; reassembly ...", for failure messages.
+[[nodiscard]] std::string plan_label(const Model& m, const ReferenceRepairPlan& p);
+
+// The tips of a tree of node `root`: the nodes that are not split (the root itself for the
+// empty tree), sorted.
+[[nodiscard]] std::vector<Mask> tips_of(const Tree& t, Mask root);
 
 struct RepairCounts {
     mpz_class disassembly_trees;
@@ -126,7 +149,11 @@ struct RepairCounts {
     mpz_class sequences;
 };
 
-// spares = model.spares | extra_spares_mask | {faulty}.
+// One faulty part, DESIGN §4 literally: spares = model.spares | extra_spares_mask | {faulty};
+// every disassembly tree is checked to be a chain (std::logic_error otherwise), and sequences
+// count reassembly orders only. Plans carry both forms. These are kept as their own
+// implementation, not forwarded to the general one below, so the two can be checked against
+// each other.
 [[nodiscard]] RepairCounts repair_counts(const Model& m, PartIndex faulty, Mask extra_spares_mask, bool modules,
                                          const std::optional<Resources>& resources);
 // Every plan, sorted.
@@ -135,5 +162,42 @@ struct RepairCounts {
 // Every disassembly solution tree of the root (each a chain), sorted.
 [[nodiscard]] std::vector<Tree> disassembly_trees(const Model& m, PartIndex faulty, Mask extra_spares_mask,
                                                   bool modules, const std::optional<Resources>& resources);
+
+// --- repair of several faulty parts ------------------------------------------------------------
+//
+// The generalisation of DESIGN §4 to a set F of faulty parts:
+// disassembly goal nodes are each faulty part alone and every subassembly holding no faulty
+// part; with modules also every subassembly holding a faulty part whose parts are all spared
+// (spares ∪ extra ∪ all faulty parts), and every spare module holding a faulty part.
+// Disassembly trees are solution trees of the root in disassembly mode with those goals (now
+// real trees, not chains). Tips holding no faulty part are the removed pieces; tips holding
+// faulty parts are the pieces R1..Rm to replace. Each Ri gets a replacement option as in
+// DESIGN §4 (Ri == {f}: spare part; else spare module if Ri is one, rebuilt from spares if all
+// its parts are spared, each distinct); a plan picks one option per Ri (product). Reassembly
+// trees: solution trees of the root in assembly mode whose goal nodes are exactly the removed
+// pieces plus all replacement pieces. disassembly_trees counts disassembly trees; plans counts
+// (disassembly tree, options, reassembly tree); sequences = sum over plans of (linear orders of
+// the disassembly tree) × (linear orders of the reassembly tree).
+// For a single faulty part this is exactly DESIGN §4 (a chain has one order).
+//
+// Plans carry the general form, and the ordered form too when m == 1.
+
+// The faulty parts as a mask: a type of its own, since PartIndex and Mask are the same integer
+// type and the overloads must not be confused. Empty or out-of-range masks are refused
+// (std::invalid_argument).
+struct FaultyParts {
+    Mask parts = 0;
+};
+
+[[nodiscard]] RepairCounts repair_counts(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                                         const std::optional<Resources>& resources);
+[[nodiscard]] std::vector<ReferenceRepairPlan> repair_plans(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                                            bool modules, const std::optional<Resources>& resources);
+[[nodiscard]] std::vector<Tree> disassembly_trees(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                                  bool modules, const std::optional<Resources>& resources);
+// The replacement options of a piece holding faulty parts, in ReplacementKind order (empty when
+// the piece is not a disassembly tip the rules above could produce).
+[[nodiscard]] std::vector<ReplacementKind> replacement_options(const Model& m, FaultyParts faulty,
+                                                               Mask extra_spares_mask, bool modules, Mask piece);
 
 }  // namespace aoplan::reference
