@@ -11,6 +11,7 @@ endif()
 
 option(AOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AOPLAN_BUILD_TESTS "Build the tests" ON)
+option(AOPLAN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(AOPLAN_SANITIZE)
@@ -49,11 +50,32 @@ add_library(aoplan
 target_include_directories(aoplan PUBLIC include)
 target_link_libraries(aoplan PUBLIC nlohmann_json::nlohmann_json fmt::fmt PkgConfig::GMPXX)
 
-add_executable(aoplan_cli apps/aoplan.cpp)
+# Importing models from interference matrices and part meshes (DESIGN §10): a library of its
+# own, so that the core does not depend on FCL and assimp.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(assimp REQUIRED)
+add_library(aoplan_import
+  src/import/csv_matrix.cpp
+  src/import/direction_set.cpp
+  src/import/interference_matrices.cpp
+  src/import/mesh_import.cpp
+  src/import/mesh_reader.cpp
+  src/import/model_writer.cpp
+  src/import/surface_distance.cpp
+  src/import/sweep_raster.cpp
+  src/import/triangle_mesh.cpp
+)
+target_link_libraries(aoplan_import PUBLIC aoplan Eigen3::Eigen PRIVATE fcl assimp::assimp)
+
+add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
-target_link_libraries(aoplan_cli PRIVATE aoplan CLI11::CLI11)
+target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
 
 if(AOPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AOPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

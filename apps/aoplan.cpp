@@ -25,6 +25,7 @@
 #include "aoplan/search_space.hpp"
 #include "aoplan/tree_counter.hpp"
 #include "aoplan/tree_enumerator.hpp"
+#include "import_commands.hpp"
 
 namespace {
 
@@ -324,6 +325,7 @@ int main(int argc, char** argv) {
     auto* check = app.add_subcommand("check", "validate a model and summarise it");
     model_arg(check);
 
+    auto run_import = add_import_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -336,6 +338,7 @@ int main(int argc, char** argv) {
     }
 
     try {
+        if (int rc = run_import(); rc >= 0) return rc;
         if (*count) return run_count(o);
         if (*plan) return run_plan(o);
         if (*replace) return run_replace(o);

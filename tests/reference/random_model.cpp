@@ -38,9 +38,21 @@ std::string number(double v) {
     return out.str();
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) {
+    // Appended piece by piece (g++ 12 warns falsely, -Wrestrict, on "\"" + std::string at -O3).
+    std::string out;
+    out.reserve(s.size() + 2);
+    out += '"';
+    out += s;
+    out += '"';
+    return out;
+}
 
-std::string part_id(std::size_t i) { return "p" + std::to_string(i); }
+std::string part_id(std::size_t i) {
+    std::string out = "p";  // appended, for the same g++ 12 warning as above
+    out += std::to_string(i);
+    return out;
+}
 
 std::string id_list(const std::vector<std::size_t>& parts) {
     std::string out = "[";
@@ -111,6 +123,18 @@ std::uint64_t random_subset(Random& r, std::size_t n, std::size_t lo, std::size_
     return mask;
 }
 
+// {"disassembly": s, "assembly": s}, each mode present at random, whole seconds in [0, max];
+// "" when neither is drawn.
+std::string mode_seconds(Random& t, std::size_t max) {
+    std::vector<std::string> fields;
+    for (const char* mode : {"disassembly", "assembly"})
+        if (t.coin(0.75)) fields.push_back(quoted(mode) + ": " + std::to_string(t.between(0, max)));
+    if (fields.empty()) return "";
+    std::string out = "{";
+    for (std::size_t k = 0; k < fields.size(); ++k) out += (k ? ", " : "") + fields[k];
+    return out + "}";
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& indent) {
     std::string out = "[";
     for (std::size_t k = 0; k < items.size(); ++k) out += (k ? ",\n" : "\n") + indent + items[k];
@@ -121,6 +145,8 @@ std::string join(const std::vector<std::string>& items, const std::string& inden
 
 std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
     Random r(seed);
+    // Costs come from a generator of their own, so that a model with them is otherwise the same.
+    Random times(seed ^ 0x9e3779b97f4a7c15ULL);
     const std::size_t lo = std::max<std::size_t>(o.min_parts, 2);
     const std::size_t n = r.between(lo, std::max(lo, o.max_parts));
     std::vector<std::pair<std::string, std::string>> keys;  // in output order
@@ -185,6 +211,10 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
             a += ", \"permanent\": false";
         const std::string req = per_mode(r, "torque", {1, 2.5, 4, 4.5, 6});
         if (!req.empty()) a += ", \"requires\": " + req;
+        if (o.costs && times.coin(0.7)) {
+            const std::string time = mode_seconds(times, 4);
+            if (!time.empty()) a += ", \"time\": " + time;
+        }
         attachments.push_back(a + "}");
     }
     if (!attachments.empty()) keys.emplace_back("attachments", join(attachments, "    "));
@@ -212,6 +242,10 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
             std::string req = per_mode(r, "gripper_opening", {100, 200, 300});
             if (req.empty()) req = "{\"disassembly\": {\"gripper_opening\": 200}}";
             t += ", \"requires\": " + req;
+        }
+        if (o.costs && times.coin(0.6)) {
+            const std::string time = mode_seconds(times, 4);
+            if (!time.empty()) t += ", \"time\": " + time;
         }
         tasks.push_back(t + "}");
     }
@@ -252,6 +286,17 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
             if (r.coin(0.6)) tools.push_back(t);
         res += ", \"tools\": " + string_list(tools) + "}";
         keys.emplace_back("resources", res);
+    }
+
+    if (o.costs && times.coin(0.9)) {
+        std::vector<std::string> fields;
+        const std::string task = mode_seconds(times, 3);
+        if (!task.empty()) fields.push_back("\"task\": " + task);
+        for (const char* name : {"replace", "tool_change", "direction_change"})
+            if (times.coin(0.8)) fields.push_back(quoted(name) + ": " + std::to_string(times.between(0, 4)));
+        std::string costs = "{";
+        for (std::size_t k = 0; k < fields.size(); ++k) costs += (k ? ", " : "") + fields[k];
+        keys.emplace_back("costs", costs + "}");
     }
 
     std::string out = "{\n";

@@ -10,7 +10,12 @@
 // 2-3 parts, sometimes permanent, with random per-mode requirements (torque, force, tools from a
 // small pool); task annotations with disjoint non-empty sides (admissible or not) that say
 // feasible true or false, or only add requirements; unstable sets (never a single part, never
-// the whole product); spares and spare modules; and sometimes resources.
+// the whole product); spares and spare modules; and sometimes resources. With `costs` (off by
+// default, so existing seeds keep their exact models), also DESIGN §9 costs: a `time` on some
+// attachments and task annotations and usually a `costs` object (task seconds per mode,
+// replace, tool_change, direction_change), all whole seconds from 0 to 4 so that sums are exact
+// in double. They come from a second generator: with or without costs, a seed gives the same
+// product.
 
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +39,7 @@ struct RandomModelOptions {
     double spare_probability = 0.4;  // per part
     std::size_t max_spare_modules = 2;
     double resources_probability = 0.4;
+    bool costs = false;  // DESIGN §9 times and the costs object (see above)
 };
 
 [[nodiscard]] std::string random_model_json(std::uint64_t seed, const RandomModelOptions& options = {});

@@ -1,0 +1,149 @@
+#include "import_commands.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/import/csv_matrix.hpp"
+#include "aoplan/import/interference_matrices.hpp"
+#include "aoplan/import/mesh_import.hpp"
+#include "aoplan/import/mesh_reader.hpp"
+#include "aoplan/import/model_writer.hpp"
+#include "aoplan/io/model_loader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace aoplan;
+using namespace aoplan::import;
+
+struct ImportOptions {
+    std::string liaisons;
+    std::string axes[3];
+    std::string names;
+    std::string convention;
+    std::vector<std::string> meshes;
+    double tolerance = 0;
+    int directions = 6;
+    std::string name;
+    std::string output;
+};
+
+bool to_stdout(const std::string& path) { return path == "-"; }
+
+// Writes the model, after checking that it loads back (it always should: a failure is a bug,
+// reported as such rather than leaving a file that `aoplan check` refuses).
+void write_model(const Model& model, const std::string& path) {
+    const std::string text = model_text(model);
+    (void)parse_model(text, path);
+    if (to_stdout(path)) {
+        std::cout << text;
+        return;
+    }
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw InputError(path, "", "cannot write the file");
+    out << text;
+    if (!out) throw InputError(path, "", "cannot write the file");
+}
+
+// Summaries go to standard output, or to standard error when the model does.
+std::ostream& summary_stream(const std::string& output) { return to_stdout(output) ? std::cerr : std::cout; }
+
+int run_import_matrices(const ImportOptions& o) {
+    MatrixSources s;
+    s.liaisons = read_csv_matrix(o.liaisons);
+    for (std::size_t a = 0; a < 3; ++a)
+        if (!o.axes[a].empty()) s.axes[a] = read_csv_matrix(o.axes[a]);
+    if (!o.names.empty()) {
+        s.names = read_names(o.names);
+        s.names_file = o.names;
+    }
+    s.convention = o.convention == "free" ? MatrixConvention::free : MatrixConvention::blocked;
+    Model model = model_from_matrices(s);
+    model.name = o.name;
+    write_model(model, o.output);
+    std::string directions;
+    for (const Direction& d : model.directions) directions += (directions.empty() ? "" : " ") + d.name;
+    summary_stream(o.output) << fmt::format("{}: {} parts, {} contacts, {} blocking entries; directions {}\n",
+                                            to_stdout(o.output) ? "model" : o.output, model.part_count(),
+                                            model.contacts.size(), model.blocking.size(), directions);
+    return 0;
+}
+
+int run_import_meshes(const ImportOptions& o) {
+    MeshImportOptions options;
+    if (o.tolerance != 0) options.tolerance = o.tolerance;
+    options.directions = o.directions;
+    const std::vector<std::string> files = mesh_files(o.meshes);
+    options.name = o.name.empty() ? fs::path(files.front()).parent_path().filename().string() : o.name;
+    MeshImport result = import_mesh_files(files, options);
+    // Mesh paths relative to the model file, so that the two can move together.
+    if (!to_stdout(o.output)) {
+        const fs::path base = fs::absolute(fs::path(o.output)).parent_path();
+        for (Part& p : result.model.parts) {
+            std::error_code ec;
+            const fs::path rel = fs::relative(fs::absolute(p.mesh), base, ec);
+            if (!ec && !rel.empty()) p.mesh = rel.generic_string();
+        }
+    }
+    write_model(result.model, o.output);
+    const MeshImportReport& r = result.report;
+    std::ostream& out = summary_stream(o.output);
+    out << fmt::format("{}: {} parts, {} triangles", to_stdout(o.output) ? "model" : o.output, r.parts, r.triangles);
+    if (r.degenerate_triangles > 0) out << fmt::format(" ({} degenerate dropped)", r.degenerate_triangles);
+    out << fmt::format("\n  size {:.6g} (bounding-box diagonal); tolerance {:.6g}{}\n", r.size, r.tolerance,
+                       r.tolerance_chosen ? " (chosen: 0.2% of the size; set it with --tolerance)" : "");
+    out << fmt::format("  {} contacts, {} blocking entries, {} directions\n", r.contacts, r.blocking_entries,
+                       result.model.directions.size());
+    if (r.components.size() > 1) {
+        out << fmt::format("  warning: the contact graph has {} components:", r.components.size());
+        for (const auto& c : r.components) {
+            std::string ids;
+            for (const auto& id : c) ids += (ids.empty() ? "" : " ") + id;
+            out << " {" << ids << "}";
+        }
+        out << " (a larger --tolerance may join them)\n";
+    }
+    out << fmt::format("  time {:.3f} s: reading {:.3f} s, contacts {:.3f} s, blocking {:.3f} s ({} pair sweeps)\n",
+                       r.total_seconds(), r.read_seconds, r.contact_seconds, r.blocking_seconds, r.pair_tests);
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_import_commands(CLI::App& app) {
+    auto o = std::make_shared<ImportOptions>();
+
+    auto* matrices = app.add_subcommand("import-matrices", "liaison and interference matrices (CSV) to a model");
+    matrices->add_option("--liaisons", o->liaisons, "the liaison (contact) matrix")->required();
+    matrices->add_option("--x", o->axes[0], "the interference matrix of axis x");
+    matrices->add_option("--y", o->axes[1], "the interference matrix of axis y");
+    matrices->add_option("--z", o->axes[2], "the interference matrix of axis z");
+    matrices->add_option("--names", o->names, "part names, one a line (default: the header, else p0, p1, ...)");
+    matrices->add_option("--convention", o->convention, "blocked (1 means collides) or free (1 means free)")
+        ->required()
+        ->check(CLI::IsMember({"blocked", "free"}));
+    matrices->add_option("--name", o->name, "the model's name");
+    matrices->add_option("-o,--output", o->output, "the model file to write (- for standard output)")->required();
+
+    auto* meshes = app.add_subcommand("import-meshes", "part meshes in assembled pose to a model");
+    meshes->add_option("MESHES", o->meshes, "a directory of meshes, or mesh files (one a part)")->required();
+    meshes->add_option("--tolerance", o->tolerance, "contact distance (default: 0.2% of the model's size)")
+        ->check(CLI::PositiveNumber);
+    meshes->add_option("--directions", o->directions, "6 (the axes) or 26 (with the diagonals)")
+        ->check(CLI::IsMember({6, 26}));
+    meshes->add_option("--name", o->name, "the model's name (default: the folder's name)");
+    meshes->add_option("-o,--output", o->output, "the model file to write (- for standard output)")->required();
+
+    return [o, matrices, meshes]() -> int {
+        if (*matrices) return run_import_matrices(*o);
+        if (*meshes) return run_import_meshes(*o);
+        return -1;
+    };
+}

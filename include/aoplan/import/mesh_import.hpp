@@ -1,0 +1,59 @@
+#pragma once
+// Part meshes in assembled pose to a model (DESIGN §10): contacts where surfaces come within
+// the tolerance, and for every ordered pair and direction whether translating the one part all
+// the way out collides with the other. docs/IMPORT.md describes the method.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aoplan/import/triangle_mesh.hpp"
+#include "aoplan/model.hpp"
+
+namespace aoplan::import {
+
+struct MeshImportOptions {
+    std::optional<double> tolerance;  // default: default_tolerance() of the model's size
+    int directions = 6;               // 6 or 26
+    std::string name;                 // the model's name
+    std::size_t max_rays = std::size_t{1} << 22;  // per pair and direction (see SweepSettings)
+};
+
+struct PartMesh {
+    std::string id;
+    std::string file;  // written as the part's "mesh"; may be empty
+    TriangleMesh mesh;
+};
+
+struct MeshImportReport {
+    std::size_t parts = 0;
+    std::size_t triangles = 0;            // after dropping degenerate ones
+    std::size_t degenerate_triangles = 0; // dropped
+    double size = 0;                      // the diagonal of the model's bounding box
+    double tolerance = 0;
+    bool tolerance_chosen = false;        // chosen from the size, not given
+    std::size_t contacts = 0;
+    std::size_t blocking_entries = 0;
+    std::size_t pair_tests = 0;           // (pair, direction) sweeps actually rasterized
+    double read_seconds = 0;
+    double contact_seconds = 0;
+    double blocking_seconds = 0;
+    // The parts in each connected component of the contact graph (one when connected).
+    std::vector<std::vector<std::string>> components;
+    [[nodiscard]] double total_seconds() const { return read_seconds + contact_seconds + blocking_seconds; }
+};
+
+struct MeshImport {
+    Model model;
+    MeshImportReport report;
+};
+
+// The tolerance used when none is given: 0.2% of the diagonal of the model's bounding box.
+[[nodiscard]] double default_tolerance(double size);
+
+// Meshes already in memory (part ids must be distinct and non-empty).
+[[nodiscard]] MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& options);
+// Mesh files: part ids are the file names without their extension.
+[[nodiscard]] MeshImport import_mesh_files(const std::vector<std::string>& files, const MeshImportOptions& options);
+
+}  // namespace aoplan::import

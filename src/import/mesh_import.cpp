@@ -1,0 +1,155 @@
+#include "aoplan/import/mesh_import.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/import/direction_set.hpp"
+#include "aoplan/import/mesh_reader.hpp"
+#include "aoplan/import/surface_distance.hpp"
+#include "aoplan/import/sweep_raster.hpp"
+
+namespace aoplan::import {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Whether the box of a, translated along +d by some t > 0, can meet the box of b (the ray
+// from the origin meets the Minkowski difference b - a, grown by `margin`).
+bool boxes_can_meet(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, const Eigen::Vector3d& d, double margin) {
+    const Eigen::Vector3d lo = b.min() - a.max() - Eigen::Vector3d::Constant(margin);
+    const Eigen::Vector3d hi = b.max() - a.min() + Eigen::Vector3d::Constant(margin);
+    double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+        if (std::abs(d[k]) < 1e-15) {
+            if (lo[k] > 0 || hi[k] < 0) return false;
+            continue;
+        }
+        double ta = lo[k] / d[k], tb = hi[k] / d[k];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+std::vector<std::vector<std::string>> components(const Model& m) {
+    const std::size_t n = m.part_count();
+    std::vector<std::size_t> root(n);
+    for (std::size_t k = 0; k < n; ++k) root[k] = k;
+    auto find = [&](std::size_t k) {
+        while (root[k] != k) k = root[k] = root[root[k]];
+        return k;
+    };
+    for (const Contact& c : m.contacts) root[find(c.first)] = find(c.second);
+    std::map<std::size_t, std::vector<std::string>> groups;
+    for (std::size_t k = 0; k < n; ++k) groups[find(k)].push_back(m.parts[k].id);
+    std::vector<std::vector<std::string>> out;
+    for (auto& [r, ids] : groups) out.push_back(std::move(ids));
+    return out;
+}
+
+}  // namespace
+
+double default_tolerance(double size) { return size > 0 ? 0.002 * size : 1e-6; }
+
+MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& options) {
+    MeshImport out;
+    MeshImportReport& report = out.report;
+    Model& model = out.model;
+    model.name = options.name;
+    model.directions = direction_set(options.directions);
+    model.opposite = opposites(model.directions);
+    if (parts.empty()) throw InputError("command line", "", "no meshes to import");
+    if (options.tolerance && !(*options.tolerance > 0))
+        throw InputError("command line", "--tolerance", fmt::format("the tolerance must be positive, not {}", *options.tolerance));
+
+    const Clock::time_point contacts_start = Clock::now();
+    std::set<std::string> ids;
+    Eigen::AlignedBox3d all;
+    for (PartMesh& p : parts) {
+        if (p.id.empty()) throw InputError(p.file, "", "a part needs a non-empty id (the file name)");
+        if (!ids.insert(p.id).second)
+            throw InputError(p.file, "", fmt::format("two meshes give the part id \"{}\": ids come from file names without the extension", p.id));
+        all.extend(p.mesh.bounds());
+    }
+    report.parts = parts.size();
+    report.size = all.isEmpty() ? 0.0 : all.diagonal().norm();
+    const double min_area = 1e-14 * report.size * report.size;
+    std::vector<TriangleMesh> meshes;
+    meshes.reserve(parts.size());
+    for (PartMesh& p : parts) {
+        report.degenerate_triangles += remove_degenerate_triangles(p.mesh, min_area);
+        if (p.mesh.triangles.empty())
+            throw InputError(p.file.empty() ? p.id : p.file, "", "the mesh has no triangles with area (all are degenerate)");
+        report.triangles += p.mesh.triangle_count();
+        model.parts.push_back({p.id, p.id, p.file});
+        meshes.push_back(std::move(p.mesh));
+    }
+    report.tolerance_chosen = !options.tolerance;
+    report.tolerance = options.tolerance ? *options.tolerance : default_tolerance(report.size);
+    const double tol = report.tolerance;
+
+    const std::size_t n = meshes.size();
+    std::vector<char> touching(n * n, 0);
+    for (const SurfaceProximity& p : near_pairs(meshes, tol)) touching[p.first * n + p.second] = 1;
+    report.contact_seconds = seconds_since(contacts_start);
+
+    // blocked[d][i * n + j]: i translated along d collides with j.
+    const Clock::time_point blocking_start = Clock::now();
+    std::vector<Eigen::AlignedBox3d> boxes;
+    for (const TriangleMesh& m : meshes) boxes.push_back(m.bounds());
+    const std::size_t nd = model.directions.size();
+    std::vector<std::vector<char>> blocked(nd, std::vector<char>(n * n, 0));
+    std::vector<char> done(nd, 0);
+    SweepSettings settings{tol, options.max_rays};
+    for (DirectionIndex d = 0; d < nd; ++d) {
+        if (done[d]) continue;
+        const DirectionIndex back = model.opposite[d];
+        done[d] = done[back] = 1;
+        const auto& dv = model.directions[d].vector;
+        const Eigen::Vector3d dir(dv[0], dv[1], dv[2]);
+        const SweepRaster raster(meshes, dir);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j) {
+                const bool ahead = boxes_can_meet(boxes[i], boxes[j], dir, tol);
+                const bool behind = boxes_can_meet(boxes[i], boxes[j], -dir, tol);
+                if (!ahead && !behind) continue;
+                ++report.pair_tests;
+                const SweepVerdict v = raster.test(i, j, settings);
+                blocked[d][i * n + j] = v.forward;
+                blocked[back][i * n + j] = v.backward;
+            }
+    }
+    for (PartIndex i = 0; i < n; ++i)
+        for (PartIndex j = i + 1; j < n; ++j) {
+            std::vector<DirectionIndex> free, stuck;
+            for (DirectionIndex d = 0; d < nd; ++d) (blocked[d][i * n + j] ? stuck : free).push_back(d);
+            if (touching[i * n + j]) model.contacts.push_back({i, j, free});
+            else if (!stuck.empty()) model.blocking.push_back({i, j, stuck});
+        }
+    report.blocking_seconds = seconds_since(blocking_start);
+    report.contacts = model.contacts.size();
+    report.blocking_entries = model.blocking.size();
+    report.components = components(model);
+    return out;
+}
+
+MeshImport import_mesh_files(const std::vector<std::string>& files, const MeshImportOptions& options) {
+    const Clock::time_point start = Clock::now();
+    std::vector<PartMesh> parts;
+    for (const std::string& f : files) parts.push_back({std::filesystem::path(f).stem().string(), f, read_mesh(f)});
+    const double read = seconds_since(start);
+    MeshImport out = import_meshes(std::move(parts), options);
+    out.report.read_seconds = read;
+    return out;
+}
+
+}  // namespace aoplan::import

@@ -1,0 +1,121 @@
+// The import-matrices and import-meshes commands: files in, a model out that the planner
+// accepts; exit status 2 with a precise message for bad input.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "aoplan/import/triangle_mesh.hpp"
+#include "aoplan/io/model_loader.hpp"
+#include "support/products.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class ImportCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("aoplan-import-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    Outcome run(const std::string& args) {
+        const fs::path out = dir_ / "out", err = dir_ / "err";
+        const std::string command = std::string(AOPLAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+        const int raw = std::system(command.c_str());
+        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+    }
+    std::string write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        fs::create_directories(p.parent_path());
+        std::ofstream(p) << text;
+        return p.string();
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+TEST_F(ImportCli, MatricesToAModelThePlannerUses) {
+    const std::string l = write("l.csv", ",A,B,C\nA,0,1,0\nB,1,0,1\nC,0,1,0\n");
+    const std::string z = write("z.csv", ",A,B,C\nA,0,0,0\nB,1,0,0\nC,1,1,0\n");
+    const Outcome r = run("import-matrices --liaisons " + l + " --z " + z + " --convention blocked -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("3 parts, 2 contacts, 1 blocking entries; directions +z -z"), std::string::npos) << r.out;
+    EXPECT_EQ(run("check " + path("m.json")).status, 0);
+    // C is at the bottom and A on top: A lifts off first, or C drops off first.
+    const Outcome c = run("count " + path("m.json") + " --mode disassembly --json");
+    EXPECT_EQ(c.status, 0) << c.err;
+    EXPECT_NE(c.out.find("\"trees\": 2"), std::string::npos) << c.out;
+}
+
+TEST_F(ImportCli, MatrixErrorsExitTwo) {
+    const std::string l = write("l.csv", "0,1\n0,0\n");
+    const Outcome r = run("import-matrices --liaisons " + l + " --convention free -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("the liaison matrix is not symmetric"), std::string::npos) << r.err;
+    EXPECT_EQ(run("import-matrices --liaisons " + l + " --convention maybe -o " + path("m.json")).status, 2);
+    EXPECT_EQ(run("import-matrices --liaisons " + path("none.csv") + " --convention free -o " + path("m.json")).status, 2);
+}
+
+TEST_F(ImportCli, MeshesFromADirectory) {
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/base.obj")), b(path("parts/top.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({0, 0, 0}, {1, 1, 1}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 1}, {1, 1, 1.5}));
+    }
+    write("parts/readme.txt", "not a mesh\n");
+    const Outcome r = run("import-meshes " + path("parts") + " --directions 26 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("2 parts, 24 triangles"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tolerance"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 contacts, 0 blocking entries, 26 directions"), std::string::npos) << r.out;
+    const aoplan::Model m = aoplan::load_model(path("m.json"));
+    ASSERT_EQ(m.part_count(), 2u);
+    EXPECT_EQ(m.parts[1].id, "top");
+    EXPECT_EQ(m.parts[1].mesh, "parts/top.obj");
+    EXPECT_EQ(m.name, "parts");
+    EXPECT_EQ(run("check " + path("m.json")).status, 0);
+    // The same import again writes the same file.
+    const std::string first = slurp(path("m.json"));
+    ASSERT_EQ(run("import-meshes " + path("parts/base.obj") + " " + path("parts/top.obj") + " --directions 26 -o " + path("m.json")).status, 0);
+    EXPECT_EQ(slurp(path("m.json")), first);
+}
+
+TEST_F(ImportCli, UnreadableOrEmptyMeshExitsTwo) {
+    const std::string bad = write("bad.stl", "solid nothing\nthis is not STL\n");
+    const std::string empty = write("empty.obj", "# no faces\nv 0 0 0\n");
+    const std::string good = write("good.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    Outcome r = run("import-meshes " + bad + " " + good + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    r = run("import-meshes " + empty + " " + good + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("empty.obj"), std::string::npos) << r.err;
+    r = run("import-meshes " + path("missing") + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("no such file or directory"), std::string::npos) << r.err;
+    EXPECT_EQ(run("import-meshes " + good + " --directions 7 -o " + path("m.json")).status, 2);
+    EXPECT_EQ(run("import-meshes " + good + " --tolerance -1 -o " + path("m.json")).status, 2);
+}
+
+}  // namespace

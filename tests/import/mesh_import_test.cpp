@@ -1,0 +1,176 @@
+// Mesh import on hand-built geometry with known answers: a stack, a peg in a blind hole, a
+// drawer in a cabinet, a lid with a lip, a three-piece interlock, open and sloppy meshes.
+
+#include <gtest/gtest.h>
+
+#include "aoplan/and_or_graph.hpp"
+#include "aoplan/feasibility.hpp"
+#include "aoplan/errors.hpp"
+#include "aoplan/import/mesh_import.hpp"
+#include "aoplan/search_space.hpp"
+#include "aoplan/tree_counter.hpp"
+#include "import/geometry.hpp"
+
+namespace {
+
+using namespace aoplan;
+using namespace aoplan::testing;
+using Strings = std::vector<std::string>;
+using V = Eigen::Vector3d;
+
+import::MeshImport run(std::vector<import::PartMesh> parts, double tolerance = 0.05, int directions = 6) {
+    import::MeshImportOptions o;
+    o.tolerance = tolerance;
+    o.directions = directions;
+    return import::import_meshes(std::move(parts), o);
+}
+
+TreeCounts disassembly_counts(const Model& m) {
+    Feasibility f(m, std::nullopt);
+    AndOrGraph graph(f, Mode::disassembly);
+    graph.expand_all();
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    return TreeCounter(space).count(graph.root());
+}
+
+// A block with a blind hole [1,2]^2 x [1,3] in it, from boxes; `open_bottom` leaves out the
+// base's bottom face (a mesh that is not watertight).
+std::vector<Box> holed_block() {
+    return {{V(0, 0, 0), V(3, 3, 1)}, {V(0, 0, 1), V(1, 3, 3)}, {V(2, 0, 1), V(3, 3, 3)},
+            {V(1, 0, 1), V(2, 1, 3)}, {V(1, 2, 1), V(2, 3, 3)}};
+}
+
+TEST(MeshImport, StackOfBoxes) {
+    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(0, 0, 1), V(1, 1, 2)}}),
+                        part("c", {{V(0, 0, 2), V(1, 1, 3)}})});
+    const Model& m = r.model;
+    EXPECT_TRUE(in_contact(m, "a", "b"));
+    EXPECT_TRUE(in_contact(m, "b", "c"));
+    EXPECT_FALSE(in_contact(m, "a", "c"));
+    EXPECT_EQ(free_of(m, "b", "a"), (Strings{"+x", "-x", "+y", "-y", "+z"}));
+    EXPECT_EQ(free_of(m, "c", "b"), (Strings{"+x", "-x", "+y", "-y", "+z"}));
+    // a and c do not touch, but a moving up runs into c.
+    EXPECT_EQ(free_of(m, "a", "c"), (Strings{"+x", "-x", "+y", "-y", "-z"}));
+    EXPECT_EQ(r.report.contacts, 2u);
+    EXPECT_EQ(r.report.blocking_entries, 1u);
+    EXPECT_EQ(r.report.components.size(), 1u);
+    EXPECT_GT(disassembly_counts(m).trees, 0);
+}
+
+TEST(MeshImport, PegInBlindHoleLeavesOnlyUpwards) {
+    for (double fit : {0.0, 0.01, -0.01}) {  // exact, a gap, a slight interpenetration
+        SCOPED_TRACE(fit);
+        const auto r = run({part("block", holed_block()), part("peg", {{V(1 + fit, 1 + fit, 1 + std::max(fit, 0.0)), V(2 - fit, 2 - fit, 4)}})});
+        EXPECT_TRUE(in_contact(r.model, "peg", "block"));
+        EXPECT_EQ(free_of(r.model, "peg", "block"), (Strings{"+z"}));
+        EXPECT_EQ(free_of(r.model, "block", "peg"), (Strings{"-z"}));
+    }
+}
+
+TEST(MeshImport, OpenMeshStillBlocks) {
+    // The block without the bottom face of its base, and the peg without its top face.
+    import::PartMesh block = part("block", holed_block());
+    block.mesh.triangles.erase(block.mesh.triangles.begin(), block.mesh.triangles.begin() + 2);
+    import::PartMesh peg = part("peg", {{V(1, 1, 1), V(2, 2, 4)}});
+    peg.mesh.triangles.erase(peg.mesh.triangles.begin() + 2, peg.mesh.triangles.begin() + 4);
+    const auto r = run({block, peg});
+    EXPECT_EQ(free_of(r.model, "peg", "block"), (Strings{"+z"}));
+}
+
+TEST(MeshImport, DrawerSlidesOutOfItsCabinet) {
+    const std::vector<Box> cabinet = {{V(0, 0, 0), V(4, 3, 0.2)}, {V(0, 0, 1.8), V(4, 3, 2)}, {V(0, 0, 0.2), V(0.2, 3, 1.8)},
+                                      {V(0.2, 0, 0.2), V(4, 0.2, 1.8)}, {V(0.2, 2.8, 0.2), V(4, 3, 1.8)}};
+    const auto r = run({part("cabinet", cabinet), part("drawer", {{V(0.2, 0.2, 0.2), V(4, 2.8, 1.8)}})}, 0.02);
+    EXPECT_EQ(free_of(r.model, "drawer", "cabinet"), (Strings{"+x"}));
+    EXPECT_EQ(disassembly_counts(r.model).trees, 1);
+}
+
+TEST(MeshImport, LidWithALipLiftsOff) {
+    const std::vector<Box> box = {{V(0, 0, 0), V(3, 3, 0.2)}, {V(0, 0, 0.2), V(0.2, 3, 2)}, {V(2.8, 0, 0.2), V(3, 3, 2)},
+                                  {V(0.2, 0, 0.2), V(2.8, 0.2, 2)}, {V(0.2, 2.8, 0.2), V(2.8, 3, 2)}};
+    const std::vector<Box> lid = {{V(-0.2, -0.2, 2), V(3.2, 3.2, 2.2)}, {V(-0.2, -0.2, 1.6), V(0, 3.2, 2)}, {V(3, -0.2, 1.6), V(3.2, 3.2, 2)},
+                                  {V(0, -0.2, 1.6), V(3, 0, 2)}, {V(0, 3, 1.6), V(3, 3.2, 2)}};
+    const auto with_lip = run({part("box", box), part("lid", lid)}, 0.02);
+    EXPECT_EQ(free_of(with_lip.model, "lid", "box"), (Strings{"+z"}));
+    // A flat lid also slides off sideways.
+    const auto flat = run({part("box", box), part("lid", {lid[0]})}, 0.02);
+    EXPECT_EQ(free_of(flat.model, "lid", "box"), (Strings{"+x", "-x", "+y", "-y", "+z"}));
+}
+
+// Three connected pieces of a 3x3x3 cube of unit voxels that no single translation separates.
+std::vector<Box> voxels(const std::vector<std::array<int, 3>>& cells) {
+    std::vector<Box> out;
+    for (const auto& c : cells) out.push_back({V(c[0], c[1], c[2]), V(c[0] + 1, c[1] + 1, c[2] + 1)});
+    return out;
+}
+
+TEST(MeshImport, ThreePieceInterlockHasNoDisassembly) {
+    const auto a = voxels({{1, 0, 1}, {1, 1, 1}, {1, 1, 2}, {1, 2, 2}, {2, 1, 2}});
+    const auto b = voxels({{0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 1, 2}, {0, 2, 0}, {1, 0, 0}, {1, 1, 0}, {1, 2, 0}, {2, 0, 0}, {2, 1, 0}});
+    const auto c = voxels({{0, 1, 0}, {0, 1, 1}, {0, 2, 1}, {0, 2, 2}, {1, 0, 2}, {1, 2, 1}, {2, 0, 1}, {2, 0, 2}, {2, 1, 1}, {2, 2, 0}, {2, 2, 1}, {2, 2, 2}});
+    const auto r = run({part("a", a), part("b", b), part("c", c)});
+    const Model& m = r.model;
+    const std::vector<std::vector<Box>> pieces = {a, b, c};
+    for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+            for (const Direction& d : m.directions) {
+                if (i == j) continue;
+                EXPECT_EQ(blocked(m, m.parts[i].id, m.parts[j].id, d.name), parts_blocked(pieces[i], pieces[j], integer_vector(d)))
+                    << m.parts[i].id << " along " << d.name << " against " << m.parts[j].id;
+            }
+    const TreeCounts counts = disassembly_counts(m);
+    EXPECT_EQ(counts.trees, 0);
+}
+
+TEST(MeshImport, DiagonalDirections) {
+    // b sits on a's +x+y edge: touching along a line; along +x+y a runs into b.
+    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 1, 0), V(2, 2, 1)}})}, 0.05, 26);
+    EXPECT_EQ(r.model.directions.size(), 26u);
+    EXPECT_TRUE(in_contact(r.model, "a", "b"));
+    EXPECT_TRUE(blocked(r.model, "a", "b", "+x+y"));
+    EXPECT_TRUE(blocked(r.model, "a", "b", "+x+y+z"));
+    EXPECT_FALSE(blocked(r.model, "a", "b", "+x"));
+    EXPECT_FALSE(blocked(r.model, "a", "b", "+x-y"));
+}
+
+TEST(MeshImport, ToleranceDecidesContact) {
+    auto pair = [](double gap) { return std::vector{part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(0, 0, 1 + gap), V(1, 1, 2)}})}; };
+    EXPECT_EQ(run(pair(0.03)).report.contacts, 1u);
+    EXPECT_EQ(run(pair(0.08)).report.contacts, 0u);
+    EXPECT_TRUE(blocked(run(pair(0.08)).model, "a", "b", "+z"));
+    // The default is chosen from the size and reported.
+    import::MeshImportOptions o;
+    const auto r = import::import_meshes(pair(0.001), o);
+    EXPECT_TRUE(r.report.tolerance_chosen);
+    EXPECT_DOUBLE_EQ(r.report.tolerance, import::default_tolerance(r.report.size));
+    EXPECT_EQ(r.report.contacts, 1u);
+}
+
+TEST(MeshImport, DegenerateTrianglesAreDropped) {
+    import::PartMesh a = part("a", {{V(0, 0, 0), V(1, 1, 1)}});
+    a.mesh.vertices.emplace_back(0.5, 0.5, 0.5);
+    const auto k = static_cast<std::uint32_t>(a.mesh.vertices.size() - 1);
+    a.mesh.triangles.push_back({k, k, 0});  // repeated corner
+    a.mesh.triangles.push_back({0, 1, 1});
+    const auto r = run({a, part("b", {{V(0, 0, 1), V(1, 1, 2)}})});
+    EXPECT_EQ(r.report.degenerate_triangles, 2u);
+    EXPECT_EQ(r.report.triangles, 24u);
+}
+
+TEST(MeshImport, BadInput) {
+    EXPECT_THROW((void)run({}), InputError);
+    EXPECT_THROW((void)run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("a", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
+    import::PartMesh flat{"flat", "flat.obj", {}};
+    flat.mesh.vertices = {V(0, 0, 0), V(1, 0, 0), V(2, 0, 0)};
+    flat.mesh.triangles = {{0, 1, 2}};
+    EXPECT_THROW((void)run({flat, part("b", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
+    EXPECT_THROW((void)run({part("b", {{V(0, 0, 1), V(1, 1, 2)}})}, -1.0), InputError);
+}
+
+TEST(MeshImport, ReportsComponentsOfTheContactGraph) {
+    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(5, 0, 0), V(6, 1, 1)}})});
+    EXPECT_EQ(r.report.components, (std::vector<Strings>{{"a"}, {"b"}}));
+}
+
+}  // namespace

@@ -1,0 +1,51 @@
+// The model writer: what it writes loads back into the same model, and parts keep their mesh.
+
+#include <gtest/gtest.h>
+
+#include "aoplan/import/direction_set.hpp"
+#include "aoplan/import/model_writer.hpp"
+#include "aoplan/io/model_loader.hpp"
+#include "support/products.hpp"
+
+namespace {
+
+using namespace aoplan;
+using namespace aoplan::import;
+
+TEST(ModelWriter, ExamplesSurviveARoundTrip) {
+    for (const char* name : {"satellite.json", "four-part.json"}) {
+        SCOPED_TRACE(name);
+        const Model m = load_model(aoplan::testing::examples_dir() + "/" + name);
+        const std::string once = model_text(m);
+        const Model back = parse_model(once, "back.json");
+        EXPECT_EQ(model_text(back), once);
+        EXPECT_EQ(back.part_count(), m.part_count());
+        EXPECT_EQ(back.attachments.size(), m.attachments.size());
+        EXPECT_EQ(back.tasks.size(), m.tasks.size());
+        EXPECT_EQ(back.spares, m.spares);
+        EXPECT_EQ(back.resources, m.resources);
+    }
+}
+
+TEST(ModelWriter, MeshKeyAndCubeDirections) {
+    Model m;
+    m.directions = cube_directions();
+    m.opposite = opposites(m.directions);
+    m.parts = {{"a", "frame", "meshes/a.obj"}, {"b", "", ""}};
+    m.contacts.push_back({0, 1, std::vector<DirectionIndex>{0, 6}});
+    const std::string text = model_text(m);
+    EXPECT_NE(text.find(R"("+x+y": [1,1,0])"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"({"id":"a","name":"frame","mesh":"meshes/a.obj"})"), std::string::npos) << text;
+    const Model back = parse_model(text, "m.json");
+    EXPECT_EQ(back.parts[0].mesh, "meshes/a.obj");
+    EXPECT_EQ(back.directions.size(), 26u);
+    // Reading sorts the direction names; from then on the text is stable.
+    const std::string again = model_text(back);
+    EXPECT_EQ(model_text(parse_model(again, "again.json")), again);
+    // The six axes are the default and are left out.
+    m.directions = axis_directions();
+    m.opposite = opposites(m.directions);
+    EXPECT_EQ(model_text(m).find("directions"), std::string::npos);
+}
+
+}  // namespace
