@@ -1,6 +1,7 @@
 #pragma once
 // Hand-built geometry for the mesh-import tests: parts made of axis-aligned boxes, and the
-// exact blocking relation of such parts computed from the box coordinates alone.
+// exact blocking relation of such parts computed from the box coordinates alone; queries on
+// imported models.
 
 #include <array>
 #include <string>
@@ -8,10 +9,14 @@
 
 #include <Eigen/Core>
 
+#include "aoplan/and_or_graph.hpp"
+#include "aoplan/feasibility.hpp"
 #include "aoplan/import/direction_set.hpp"
 #include "aoplan/import/interference_matrices.hpp"
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/triangle_mesh.hpp"
+#include "aoplan/search_space.hpp"
+#include "aoplan/tree_counter.hpp"
 
 namespace aoplan::testing {
 
@@ -83,6 +88,16 @@ inline Eigen::Vector3d integer_vector(const Direction& d) {
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k) v[k] = d.vector[static_cast<std::size_t>(k)] > 1e-9 ? 1 : d.vector[static_cast<std::size_t>(k)] < -1e-9 ? -1 : 0;
     return v;
+}
+
+// Full disassembly plans of an imported model: trees and sequences down to single parts.
+inline TreeCounts disassembly_counts(const Model& m) {
+    Feasibility f(m, std::nullopt);
+    AndOrGraph graph(f, Mode::disassembly);
+    graph.expand_all();
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    return TreeCounter(space).count(graph.root());
 }
 
 }  // namespace aoplan::testing

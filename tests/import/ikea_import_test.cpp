@@ -6,12 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/feasibility.hpp"
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/mesh_reader.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
 #include "import/geometry.hpp"
 
 namespace {
@@ -25,15 +21,6 @@ import::MeshImport load(const std::string& piece) {
 }
 
 bool have_data() { return std::filesystem::is_directory(AOPLAN_IKEA_DIR); }
-
-Count disassembly_trees(const Model& m) {
-    Feasibility f(m, std::nullopt);
-    AndOrGraph graph(f, Mode::disassembly);
-    graph.expand_all();
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    return TreeCounter(space).count(graph.root()).trees;
-}
 
 TEST(Ikea, LackTableTopLiftsOffItsLegs) {
     if (!have_data()) GTEST_SKIP() << "no " << AOPLAN_IKEA_DIR;
@@ -50,7 +37,7 @@ TEST(Ikea, LackTableTopLiftsOffItsLegs) {
     }
     // The top cannot drop through the shelf below it.
     EXPECT_TRUE(blocked(m, "00", "01", "-y"));
-    EXPECT_GT(disassembly_trees(m), 0);
+    EXPECT_GT(disassembly_counts(m).trees, 0);
 }
 
 TEST(Ikea, SmallPiecesAreConnectedAndCanBeTakenApart) {
@@ -60,7 +47,7 @@ TEST(Ikea, SmallPiecesAreConnectedAndCanBeTakenApart) {
         const auto r = load(piece);
         EXPECT_EQ(r.report.components.size(), 1u);
         EXPECT_GT(r.report.contacts, 0u);
-        EXPECT_GT(disassembly_trees(r.model), 0);
+        EXPECT_GT(disassembly_counts(r.model).trees, 0);
     }
 }
 

@@ -3,12 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/feasibility.hpp"
 #include "aoplan/errors.hpp"
 #include "aoplan/import/mesh_import.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
 #include "import/geometry.hpp"
 
 namespace {
@@ -23,15 +19,6 @@ import::MeshImport run(std::vector<import::PartMesh> parts, double tolerance = 0
     o.tolerance = tolerance;
     o.directions = directions;
     return import::import_meshes(std::move(parts), o);
-}
-
-TreeCounts disassembly_counts(const Model& m) {
-    Feasibility f(m, std::nullopt);
-    AndOrGraph graph(f, Mode::disassembly);
-    graph.expand_all();
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    return TreeCounter(space).count(graph.root());
 }
 
 // A block with a blind hole [1,2]^2 x [1,3] in it, from boxes; `open_bottom` leaves out the
