@@ -27,6 +27,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(aoplan
   src/and_or_graph.cpp
+  src/cost_model.cpp
   src/diagnosis.cpp
   src/feasibility.cpp
   src/goal_set.cpp
@@ -36,18 +37,23 @@ add_library(aoplan
   src/pieces.cpp
   src/plan.cpp
   src/replace_part.cpp
+  src/repair_ranker.cpp
+  src/repair_state.cpp
   src/requirement.cpp
   src/search_space.cpp
+  src/sequence_search.cpp
   src/solution_tree.cpp
   src/split_enumerator.cpp
   src/tree_counter.cpp
   src/tree_enumerator.cpp
+  src/tree_ranker.cpp
   src/io/dot_writer.cpp
+  src/io/json_reader.cpp
   src/io/json_writer.cpp
   src/io/model_loader.cpp
   src/io/text_writer.cpp
 )
-target_include_directories(aoplan PUBLIC include)
+target_include_directories(aoplan PUBLIC include PRIVATE src)
 target_link_libraries(aoplan PUBLIC nlohmann_json::nlohmann_json fmt::fmt PkgConfig::GMPXX)
 
 # Importing models from interference matrices and part meshes (DESIGN §10): a library of its

@@ -13,6 +13,11 @@
 #include <fmt/format.h>
 
 #include "aoplan/and_or_graph.hpp"
+#include "aoplan/cost_model.hpp"
+#include "aoplan/deadline.hpp"
+#include "aoplan/repair_ranker.hpp"
+#include "aoplan/sequence_search.hpp"
+#include "aoplan/tree_ranker.hpp"
 #include "aoplan/diagnosis.hpp"
 #include "aoplan/errors.hpp"
 #include "aoplan/feasibility.hpp"
@@ -21,6 +26,7 @@
 #include "aoplan/io/model_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
 #include "aoplan/model_check.hpp"
+#include "aoplan/repair_state.hpp"
 #include "aoplan/replace_part.hpp"
 #include "aoplan/search_space.hpp"
 #include "aoplan/tree_counter.hpp"
@@ -43,13 +49,24 @@ struct Options {
     bool json = false;
     bool jsonl = false;
     long long limit = -1;
-    std::string part;
+    std::vector<std::string> parts;
     std::string spares;
     bool modules = false;
     bool count = false;
     std::string draw;
     std::string graph_format = "dot";
     std::string output;
+    std::string state;
+    std::string criterion = "time";
+    bool best = false;
+    long long top = 0;
+    double time_limit = 0;  // seconds; 0: none
+
+    [[nodiscard]] bool ranking() const { return best || top > 0; }
+    [[nodiscard]] std::size_t wanted() const { return best ? 1 : static_cast<std::size_t>(top); }
+    [[nodiscard]] Deadline deadline() const {
+        return time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline();
+    }
 
     [[nodiscard]] Format format() const { return jsonl ? Format::jsonl : json ? Format::json : Format::text; }
     [[nodiscard]] Mode parsed_mode() const { return mode == "disassembly" ? Mode::disassembly : Mode::assembly; }
@@ -62,6 +79,7 @@ struct Loaded {
     explicit Loaded(const Options& o)
         : model(load_model(o.model)),
           feasibility(model, o.resources.empty() ? model.resources : std::optional<Resources>(load_resources(o.resources))) {}
+    Loaded(Model m, std::optional<Resources> resources) : model(std::move(m)), feasibility(model, std::move(resources)) {}
     Model model;
     Feasibility feasibility;
 };
@@ -114,6 +132,56 @@ void write_drawing(const Model& model, const Drawing& drawing, const std::string
     out.stream() << dot.str();
 }
 
+// Ranked plans (--best, --top K) in the shapes of DESIGN §9. `part` is null for full plans.
+template <class Plan>
+struct Ranked {
+    Plan plan;
+    PlanCost cost;
+};
+
+template <class Plan>
+int write_ranked(const Options& o, const Model& model, const nlohmann::json* part, const std::vector<Ranked<Plan>>& plans,
+                 bool proven_optimal) {
+    const Criterion c = *parse_criterion(o.criterion);
+    if (o.json) {
+        nlohmann::json doc = nlohmann::json::object();
+        if (part) doc["part"] = *part;
+        doc["criterion"] = to_string(c);
+        doc["proven_optimal"] = proven_optimal;
+        if (o.best) {
+            doc["cost"] = plans.front().cost.total;
+            doc["breakdown"] = to_json(plans.front().cost);
+            doc["plan"] = to_json(model, plans.front().plan);
+        } else {
+            doc["plans"] = nlohmann::json::array();
+            for (const auto& p : plans)
+                doc["plans"].push_back({{"cost", p.cost.total}, {"breakdown", to_json(p.cost)}, {"plan", to_json(model, p.plan)}});
+        }
+        std::cout << doc.dump() << '\n';
+        return 0;
+    }
+    for (std::size_t k = 0; k < plans.size(); ++k) {
+        if (k) std::cout << '\n';
+        write_text(std::cout, model, plans[k].plan, k + 1);
+        write_text(std::cout, plans[k].cost, model.costs, proven_optimal);
+    }
+    if (!o.best && plans.size() < o.wanted())
+        std::cout << fmt::format("\n({} plan{} in all)\n", plans.size(), plans.size() == 1 ? "" : "s");
+    return 0;
+}
+
+// The plan's trees over the AND/OR graph: the whole graph only while it stays readable.
+void draw_plan(const Loaded& l, const RepairPlan& plan, const std::string& path) {
+    AndOrGraph graph(l.feasibility, Mode::assembly);
+    if (l.model.part_count() <= 8) graph.expand_all();
+    Drawing drawing = graph.node_count() > 1 ? drawing_of(graph, "") : Drawing{};
+    drawing.title = fmt::format("replace {} in {}", l.model.label(plan.faulty, ", "), title_of(l.model));
+    highlight(drawing, plan.disassembly, "disassembly", "firebrick");
+    highlight(drawing, plan.reassembly, "reassembly", "royalblue");
+    const bool svg = path.size() < 4 || path.substr(path.size() - 4) != ".dot";
+    write_drawing(l.model, drawing, path, svg);
+}
+
 int run_check(const Options& o) {
     Loaded l(o);
     const Model& m = l.model;
@@ -157,8 +225,39 @@ int run_count(const Options& o) {
     return 0;
 }
 
+int rank_full_plans(const Options& o, const Loaded& l) {
+    const Criterion c = *parse_criterion(o.criterion);
+    const Mode mode = o.parsed_mode();
+    const CostModel costs(l.feasibility);
+    std::vector<Ranked<AssemblyPlan>> plans;
+    bool proven = true;
+    AndOrGraph graph(l.feasibility, mode);
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    if (c == Criterion::changes) {
+        AssemblySequenceResult r = best_assembly_sequences(l.feasibility, mode, costs, o.wanted(), o.deadline());
+        proven = r.proven_optimal;
+        for (auto& p : r.plans) plans.push_back({std::move(p.plan), std::move(p.cost)});
+    } else {
+        TreeRanker ranker(space, [&](const PartSet& a, const PartSet& b) { return costs.task_weight(a, b, mode, c); },
+                          c == Criterion::makespan ? Combine::max : Combine::sum);
+        for (std::size_t k = 0; k < o.wanted() && ranker.cost(graph.root(), k); ++k) {
+            AssemblyPlan plan{mode, task_steps(ranker.tree(graph.root(), k), graph)};
+            PlanCost cost = evaluate(plan, c, costs);
+            plans.push_back({std::move(plan), std::move(cost)});
+        }
+    }
+    if (plans.empty()) {
+        std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
+                                 explain_no_solution(space, graph.root()));
+        return no_plan;
+    }
+    return write_ranked(o, l.model, nullptr, plans, proven);
+}
+
 int run_plan(const Options& o) {
     Loaded l(o);
+    if (o.ranking()) return rank_full_plans(o, l);
     AndOrGraph graph(l.feasibility, o.parsed_mode());
     SinglePartGoals goals;
     SearchSpace space(graph, goals);
@@ -190,21 +289,44 @@ int run_plan(const Options& o) {
     return 0;
 }
 
+PartSet part_list(const Model& model, const std::string& ids, const std::string& option) {
+    PartSet out;
+    std::stringstream list(ids);
+    for (std::string id; std::getline(list, id, ',');)
+        if (!id.empty()) out.insert(part_named(model, id, option));
+    return out;
+}
+
+int run_repair(const Options& o, const Loaded& l, const RepairRequest& request);
+
 int run_replace(const Options& o) {
     Loaded l(o);
     RepairRequest request;
-    request.faulty.insert(part_named(l.model, o.part, "--part"));
-    std::stringstream spares(o.spares);
-    for (std::string id; std::getline(spares, id, ',');)
-        if (!id.empty()) request.extra_spares.insert(part_named(l.model, id, "--spares"));
+    for (const std::string& id : o.parts) request.faulty.insert(part_named(l.model, id, "--part"));
+    if (request.faulty.empty()) throw InputError("command line", "--part", "no faulty part given");
+    request.extra_spares = part_list(l.model, o.spares, "--spares");
     request.use_modules = o.modules;
+    return run_repair(o, l, request);
+}
+
+int run_replan(const Options& o) {
+    const Model original = load_model(o.model);
+    const RepairState state = load_state(o.state, original);
+    std::optional<Resources> in_force =
+        o.resources.empty() ? original.resources : std::optional<Resources>(load_resources(o.resources));
+    Loaded l(model_now(original, state), resources_now(in_force, state));
+    forbid_failed(l.feasibility, state);
+    return run_repair(o, l, request_from(state, part_list(l.model, o.spares, "--spares"), o.modules));
+}
+
+int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) {
     const std::string part = l.model.label(request.faulty, ",");
 
     if (o.count) {
         ReplacePart repair(l.feasibility, request);
         const RepairCounts c = repair.count();
         if (o.json)
-            std::cout << json_object({json_string("part", part), json_count("disassembly_trees", c.disassembly_trees),
+            std::cout << json_object({{"part", faulty_json(l.model, request.faulty).dump()}, json_count("disassembly_trees", c.disassembly_trees),
                                       json_count("plans", c.plans), json_count("sequences", c.sequences)})
                       << '\n';
         else
@@ -218,9 +340,35 @@ int run_replace(const Options& o) {
     }
 
     ReplacePart repair(l.feasibility, request);
+    if (o.ranking()) {
+        const Criterion c = *parse_criterion(o.criterion);
+        const CostModel costs(l.feasibility);
+        std::vector<Ranked<RepairPlan>> plans;
+        bool proven = true;
+        if (c == Criterion::changes) {
+            SequenceSearchResult r = best_repair_sequences(repair, costs, o.wanted(), o.deadline());
+            proven = r.proven_optimal;
+            for (auto& p : r.plans) plans.push_back({std::move(p.plan), std::move(p.cost)});
+        } else {
+            RepairRanker ranker(repair, costs, c);
+            while (plans.size() < o.wanted()) {
+                auto p = ranker.next();
+                if (!p) break;
+                plans.push_back({std::move(p->plan), std::move(p->cost)});
+            }
+        }
+        if (plans.empty()) {
+            std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
+            return no_plan;
+        }
+        const nlohmann::json faulty = faulty_json(l.model, request.faulty);
+        const int status = write_ranked(o, l.model, &faulty, plans, proven);
+        if (!o.draw.empty()) draw_plan(l, plans.front().plan, o.draw);
+        return status;
+    }
     const Format format = o.format();
     std::ostream& out = std::cout;
-    if (format == Format::json) out << "{\"part\": " << nlohmann::json(part).dump() << ", \"plans\": [";
+    if (format == Format::json) out << "{\"part\": " << faulty_json(l.model, request.faulty).dump() << ", \"plans\": [";
     std::size_t listed = 0;
     std::optional<RepairPlan> first;
     while (o.within_limit(listed)) {
@@ -243,17 +391,7 @@ int run_replace(const Options& o) {
         std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
         return no_plan;
     }
-    if (!o.draw.empty() && first) {
-        // The whole graph is drawn only while it stays readable; otherwise just the plan.
-        AndOrGraph graph(l.feasibility, Mode::assembly);
-        if (l.model.part_count() <= 8) graph.expand_all();
-        Drawing drawing = graph.node_count() > 1 ? drawing_of(graph, "") : Drawing{};
-        drawing.title = fmt::format("replace {} in {}: plan 1", part, title_of(l.model));
-        highlight(drawing, first->disassembly, "disassembly", "firebrick");
-        highlight(drawing, first->reassembly, "reassembly", "royalblue");
-        const bool svg = o.draw.size() < 4 || o.draw.substr(o.draw.size() - 4) != ".dot";
-        write_drawing(l.model, drawing, o.draw, svg);
-    }
+    if (!o.draw.empty() && first) draw_plan(l, *first, o.draw);
     return 0;
 }
 
@@ -286,6 +424,14 @@ int main(int argc, char** argv) {
     auto resources_opt = [&](CLI::App* c) {
         c->add_option("--resources", o.resources, "resources file (default: the model's resources)");
     };
+    auto ranking_opts = [&](CLI::App* c) {
+        c->add_option("--criterion", o.criterion, "tasks, time, makespan or changes (default: time)")
+            ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
+        auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
+        c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
+        c->add_option("--time-limit", o.time_limit, "seconds the changes search may take (then: best found)")
+            ->check(CLI::NonNegativeNumber);
+    };
     auto output_format = [&](CLI::App* c, bool lines) {
         auto* j = c->add_flag("--json", o.json, "one JSON document");
         if (lines) c->add_flag("--jsonl", o.jsonl, "one JSON plan per line, streamed")->excludes(j);
@@ -302,18 +448,34 @@ int main(int argc, char** argv) {
     mode_opt(plan);
     resources_opt(plan);
     plan->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
+    ranking_opts(plan);
     output_format(plan, true);
 
     auto* replace = app.add_subcommand("replace", "plan the replacement of a faulty part (REPLACE-PART)");
     model_arg(replace);
-    replace->add_option("--part", o.part, "the faulty part")->required();
+    replace->add_option("--part", o.parts, "the faulty part; repeat it, or separate by commas, for several")
+        ->required()
+        ->delimiter(',');
     replace->add_option("--spares", o.spares, "more spared parts, comma separated");
     replace->add_flag("--modules", o.modules, "stop at spared subassemblies and spare modules");
     resources_opt(replace);
     replace->add_flag("--count", o.count, "count plans instead of listing them");
     replace->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
     replace->add_option("--draw", o.draw, "draw the first plan on the AND/OR graph (SVG, or DOT if FILE ends in .dot)");
+    ranking_opts(replace);
     output_format(replace, true);
+
+    auto* replan = app.add_subcommand("replan", "continue a repair from where the work stands (a state file)");
+    model_arg(replan);
+    replan->add_option("--state", o.state, "the state file: bench, faulty parts, what changed")->required();
+    replan->add_option("--spares", o.spares, "more spared parts, comma separated");
+    replan->add_flag("--modules", o.modules, "stop at spared subassemblies and spare modules");
+    resources_opt(replan);
+    replan->add_flag("--count", o.count, "count plans instead of listing them");
+    replan->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
+    replan->add_option("--draw", o.draw, "draw the first plan on the AND/OR graph");
+    ranking_opts(replan);
+    output_format(replan, true);
 
     auto* graph = app.add_subcommand("graph", "draw or export the AND/OR graph");
     model_arg(graph);
@@ -342,6 +504,7 @@ int main(int argc, char** argv) {
         if (*count) return run_count(o);
         if (*plan) return run_plan(o);
         if (*replace) return run_replace(o);
+        if (*replan) return run_replan(o);
         if (*graph) return run_graph(o);
         if (*check) return run_check(o);
     } catch (const InputError& e) {

@@ -48,6 +48,8 @@ Feasibility::Feasibility(const Model& model, std::optional<Resources> resources)
         annotations_[model.tasks[k].first | model.tasks[k].second].push_back(k);
 }
 
+void Feasibility::forbid(const PartSet& a, const PartSet& b, Mode mode) { forbidden_[a | b].emplace_back(a, mode); }
+
 bool Feasibility::connected(const PartSet& s) const {
     if (s.empty()) return false;
     PartSet reached = PartSet::single(s.lowest());
@@ -110,6 +112,12 @@ std::vector<std::size_t> Feasibility::crossing_attachments(const PartSet& a, con
 Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const {
     const TaskAnnotation* note = annotation(a, b);
     if (note && note->feasible == false) return {VerdictKind::annotated_infeasible};
+    if (!forbidden_.empty()) {
+        auto it = forbidden_.find(a | b);
+        if (it != forbidden_.end())
+            for (const auto& [side, m] : it->second)
+                if (m == mode && (side == a || side == b)) return {VerdictKind::forbidden};
+    }
     if (!(note && note->feasible == true)) {
         bool free = false;
         for (DirectionIndex d = 0; d < blockers_.size() && !free; ++d) {
@@ -122,7 +130,8 @@ Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const 
     const auto& fit = attachment_fits_[index(mode)];
     for (std::size_t k = 0; k < attachment_parts_.size(); ++k) {
         if (!attachment_parts_[k].intersects(a) || !attachment_parts_[k].intersects(b)) continue;
-        if (mode == Mode::disassembly && model_.attachments[k].permanent) return {VerdictKind::permanent, k};
+        const Attachment& at = model_.attachments[k];
+        if (mode == Mode::disassembly && (at.permanent || at.seized)) return {VerdictKind::permanent, k};
         if (!fit[k]) return {VerdictKind::resources, k};
     }
     // Each requirement of the union fits iff every part of it fits, so checking the annotation
@@ -158,6 +167,7 @@ std::string Feasibility::explain(const PartSet& a, const PartSet& b, Mode mode) 
         case VerdictKind::not_admissible: return "not two subassemblies";
         case VerdictKind::annotated_infeasible:
             return fmt::format("the model declares it infeasible ({})", annotation(a, b)->place);
+        case VerdictKind::forbidden: return "it failed before and is not retried";
         case VerdictKind::blocked: {
             const bool a_moves = a.size() <= b.size();
             const PartSet& moving = a_moves ? a : b;
@@ -173,6 +183,7 @@ std::string Feasibility::explain(const PartSet& a, const PartSet& b, Mode mode) 
         }
         case VerdictKind::permanent: {
             const Attachment& at = model_.attachments[v.attachment];
+            if (at.seized) return fmt::format("it must release {}, which is seized", at.id);
             return fmt::format("it would break the permanent {} {}", at.type.empty() ? "attachment" : at.type, at.id);
         }
         case VerdictKind::resources: {

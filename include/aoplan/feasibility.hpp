@@ -17,7 +17,7 @@
 namespace aoplan {
 
 // Why a split is, or is not, a task.
-enum class VerdictKind { task, not_admissible, annotated_infeasible, blocked, permanent, resources };
+enum class VerdictKind { task, not_admissible, annotated_infeasible, forbidden, blocked, permanent, resources };
 
 struct Verdict {
     VerdictKind kind = VerdictKind::task;
@@ -46,6 +46,9 @@ class Feasibility {
 public:
     // `resources`: the resources in force, or none (then every requirement fits).
     Feasibility(const Model& model, std::optional<Resources> resources);
+
+    // Rules a task out in one mode: replanning after it failed (it is not retried).
+    void forbid(const PartSet& a, const PartSet& b, Mode mode);
 
     [[nodiscard]] const Model& model() const { return model_; }
     [[nodiscard]] const std::optional<Resources>& resources() const { return resources_; }
@@ -85,6 +88,7 @@ private:
     std::vector<bool> attachment_fits_[2];  // [mode][attachment]
     std::unordered_set<PartSet> unstable_;
     std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
+    std::unordered_map<PartSet, std::vector<std::pair<PartSet, Mode>>> forbidden_;  // by the split node
 };
 
 }  // namespace aoplan

@@ -70,6 +70,9 @@ struct Attachment {
     std::string type;
     std::vector<PartIndex> parts;
     bool permanent = false;
+    // Replanning: found seized during the work, so it cannot be released now (never read from a
+    // model file).
+    bool seized = false;
     ModeRequirements requirements;
     ModeTimes time;
 };

@@ -54,6 +54,20 @@ json to_json(const Model& model, const AssemblyPlan& plan) {
     return {{"mode", to_string(plan.mode)}, {"tasks", tasks_json(model, plan.tasks)}};
 }
 
+json to_json(const PlanCost& c) {
+    json out = {{"criterion", to_string(c.criterion)},
+                {"total", c.total},
+                {"disassembly", c.disassembly_times},
+                {"replacement", c.replacement_costs},
+                {"reassembly", c.reassembly_times},
+                {"critical_path", c.critical_path}};
+    if (c.criterion == Criterion::changes) {
+        out["tool_changes"] = c.tool_changes;
+        out["direction_changes"] = c.direction_changes;
+    }
+    return out;
+}
+
 JsonField json_string(const std::string& key, const std::string& value) { return {key, json(value).dump()}; }
 JsonField json_count(const std::string& key, const Count& value) { return {key, value.get_str()}; }
 

@@ -1,9 +1,7 @@
 #include "aoplan/io/model_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -11,195 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/errors.hpp"
+#include "io/json_reader.hpp"
 
 namespace aoplan {
 namespace {
 
 using json = nlohmann::json;
-
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, "", "cannot read the file");
-    return text.str();
-}
-
-std::string line_column(const std::string& text, std::size_t byte) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return fmt::format("line {}, column {}", line, column);
-}
-
-std::string escape_pointer_token(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
-    }
-    return out;
-}
-
-// JSON permits repeated keys and keeps the last; in a model a repeated key is almost always a
-// mistake that would silently drop data, so it is refused. nlohmann's parser callback sees
-// keys but not their place, so the place is tracked here as a JSON pointer.
-class DuplicateKeyFinder {
-public:
-    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-        switch (event) {
-            case json::parse_event_t::object_start: frames_.push_back({false, 0, {}, {}}); break;
-            case json::parse_event_t::array_start: frames_.push_back({true, 0, {}, {}}); break;
-            case json::parse_event_t::key: {
-                Frame& top = frames_.back();
-                top.key = parsed.get<std::string>();
-                if (!top.keys.insert(top.key).second && duplicate_.empty()) duplicate_ = pointer();
-                break;
-            }
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                frames_.pop_back();
-                element_done();
-                break;
-            case json::parse_event_t::value: element_done(); break;
-        }
-        return true;
-    }
-    [[nodiscard]] const std::string& duplicate() const { return duplicate_; }
-
-private:
-    struct Frame {
-        bool is_array;
-        std::size_t index;
-        std::string key;
-        std::set<std::string> keys;
-    };
-    void element_done() {
-        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
-    }
-    std::string pointer() const {
-        std::string out;
-        for (const Frame& f : frames_) out += "/" + (f.is_array ? std::to_string(f.index) : escape_pointer_token(f.key));
-        return out;
-    }
-    std::vector<Frame> frames_;
-    std::string duplicate_;
-};
-
-json parse_json(const std::string& text, const std::string& file) {
-    DuplicateKeyFinder finder;
-    json doc;
-    try {
-        doc = json::parse(text, std::ref(finder));
-    } catch (const json::parse_error& e) {
-        // e.what() carries nlohmann's own prefix; keep only the description after "error: ".
-        std::string what = e.what();
-        const auto at = what.find("error: ");
-        if (at != std::string::npos) what = what.substr(at + 7);
-        throw InputError(file, line_column(text, e.byte == 0 ? 0 : e.byte - 1), "JSON syntax error: " + what);
-    }
-    if (!finder.duplicate().empty()) throw InputError(file, finder.duplicate(), "duplicate key");
-    return doc;
-}
-
-// Walks a parsed document, keeping the file name for messages. Each function takes the
-// value and its JSON pointer.
-class Reader {
-public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void fail(const std::string& place, const std::string& what) const {
-        throw InputError(file_, place.empty() ? "/" : place, what);
-    }
-
-    void require_object(const json& j, const std::string& at, std::initializer_list<const char*> allowed) const {
-        if (!j.is_object()) fail(at, "expected an object");
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            bool known = false;
-            for (const char* k : allowed) known = known || it.key() == k;
-            if (!known) {
-                std::string keys;
-                for (const char* k : allowed) keys += (keys.empty() ? "" : ", ") + std::string(k);
-                fail(at + "/" + escape_pointer_token(it.key()), "unknown key \"" + it.key() + "\" (allowed: " + keys + ")");
-            }
-        }
-    }
-    const json& require_array(const json& j, const std::string& at) const {
-        if (!j.is_array()) fail(at, "expected an array");
-        return j;
-    }
-    std::string require_string(const json& j, const std::string& at) const {
-        if (!j.is_string()) fail(at, "expected a string");
-        return j.get<std::string>();
-    }
-    double require_number(const json& j, const std::string& at) const {
-        if (!j.is_number()) fail(at, "expected a number");
-        const double v = j.get<double>();
-        if (!std::isfinite(v)) fail(at, "expected a finite number");
-        return v;
-    }
-    bool require_bool(const json& j, const std::string& at) const {
-        if (!j.is_boolean()) fail(at, "expected true or false");
-        return j.get<bool>();
-    }
-
-    Requirement requirement(const json& j, const std::string& at) const {
-        if (!j.is_object()) fail(at, "expected an object of tools and quantities");
-        Requirement r;
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            const std::string place = at + "/" + escape_pointer_token(it.key());
-            if (it.key() == "tools") {
-                require_array(*it, place);
-                for (std::size_t k = 0; k < it->size(); ++k) {
-                    const std::string tool = require_string((*it)[k], place + "/" + std::to_string(k));
-                    if (tool.empty()) fail(place + "/" + std::to_string(k), "empty tool name");
-                    if (!r.tools.insert(tool).second) fail(place + "/" + std::to_string(k), "tool \"" + tool + "\" listed twice");
-                }
-            } else {
-                if (it.key().empty()) fail(place, "empty quantity name");
-                const double v = require_number(*it, place);
-                if (v < 0) fail(place, fmt::format("negative quantity {} {:g}", it.key(), v));
-                r.quantities[it.key()] = v;
-            }
-        }
-        return r;
-    }
-
-    ModeRequirements mode_requirements(const json& j, const std::string& at) const {
-        require_object(j, at, {"assembly", "disassembly"});
-        ModeRequirements r;
-        if (j.contains("assembly")) r.assembly = requirement(j["assembly"], at + "/assembly");
-        if (j.contains("disassembly")) r.disassembly = requirement(j["disassembly"], at + "/disassembly");
-        return r;
-    }
-
-    double seconds(const json& j, const std::string& at) const {
-        const double v = require_number(j, at);
-        if (v < 0) fail(at, fmt::format("negative time {:g}", v));
-        return v;
-    }
-
-    // {"assembly": s, "disassembly": s}, either optional, starting from `defaults`.
-    ModeTimes mode_times(const json& j, const std::string& at, ModeTimes defaults = {}) const {
-        require_object(j, at, {"assembly", "disassembly"});
-        if (j.contains("assembly")) defaults.assembly = seconds(j["assembly"], at + "/assembly");
-        if (j.contains("disassembly")) defaults.disassembly = seconds(j["disassembly"], at + "/disassembly");
-        return defaults;
-    }
-
-    const std::string& file() const { return file_; }
-
-private:
-    std::string file_;
-};
+using io::escape_pointer_token;
+using io::parse_json;
+using io::read_file;
+using io::Reader;
 
 class ModelParser {
 public:

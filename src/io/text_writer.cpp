@@ -80,4 +80,32 @@ void write_text(std::ostream& out, const Model& model, const AssemblyPlan& plan,
     for (const TaskStep& t : plan.tasks) write_task(out, model, t, ++step);
 }
 
+namespace {
+std::string times(const std::vector<double>& v) {
+    std::string out;
+    double total = 0;
+    for (double x : v) {
+        out += (out.empty() ? "" : " + ") + fmt::format("{:g}", x);
+        total += x;
+    }
+    if (v.size() > 1) out += fmt::format(" = {:g}", total);
+    return out.empty() ? "0" : out;
+}
+}  // namespace
+
+void write_text(std::ostream& out, const PlanCost& cost, const Costs& costs, bool proven_optimal) {
+    const bool counting = cost.criterion == Criterion::tasks;
+    const char* unit = counting ? (cost.total == 1 ? " task" : " tasks") : " s";
+    out << fmt::format("  Cost ({}): {:g}{}{}\n", to_string(cost.criterion), cost.total, unit,
+                       proven_optimal ? "" : "  (not proven optimal: the time limit stopped the search)");
+    if (counting) return;
+    out << fmt::format("    disassembly: {} s; replacement: {} s; reassembly: {} s\n", times(cost.disassembly_times),
+                       times(cost.replacement_costs), times(cost.reassembly_times));
+    if (cost.criterion == Criterion::changes)
+        out << fmt::format("    tool changes: {} x {:g} s; direction changes: {} x {:g} s\n", cost.tool_changes,
+                           costs.tool_change, cost.direction_changes, costs.direction_change);
+    if (cost.criterion == Criterion::makespan)
+        out << "    (the critical path: independent subassemblies are worked on in parallel)\n";
+}
+
 }  // namespace aoplan

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/and_or_graph.hpp"
+#include "aoplan/cost_model.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/plan.hpp"
 #include "aoplan/tree_counter.hpp"
@@ -21,6 +22,7 @@ namespace aoplan {
 [[nodiscard]] nlohmann::json faulty_json(const Model& model, const PartSet& faulty);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const RepairPlan& plan);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const AssemblyPlan& plan);
+[[nodiscard]] nlohmann::json to_json(const PlanCost& cost);
 
 // One flat JSON object of string and exact integer fields, in the given order.
 using JsonField = std::pair<std::string, std::string>;  // value already JSON text

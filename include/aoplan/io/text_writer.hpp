@@ -4,6 +4,7 @@
 
 #include <ostream>
 
+#include "aoplan/cost_model.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/plan.hpp"
 
@@ -11,5 +12,7 @@ namespace aoplan {
 
 void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number);
 void write_text(std::ostream& out, const Model& model, const AssemblyPlan& plan, std::size_t number);
+// "Cost (time): 23 s" and its breakdown: task times, replacements, tool and direction changes.
+void write_text(std::ostream& out, const PlanCost& cost, const Costs& costs, bool proven_optimal);
 
 }  // namespace aoplan

@@ -1,0 +1,134 @@
+#include "aoplan/cost_model.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace aoplan {
+
+const char* to_string(Criterion c) {
+    switch (c) {
+        case Criterion::tasks: return "tasks";
+        case Criterion::time: return "time";
+        case Criterion::makespan: return "makespan";
+        case Criterion::changes: return "changes";
+    }
+    return "";
+}
+
+std::optional<Criterion> parse_criterion(const std::string& name) {
+    for (Criterion c : {Criterion::tasks, Criterion::time, Criterion::makespan, Criterion::changes})
+        if (name == to_string(c)) return c;
+    return std::nullopt;
+}
+
+double CostModel::task_time(const PartSet& a, const PartSet& b, Mode mode) const {
+    const Model& model = feasibility_.model();
+    double t = costs_.task[mode];
+    for (std::size_t k : feasibility_.crossing_attachments(a, b)) t += model.attachments[k].time[mode];
+    if (const TaskAnnotation* note = feasibility_.annotation(a, b)) t += note->time[mode];
+    return t;
+}
+
+double CostModel::replacement_cost(const Replacement& r, Criterion c) const {
+    if (c == Criterion::tasks) return 0;
+    const double pieces = r.kind == ReplacementKind::rebuilt_from_spares ? static_cast<double>(r.piece.size()) : 1.0;
+    return pieces * costs_.replace;
+}
+
+namespace {
+
+// The longest chain of dependent tasks. Disassembly: each task waits for the one that made its
+// subassembly. Assembly: each waits for the tasks that made both its inputs.
+double critical_path(const std::vector<TaskStep>& steps, const std::vector<double>& times, Mode mode) {
+    std::map<PartSet, double> done;  // when a subassembly is ready
+    double longest = 0;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        const TaskDetails& t = steps[k].details;
+        double start = 0;
+        if (mode == Mode::disassembly) {
+            auto it = done.find(steps[k].node);
+            if (it != done.end()) start = it->second;
+        } else {
+            for (const PartSet* input : {&t.moving, &t.fixed}) {
+                auto it = done.find(*input);
+                if (it != done.end()) start = std::max(start, it->second);
+            }
+        }
+        const double end = start + times[k];
+        if (mode == Mode::disassembly) {
+            done[t.moving] = end;
+            done[t.fixed] = end;
+        } else {
+            done[steps[k].node] = end;
+        }
+        longest = std::max(longest, end);
+    }
+    return longest;
+}
+
+struct Sequence {
+    std::vector<const TaskStep*> steps;
+    std::vector<double> times;
+};
+
+void count_changes(const Sequence& seq, const Feasibility& f, PlanCost& cost) {
+    for (std::size_t k = 1; k < seq.steps.size(); ++k) {
+        const TaskDetails& a = seq.steps[k - 1]->details;
+        const TaskDetails& b = seq.steps[k]->details;
+        if (a.requirement.tools != b.requirement.tools) ++cost.tool_changes;
+        // A task with no free direction (declared feasible) has no direction to change from.
+        if (!a.directions.empty() && !b.directions.empty() &&
+            f.model().directions[a.directions[0]].name != f.model().directions[b.directions[0]].name)
+            ++cost.direction_changes;
+    }
+}
+
+double sum(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s;
+}
+
+std::vector<double> times_of(const std::vector<TaskStep>& steps, const CostModel& costs, Criterion c) {
+    std::vector<double> out;
+    for (const TaskStep& s : steps) out.push_back(costs.task_weight(s.details.moving, s.details.fixed, s.details.mode, c));
+    return out;
+}
+
+}  // namespace
+
+PlanCost evaluate(const RepairPlan& plan, Criterion criterion, const CostModel& costs) {
+    PlanCost out;
+    out.criterion = criterion;
+    const Criterion timing = criterion == Criterion::tasks ? Criterion::tasks : Criterion::time;
+    out.disassembly_times = times_of(plan.disassembly, costs, timing);
+    out.reassembly_times = times_of(plan.reassembly, costs, timing);
+    for (const Replacement& r : plan.replacements) out.replacement_costs.push_back(costs.replacement_cost(r, timing));
+    const double replacing = sum(out.replacement_costs);
+    out.critical_path = critical_path(plan.disassembly, out.disassembly_times, Mode::disassembly) + replacing +
+                        critical_path(plan.reassembly, out.reassembly_times, Mode::assembly);
+    switch (criterion) {
+        case Criterion::tasks:
+        case Criterion::time: out.total = sum(out.disassembly_times) + replacing + sum(out.reassembly_times); break;
+        case Criterion::makespan: out.total = out.critical_path; break;
+        case Criterion::changes: {
+            Sequence seq;
+            for (const TaskStep& s : plan.disassembly) seq.steps.push_back(&s);
+            for (const TaskStep& s : plan.reassembly) seq.steps.push_back(&s);
+            count_changes(seq, costs.feasibility(), out);
+            out.total = sum(out.disassembly_times) + replacing + sum(out.reassembly_times) +
+                        static_cast<double>(out.tool_changes) * costs.costs().tool_change +
+                        static_cast<double>(out.direction_changes) * costs.costs().direction_change;
+            break;
+        }
+    }
+    return out;
+}
+
+PlanCost evaluate(const AssemblyPlan& plan, Criterion criterion, const CostModel& costs) {
+    RepairPlan as_repair;
+    (plan.mode == Mode::assembly ? as_repair.reassembly : as_repair.disassembly) = plan.tasks;
+    return evaluate(as_repair, criterion, costs);
+}
+
+}  // namespace aoplan

@@ -1,0 +1,111 @@
+#include "io/json_reader.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace aoplan::io {
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError(path, "", "cannot read the file");
+    return text.str();
+}
+
+namespace {
+
+std::string line_column(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return fmt::format("line {}, column {}", line, column);
+}
+
+}  // namespace
+
+std::string escape_pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+namespace {
+
+// JSON permits repeated keys and keeps the last; in a model a repeated key is almost always a
+// mistake that would silently drop data, so it is refused. nlohmann's parser callback sees
+// keys but not their place, so the place is tracked here as a JSON pointer.
+class DuplicateKeyFinder {
+public:
+    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start: frames_.push_back({false, 0, {}, {}}); break;
+            case json::parse_event_t::array_start: frames_.push_back({true, 0, {}, {}}); break;
+            case json::parse_event_t::key: {
+                Frame& top = frames_.back();
+                top.key = parsed.get<std::string>();
+                if (!top.keys.insert(top.key).second && duplicate_.empty()) duplicate_ = pointer();
+                break;
+            }
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                element_done();
+                break;
+            case json::parse_event_t::value: element_done(); break;
+        }
+        return true;
+    }
+    [[nodiscard]] const std::string& duplicate() const { return duplicate_; }
+
+private:
+    struct Frame {
+        bool is_array;
+        std::size_t index;
+        std::string key;
+        std::set<std::string> keys;
+    };
+    void element_done() {
+        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    }
+    std::string pointer() const {
+        std::string out;
+        for (const Frame& f : frames_) out += "/" + (f.is_array ? std::to_string(f.index) : escape_pointer_token(f.key));
+        return out;
+    }
+    std::vector<Frame> frames_;
+    std::string duplicate_;
+};
+
+}  // namespace
+
+json parse_json(const std::string& text, const std::string& file) {
+    DuplicateKeyFinder finder;
+    json doc;
+    try {
+        doc = json::parse(text, std::ref(finder));
+    } catch (const json::parse_error& e) {
+        // e.what() carries nlohmann's own prefix; keep only the description after "error: ".
+        std::string what = e.what();
+        const auto at = what.find("error: ");
+        if (at != std::string::npos) what = what.substr(at + 7);
+        throw InputError(file, line_column(text, e.byte == 0 ? 0 : e.byte - 1), "JSON syntax error: " + what);
+    }
+    if (!finder.duplicate().empty()) throw InputError(file, finder.duplicate(), "duplicate key");
+    return doc;
+}
+
+}  // namespace aoplan::io
