@@ -23,13 +23,15 @@ aoplan_test(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aoplan_cli)
 
-# The brute-force reference: plain subset loops written from DESIGN §3-§4, sharing nothing with
+# The brute-force reference: plain subset loops written from DESIGN §3-§4 (and §9 costs), sharing nothing with
 # the engine but the model loader.
-add_library(aoplan_reference STATIC reference/brute_force.cpp reference/random_model.cpp)
+add_library(aoplan_reference STATIC reference/brute_force.cpp reference/cost_reference.cpp reference/random_model.cpp)
 target_link_libraries(aoplan_reference PUBLIC aoplan)
 target_include_directories(aoplan_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 aoplan_test(reference_test reference_test.cpp)
 target_link_libraries(reference_test PRIVATE aoplan_reference)
+aoplan_test(cost_reference_test cost_reference_test.cpp)
+target_link_libraries(cost_reference_test PRIVATE aoplan_reference)
 aoplan_test(engine_vs_reference_test engine_vs_reference_test.cpp)
 target_link_libraries(engine_vs_reference_test PRIVATE aoplan_reference)
 aoplan_test(part_set_test part_set_test.cpp)
