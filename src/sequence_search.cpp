@@ -54,14 +54,20 @@ struct Reassembly {
     PieceGoals goals;
     SearchSpace space;
     Stage stage;
+};
+
+// How one finished disassembly goes on: the replacements chosen, and the reassembly they lead
+// to (shared by every choice that leaves the same pieces).
+struct Transition {
     std::shared_ptr<const Disassembly> disassembly;
     std::vector<ReplacementKind> choice;
-    double replacing = 0;
+    int context = -1;
 };
 
 struct State {
     double g = 0;
-    int context = -1;  // -1: the first stage; otherwise the reassembly being built
+    int context = -1;     // -1: the first stage; otherwise the reassembly being built
+    int transition = -1;  // reassembly: the disassembly and replacements it follows
     std::vector<NodeId> open;
     std::vector<std::size_t> chosen;        // hyperarcs chosen in this stage, sorted
     std::vector<std::size_t> first_chosen;  // the first stage's, once it is done
@@ -133,7 +139,7 @@ public:
     }
 
     const State& state(std::size_t id) const { return states_[id]; }
-    const Reassembly& reassembly(int context) const { return *contexts_[static_cast<std::size_t>(context)]; }
+    const Transition& transition(int t) const { return transitions_[static_cast<std::size_t>(t)]; }
     Stage& stage_of(const State& s) { return s.context < 0 ? first_ : contexts_[static_cast<std::size_t>(s.context)]->stage; }
 
 private:
@@ -142,7 +148,7 @@ private:
     }
 
     std::string key(const State& s) const {
-        std::string k = std::to_string(s.context) + "#";
+        std::string k = std::to_string(s.transition) + "#";
         append(k, s.open);
         append(k, s.chosen);
         append(k, s.first_chosen);
@@ -151,7 +157,7 @@ private:
         return k;
     }
     std::string identity(const State& s) const {
-        std::string k = std::to_string(s.context) + "#";
+        std::string k = std::to_string(s.transition) + "#";
         append(k, s.chosen);
         append(k, s.first_chosen);
         return k;
@@ -249,18 +255,20 @@ private:
             std::string pieces_key;
             for (const PartSet& p : pieces) pieces_key += std::to_string(p.hash()) + ":" + f_.model().label(p, ".") + ";";
             auto [it, inserted] = context_index_.emplace(pieces_key, static_cast<int>(contexts_.size()));
-            if (inserted) {
-                auto r = std::make_unique<Reassembly>(f_, pieces, costs_);
-                r->disassembly = d;
-                r->choice = choice;
-                r->replacing = replacing;
-                contexts_.push_back(std::move(r));
-            }
+            if (inserted) contexts_.push_back(std::make_unique<Reassembly>(f_, pieces, costs_));
             Reassembly& r = *contexts_[static_cast<std::size_t>(it->second)];
             if (r.space.solvable(r.graph.root())) {
+                // The same disassembly (its set of tasks) and choice is one transition, whatever
+                // the order the tasks were found in: plans are told apart by it.
+                std::string transition_key;
+                append(transition_key, s.chosen);
+                for (ReplacementKind kind : choice) transition_key += std::to_string(static_cast<int>(kind)) + ",";
+                auto [tr, fresh] = transition_index_.emplace(transition_key, static_cast<int>(transitions_.size()));
+                if (fresh) transitions_.push_back({d, choice, it->second});
                 State t;
                 t.g = s.g + replacing;
                 t.context = it->second;
+                t.transition = tr->second;
                 if (!r.space.is_goal(r.graph.root())) t.open.push_back(r.graph.root());
                 t.first_chosen = s.chosen;
                 t.junction = s.near;
@@ -306,6 +314,8 @@ private:
     std::unordered_map<std::string, double> best_g_;
     std::map<std::set<std::string>, int> tool_sets_;
     std::vector<std::unique_ptr<Reassembly>> contexts_;
+    std::vector<Transition> transitions_;
+    std::unordered_map<std::string, int> transition_index_;
     std::unordered_map<std::string, int> context_index_;
 };
 
@@ -362,7 +372,7 @@ SequenceSearchResult best_repair_sequences(ReplacePart& repair, const CostModel&
     for (std::size_t g : goals) {
         const State& s = search.state(g);
         Steps steps = steps_to(search, g, f);
-        const Reassembly& r = search.reassembly(s.context);
+        const Transition& r = search.transition(s.transition);
         Disassembly d = *r.disassembly;
         d.removed.clear();
         for (const TaskStep& t : steps.first) {

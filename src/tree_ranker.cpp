@@ -1,6 +1,7 @@
 #include "aoplan/tree_ranker.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace aoplan {
 
@@ -68,6 +69,7 @@ void TreeRanker::build(NodeId n, std::size_t k, SolutionTree& out) {
 }
 
 SolutionTree TreeRanker::tree(NodeId n, std::size_t k) {
+    if (!cost(n, k)) throw std::out_of_range("TreeRanker::tree: the node has fewer trees");
     SolutionTree t;
     build(n, k, t);
     return t;

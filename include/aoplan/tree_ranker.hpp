@@ -35,7 +35,7 @@ public:
 
     // The cost of the k-th cheapest tree of node n (k from 0), if n has that many trees.
     [[nodiscard]] std::optional<double> cost(NodeId n, std::size_t k);
-    // That tree; cost(n, k) must have a value.
+    // That tree (std::out_of_range when n has no k-th tree).
     [[nodiscard]] SolutionTree tree(NodeId n, std::size_t k);
 
 private:
