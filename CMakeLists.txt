@@ -73,6 +73,11 @@ add_library(aoplan_import
   src/import/triangle_mesh.cpp
 )
 target_link_libraries(aoplan_import PUBLIC aoplan Eigen3::Eigen PRIVATE fcl assimp::assimp)
+# Geometry in a Debug build is slow: optimise it under the sanitizers (still instrumented), so
+# that the sanitizer run of the tests stays short.
+if(AOPLAN_SANITIZE)
+  target_compile_options(aoplan_import PRIVATE -O2)
+endif()
 
 add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)

@@ -84,10 +84,10 @@ TEST_F(ImportCli, MeshesFromADirectory) {
         aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 1}, {1, 1, 1.5}));
     }
     write("parts/readme.txt", "not a mesh\n");
-    const Outcome r = run("import-meshes " + path("parts") + " --directions 26 -o " + path("m.json"));
+    const Outcome r = run("import-meshes " + path("parts") + " --directions 26 --tolerance 0.02 -o " + path("m.json"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("2 parts, 24 triangles"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("tolerance"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tolerance 0.02\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("1 contacts, 0 blocking entries, 26 directions"), std::string::npos) << r.out;
     const aoplan::Model m = aoplan::load_model(path("m.json"));
     ASSERT_EQ(m.part_count(), 2u);
@@ -97,7 +97,7 @@ TEST_F(ImportCli, MeshesFromADirectory) {
     EXPECT_EQ(run("check " + path("m.json")).status, 0);
     // The same import again writes the same file.
     const std::string first = slurp(path("m.json"));
-    ASSERT_EQ(run("import-meshes " + path("parts/base.obj") + " " + path("parts/top.obj") + " --directions 26 -o " + path("m.json")).status, 0);
+    ASSERT_EQ(run("import-meshes " + path("parts/base.obj") + " " + path("parts/top.obj") + " --directions 26 --tolerance 0.02 -o " + path("m.json")).status, 0);
     EXPECT_EQ(slurp(path("m.json")), first);
 }
 

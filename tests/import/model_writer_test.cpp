@@ -45,6 +45,7 @@ TEST(ModelWriter, MeshKeyAndCubeDirections) {
     // The six axes are the default and are left out.
     m.directions = axis_directions();
     m.opposite = opposites(m.directions);
+    m.contacts[0].free = std::vector<DirectionIndex>{0, 4};
     EXPECT_EQ(model_text(m).find("directions"), std::string::npos);
 }
 
