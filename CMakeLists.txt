@@ -31,6 +31,7 @@ add_library(aoplan
   src/diagnosis.cpp
   src/feasibility.cpp
   src/goal_set.cpp
+  src/graph_counter.cpp
   src/model.cpp
   src/model_check.cpp
   src/part_set.cpp
@@ -79,7 +80,7 @@ if(AOPLAN_SANITIZE)
   target_compile_options(aoplan_import PRIVATE -O2)
 endif()
 
-add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp)
+add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
 target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
 

@@ -31,7 +31,9 @@
 #include "aoplan/search_space.hpp"
 #include "aoplan/tree_counter.hpp"
 #include "aoplan/tree_enumerator.hpp"
+#include "aoplan/graph_counter.hpp"
 #include "import_commands.hpp"
+#include "limits.hpp"
 
 namespace {
 
@@ -61,11 +63,19 @@ struct Options {
     bool best = false;
     long long top = 0;
     double time_limit = 0;  // seconds; 0: none
+    std::string generator = "fast";
+    std::size_t max_nodes = 0;  // 0: none
 
     [[nodiscard]] bool ranking() const { return best || top > 0; }
     [[nodiscard]] std::size_t wanted() const { return best ? 1 : static_cast<std::size_t>(top); }
     [[nodiscard]] Deadline deadline() const {
         return time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline();
+    }
+
+    // Graph building: the split generator and the limits. The changes search keeps its own
+    // deadline (it returns the best plan found), so its graphs get none.
+    [[nodiscard]] GraphSettings graph_settings() const {
+        return cli::graph_settings(generator, max_nodes, time_limit, !(ranking() && criterion == "changes"));
     }
 
     [[nodiscard]] Format format() const { return jsonl ? Format::jsonl : json ? Format::json : Format::text; }
@@ -78,7 +88,9 @@ struct Options {
 struct Loaded {
     explicit Loaded(const Options& o)
         : model(load_model(o.model)),
-          feasibility(model, o.resources.empty() ? model.resources : std::optional<Resources>(load_resources(o.resources))) {}
+          feasibility(model, o.resources.empty() ? model.resources : std::optional<Resources>(load_resources(o.resources))) {
+        feasibility.set_graph_settings(o.graph_settings());
+    }
     Loaded(Model m, std::optional<Resources> resources) : model(std::move(m)), feasibility(model, std::move(resources)) {}
     Model model;
     Feasibility feasibility;
@@ -202,22 +214,23 @@ int run_check(const Options& o) {
 
 int run_count(const Options& o) {
     Loaded l(o);
-    AndOrGraph graph(l.feasibility, o.parsed_mode());
-    graph.expand_all();
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    const TreeCounts counts = TreeCounter(space).count(graph.root());
+    // One pass that keeps per node only its counts, never the hyperarcs (DESIGN §7).
+    const GraphCounts counts = count_full_graph(l.feasibility, o.parsed_mode());
+    cli::end_progress();
     if (o.json) {
-        std::cout << json_object({json_string("mode", o.mode), json_count("nodes", graph.node_count()),
-                                  json_count("hyperarcs", graph.hyperarc_count()), json_count("trees", counts.trees),
+        std::cout << json_object({json_string("mode", o.mode), json_count("nodes", counts.nodes),
+                                  json_count("hyperarcs", counts.hyperarcs), json_count("trees", counts.trees),
                                   json_count("sequences", counts.sequences)})
                   << '\n';
     } else {
         std::cout << fmt::format("mode: {}\nnodes: {}\nhyperarcs: {}\ntrees: {}\nsequences: {}\n", o.mode,
-                                 graph.node_count(), graph.hyperarc_count(), counts.trees.get_str(),
-                                 counts.sequences.get_str());
+                                 counts.nodes, counts.hyperarcs, counts.trees.get_str(), counts.sequences.get_str());
     }
     if (counts.trees == 0) {
+        // The diagnosis expands the graph lazily, from the root down to the dead ends.
+        AndOrGraph graph(l.feasibility, o.parsed_mode());
+        SinglePartGoals goals;
+        SearchSpace space(graph, goals);
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
                                  explain_no_solution(space, graph.root()));
         return no_plan;
@@ -315,6 +328,7 @@ int run_replan(const Options& o) {
     std::optional<Resources> in_force =
         o.resources.empty() ? original.resources : std::optional<Resources>(load_resources(o.resources));
     Loaded l(model_now(original, state), resources_now(in_force, state));
+    l.feasibility.set_graph_settings(o.graph_settings());
     forbid_failed(l.feasibility, state);
     return run_repair(o, l, request_from(state, part_list(l.model, o.spares, "--spares"), o.modules));
 }
@@ -397,8 +411,10 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
 
 int run_graph(const Options& o) {
     Loaded l(o);
+    check_memory_estimate(l.feasibility, o.parsed_mode(), graph_node_bytes, graph_hyperarc_bytes);
     AndOrGraph graph(l.feasibility, o.parsed_mode());
     graph.expand_all();
+    cli::end_progress();
     if (o.graph_format == "json") {
         Output out(o.output);
         write_graph_json(out.stream(), graph);
@@ -429,8 +445,17 @@ int main(int argc, char** argv) {
             ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
         auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
         c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
-        c->add_option("--time-limit", o.time_limit, "seconds the changes search may take (then: best found)")
+        c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 1")
             ->check(CLI::NonNegativeNumber);
+    };
+    // Graph building: generator and limits (--time-limit comes with ranking_opts where those are).
+    auto limit_opts = [&](CLI::App* c, bool time) {
+        c->add_option("--generator", o.generator, "split generator: fast (default), connected or naive (references)")
+            ->check(CLI::IsMember({"fast", "connected", "naive"}));
+        c->add_option("--max-nodes", o.max_nodes, "stop with status 1 past N nodes of a graph (0: no limit)");
+        if (time)
+            c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 1; 0: no limit)")
+                ->check(CLI::NonNegativeNumber);
     };
     auto output_format = [&](CLI::App* c, bool lines) {
         auto* j = c->add_flag("--json", o.json, "one JSON document");
@@ -441,6 +466,7 @@ int main(int argc, char** argv) {
     model_arg(count);
     mode_opt(count);
     resources_opt(count);
+    limit_opts(count, true);
     output_format(count, false);
 
     auto* plan = app.add_subcommand("plan", "list full assembly or disassembly plans");
@@ -449,6 +475,7 @@ int main(int argc, char** argv) {
     resources_opt(plan);
     plan->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
     ranking_opts(plan);
+    limit_opts(plan, false);
     output_format(plan, true);
 
     auto* replace = app.add_subcommand("replace", "plan the replacement of a faulty part (REPLACE-PART)");
@@ -463,6 +490,7 @@ int main(int argc, char** argv) {
     replace->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
     replace->add_option("--draw", o.draw, "draw the first plan on the AND/OR graph (SVG, or DOT if FILE ends in .dot)");
     ranking_opts(replace);
+    limit_opts(replace, false);
     output_format(replace, true);
 
     auto* replan = app.add_subcommand("replan", "continue a repair from where the work stands (a state file)");
@@ -475,6 +503,7 @@ int main(int argc, char** argv) {
     replan->add_option("--limit", o.limit, "stop after N plans")->check(CLI::NonNegativeNumber);
     replan->add_option("--draw", o.draw, "draw the first plan on the AND/OR graph");
     ranking_opts(replan);
+    limit_opts(replan, false);
     output_format(replan, true);
 
     auto* graph = app.add_subcommand("graph", "draw or export the AND/OR graph");
@@ -483,6 +512,7 @@ int main(int argc, char** argv) {
     resources_opt(graph);
     graph->add_option("--format", o.graph_format, "dot, json or svg")->check(CLI::IsMember({"dot", "json", "svg"}));
     graph->add_option("-o,--output", o.output, "output file (default: standard output)");
+    limit_opts(graph, true);
 
     auto* check = app.add_subcommand("check", "validate a model and summarise it");
     model_arg(check);
@@ -499,6 +529,7 @@ int main(int argc, char** argv) {
         return bad_input;
     }
 
+    cli::catch_interrupts();
     try {
         if (int rc = run_import(); rc >= 0) return rc;
         if (*count) return run_count(o);
@@ -510,6 +541,10 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << '\n';
         return bad_input;
+    } catch (const LimitExceeded& e) {
+        cli::end_progress();
+        std::cerr << "error: " << cli::describe(e);
+        return no_plan;
     } catch (const std::bad_alloc&) {
         std::cerr << "error: out of memory: the graph is too large for this machine\n";
         return no_plan;

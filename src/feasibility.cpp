@@ -109,6 +109,12 @@ std::vector<std::size_t> Feasibility::crossing_attachments(const PartSet& a, con
     return out;
 }
 
+bool Feasibility::attachment_stops(std::size_t k, Mode mode) const {
+    const Attachment& at = model_.attachments[k];
+    if (mode == Mode::disassembly && (at.permanent || at.seized)) return true;
+    return !attachment_fits_[index(mode)][k];
+}
+
 Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const {
     const TaskAnnotation* note = annotation(a, b);
     if (note && note->feasible == false) return {VerdictKind::annotated_infeasible};

@@ -1,34 +1,76 @@
 #include "aoplan/split_enumerator.hpp"
 
+#include <optional>
+
+#include "detail/split_algorithms.hpp"
+
 namespace aoplan {
+
+using detail::Word;
+
+struct SplitEnumerator::Impl {
+    std::optional<detail::SplitGraph<Word>> words;     // products of up to 64 parts
+    std::optional<detail::SplitGraph<PartSet>> sets;   // larger ones
+    detail::Algorithm algorithm = detail::Algorithm::fast;
+    // A piece that is not connected on its own (never for single parts or subassemblies on the
+    // bench): then both halves are checked with Feasibility::admissible, as the first algorithm did.
+    bool check_admissible = false;
+    bool check_unstable = false;
+};
+
+SplitEnumerator::SplitEnumerator(const Feasibility& feasibility, const Pieces& pieces, SplitGenerator generator)
+    : feasibility_(feasibility), generator_(generator) {
+    auto impl = std::make_shared<Impl>();
+    const std::size_t n = feasibility.part_count();
+    for (const PartSet& p : pieces.all())
+        if (p.size() > 1 && !feasibility.connected(p)) impl->check_admissible = true;
+    impl->check_unstable = feasibility.has_unstable();
+    impl->algorithm = detail::algorithm_of(generator);
+    // With a disconnected piece the fast search's reasoning about components does not hold.
+    if (impl->check_admissible && impl->algorithm == detail::Algorithm::fast) impl->algorithm = detail::Algorithm::connected;
+    if (n <= 64) {
+        detail::SplitGraph<Word> g;
+        for (PartIndex i = 0; i < n; ++i) {
+            g.neighbors.push_back(detail::to_word(feasibility.neighbors(i)));
+            g.piece.push_back(detail::to_word(pieces.piece_of(i)));
+        }
+        impl->words = std::move(g);
+    } else {
+        detail::SplitGraph<PartSet> g;
+        for (PartIndex i = 0; i < n; ++i) {
+            g.neighbors.push_back(feasibility.neighbors(i));
+            g.piece.push_back(pieces.piece_of(i));
+        }
+        impl->sets = std::move(g);
+    }
+    impl_ = std::move(impl);
+}
+
+void SplitEnumerator::for_each_split(const PartSet& s, const std::function<void(const PartSet&, const PartSet&)>& f) const {
+    const Impl& impl = *impl_;
+    auto accept = [&](const PartSet& a, const PartSet& b) {
+        if (impl.check_admissible) return feasibility_.admissible(a) && feasibility_.admissible(b);
+        if (!impl.check_unstable) return true;
+        return (a.size() == 1 || !feasibility_.unstable(a)) && (b.size() == 1 || !feasibility_.unstable(b));
+    };
+    if (impl.words) {
+        auto emit = [&](Word a, Word b) {
+            const PartSet pa = detail::to_part_set(a), pb = detail::to_part_set(b);
+            if (accept(pa, pb)) f(pa, pb);
+        };
+        detail::splits(*impl.words, impl.algorithm, detail::to_word(s), emit);
+    } else {
+        auto emit = [&](const PartSet& a, const PartSet& b) {
+            if (accept(a, b)) f(a, b);
+        };
+        detail::splits(*impl.sets, impl.algorithm, s, emit);
+    }
+}
 
 std::vector<Split> SplitEnumerator::admissible_splits(const PartSet& s) const {
     std::vector<Split> out;
-    const PartIndex low = s.lowest();
-    if (low == PartSet::npos) return out;
-    const PartSet& start = pieces_.piece_of(low);
-    PartSet reach;
-    start.for_each([&](PartIndex i) { reach |= feasibility_.neighbors(i); });
-    grow(s, start, PartSet{}, reach, out);
+    for_each_split(s, [&](const PartSet& a, const PartSet& b) { out.push_back({a, b}); });
     return out;
-}
-
-// `taken` is connected and holds the lowest part; `reach` is the union of the neighbours of
-// its parts. Recursion depth is at most the number of pieces in s.
-void SplitEnumerator::grow(const PartSet& s, const PartSet& taken, const PartSet& excluded, const PartSet& reach,
-                           std::vector<Split>& out) const {
-    const PartSet frontier = ((reach & s) - taken) - excluded;
-    if (frontier.empty()) {
-        if (taken == s) return;
-        PartSet rest = s - taken;
-        if (feasibility_.admissible(rest) && feasibility_.admissible(taken)) out.push_back({taken, std::move(rest)});
-        return;
-    }
-    const PartSet& piece = pieces_.piece_of(frontier.lowest());
-    PartSet grown_reach = reach;
-    piece.for_each([&](PartIndex i) { grown_reach |= feasibility_.neighbors(i); });
-    grow(s, taken | piece, excluded, grown_reach, out);
-    grow(s, taken, excluded | piece, reach, out);
 }
 
 }  // namespace aoplan

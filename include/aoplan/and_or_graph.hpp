@@ -3,12 +3,17 @@
 // hyperarcs to the two halves. Built lazily from the root: a node's hyperarcs are computed the
 // first time they are asked for, so a search that stops at goal nodes never pays for the
 // rest of the graph.
+//
+// The split generator and the limits come from the feasibility's GraphSettings: past the node
+// limit or the deadline, or when interrupted, hyperarcs() and expand_all() throw LimitExceeded.
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "aoplan/errors.hpp"
 #include "aoplan/feasibility.hpp"
 #include "aoplan/pieces.hpp"
 #include "aoplan/split_enumerator.hpp"
@@ -71,6 +76,8 @@ private:
         ArcRange arcs;
     };
     NodeId intern(const PartSet& s);
+    void poll();  // limits and progress, now and then
+    [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const;
 
     const Feasibility& feasibility_;
     Mode mode_;
@@ -79,6 +86,10 @@ private:
     std::vector<Node> nodes_;
     std::vector<Hyperarc> arcs_;
     std::unordered_map<PartSet, NodeId> index_;
+    const GraphSettings& settings_;
+    std::chrono::steady_clock::time_point started_;
+    std::chrono::steady_clock::time_point next_progress_;
+    std::size_t polls_ = 0;
 };
 
 }  // namespace aoplan

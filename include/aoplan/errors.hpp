@@ -2,6 +2,7 @@
 // Typed errors thrown by the library. The command line maps them to exit statuses; nothing
 // below it prints or exits.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,26 @@ private:
     }
     std::string file_;
     std::string place_;
+};
+
+// A limit of the run was reached before the work was done: the node limit, the time limit, a
+// memory estimate, or an interruption. Says how far it got; the command line exits with 1.
+class LimitExceeded : public std::runtime_error {
+public:
+    enum class Kind { nodes, time, memory, interrupted };
+    LimitExceeded(Kind kind, const std::string& what, std::size_t nodes, std::size_t hyperarcs, double seconds)
+        : std::runtime_error(what), kind_(kind), nodes_(nodes), hyperarcs_(hyperarcs), seconds_(seconds) {}
+
+    [[nodiscard]] Kind kind() const { return kind_; }
+    [[nodiscard]] std::size_t nodes() const { return nodes_; }
+    [[nodiscard]] std::size_t hyperarcs() const { return hyperarcs_; }
+    [[nodiscard]] double seconds() const { return seconds_; }
+
+private:
+    Kind kind_;
+    std::size_t nodes_;
+    std::size_t hyperarcs_;
+    double seconds_;
 };
 
 }  // namespace aoplan

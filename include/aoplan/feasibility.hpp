@@ -10,6 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "aoplan/graph_settings.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/part_set.hpp"
 #include "aoplan/requirement.hpp"
@@ -44,7 +45,8 @@ struct TaskDetails {
 
 class Feasibility {
 public:
-    // `resources`: the resources in force, or none (then every requirement fits).
+    // `resources`: the resources in force, or none (then every requirement fits). Keeps a
+    // reference to the model, which must outlive it.
     Feasibility(const Model& model, std::optional<Resources> resources);
 
     // Rules a task out in one mode: replanning after it failed (it is not retried).
@@ -74,6 +76,21 @@ public:
     [[nodiscard]] std::vector<std::size_t> crossing_attachments(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] const TaskAnnotation* annotation(const PartSet& a, const PartSet& b) const;
 
+    // For word-level task tests (split enumeration, counting): the parts part i collides with
+    // along d; whether an attachment stops every task crossing it in a mode (permanent or seized
+    // in disassembly, or a requirement that does not fit); whether annotations or forbidden
+    // tasks exist (then only `judge` decides).
+    [[nodiscard]] std::size_t direction_count() const { return blockers_.size(); }
+    [[nodiscard]] const PartSet& blockers(DirectionIndex d, PartIndex i) const { return blockers_[d][i]; }
+    [[nodiscard]] const std::vector<PartSet>& attachment_parts() const { return attachment_parts_; }
+    [[nodiscard]] bool attachment_stops(std::size_t k, Mode mode) const;
+    [[nodiscard]] bool has_unstable() const { return !unstable_.empty(); }
+    [[nodiscard]] bool has_split_notes() const { return !annotations_.empty() || !forbidden_.empty(); }
+
+    // How graphs built on this feasibility are generated and limited (see graph_settings.hpp).
+    void set_graph_settings(GraphSettings settings) { graph_settings_ = std::move(settings); }
+    [[nodiscard]] const GraphSettings& graph_settings() const { return graph_settings_; }
+
     [[nodiscard]] TaskDetails details(const PartSet& a, const PartSet& b, Mode mode) const;
     // A sentence saying why the split is not a task, naming the attachment, requirement or
     // blocking; empty when it is a task.
@@ -89,6 +106,7 @@ private:
     std::unordered_set<PartSet> unstable_;
     std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
     std::unordered_map<PartSet, std::vector<std::pair<PartSet, Mode>>> forbidden_;  // by the split node
+    GraphSettings graph_settings_;
 };
 
 }  // namespace aoplan

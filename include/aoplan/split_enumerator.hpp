@@ -1,15 +1,22 @@
 #pragma once
 // The splits of a subassembly S into two admissible halves (DESIGN §3 rule 1), never cutting a
-// piece. Each unordered split is produced once: the half that holds the lowest part of S is
-// grown as a connected set, one frontier piece at a time, taken or excluded; each connected
-// set is reached by exactly one path, so the work is proportional to the connected sets
-// holding that part, not to the 2^|S| subsets (the "connected subgraph" enumeration of
-// DPccp). The other half is then tested for connectivity.
+// piece. Each unordered split is produced once, with `first` holding the lowest part of S.
+//
+// Three generators give the same splits (as sets; each in its own deterministic order):
+// `fast` (the default) grows the half holding the lowest part only while the other half can
+// still be made connected, so every step of its search emits a split: work proportional to
+// the splits produced, as MinCutBranch (Fender & Moerkotte) in join ordering. `connected`
+// grows every connected set holding the lowest part and tests the complement (DPccp's
+// enumeration), and `naive` loops over every union of pieces; both are kept as references.
+// Sets are machine words up to 64 parts (src/detail/split_algorithms.hpp).
 
+#include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "aoplan/feasibility.hpp"
+#include "aoplan/graph_settings.hpp"
 #include "aoplan/pieces.hpp"
 
 namespace aoplan {
@@ -21,17 +28,21 @@ struct Split {
 
 class SplitEnumerator {
 public:
-    SplitEnumerator(const Feasibility& feasibility, const Pieces& pieces) : feasibility_(feasibility), pieces_(pieces) {}
+    SplitEnumerator(const Feasibility& feasibility, const Pieces& pieces, SplitGenerator generator = SplitGenerator::fast);
 
     // All splits of `s` into two admissible unions of pieces, in a deterministic order.
     [[nodiscard]] std::vector<Split> admissible_splits(const PartSet& s) const;
+    // The same splits, in the same order, one call each (nothing is collected).
+    void for_each_split(const PartSet& s, const std::function<void(const PartSet&, const PartSet&)>& f) const;
+
+    [[nodiscard]] SplitGenerator generator() const { return generator_; }
+
+    struct Impl;
 
 private:
-    void grow(const PartSet& s, const PartSet& taken, const PartSet& excluded, const PartSet& reach,
-              std::vector<Split>& out) const;
-
     const Feasibility& feasibility_;
-    const Pieces& pieces_;
+    SplitGenerator generator_;
+    std::shared_ptr<const Impl> impl_;
 };
 
 }  // namespace aoplan

@@ -1,0 +1,49 @@
+#pragma once
+// What `aoplan count` prints, without materialising the graph (DESIGN §7): one pass from the
+// whole product that visits each node's splits once, keeps per node only its two counts (trees
+// and sequences: for full plans every tree of a node has |node| - 1 tasks, so sequences are one
+// term), and never stores a hyperarc. Counts are exact: 128-bit integers while they fit, GMP
+// beyond (the pass is then run again with GMP).
+//
+// The split generator and the limits come from feasibility.graph_settings(); a limit throws
+// LimitExceeded. Before the pass, when a memory limit is set, the whole product's tasks are
+// counted (up to what the memory would allow): a product whose graph cannot fit is refused
+// with an estimate instead of running out of memory (the complete product of 30 parts).
+
+#include <cstddef>
+
+#include "aoplan/feasibility.hpp"
+#include "aoplan/tree_counter.hpp"
+
+namespace aoplan {
+
+struct GraphCounts {
+    std::size_t nodes = 0;
+    std::size_t hyperarcs = 0;
+    Count trees;
+    Count sequences;
+};
+
+// Nodes and hyperarcs of the full graph of the whole product in `mode`, and the trees and
+// sequences of its full plans (goal nodes: single parts), as AndOrGraph, SearchSpace and
+// TreeCounter would give them.
+[[nodiscard]] GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode);
+
+// Bytes per node and per hyperarc of the two ways of building, for estimates.
+inline constexpr std::size_t counted_node_bytes = 64;     // count_full_graph
+inline constexpr std::size_t graph_node_bytes = 160;      // AndOrGraph (node, index entry)
+inline constexpr std::size_t graph_hyperarc_bytes = 12;   // AndOrGraph (one hyperarc)
+
+// A lower bound on the size of the full graph: the whole product's tasks, counted up to `cap`.
+struct SizeEstimate {
+    std::size_t root_tasks = 0;  // counted, at most cap
+    bool capped = false;         // there are more
+    [[nodiscard]] std::size_t nodes_at_least() const { return 1 + 2 * root_tasks; }
+};
+[[nodiscard]] SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap);
+
+// Throws LimitExceeded (memory) when the graph cannot fit the settings' memory limit at
+// `node_bytes` per node and `arc_bytes` per hyperarc; does nothing without a memory limit.
+void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_t node_bytes, std::size_t arc_bytes);
+
+}  // namespace aoplan

@@ -1,0 +1,226 @@
+#pragma once
+// The split enumerators behind SplitEnumerator and GraphCounter, written once over two set
+// types: a machine word (products of up to 64 parts) and PartSet (any size). Internal to the
+// library (src/detail).
+//
+// All three produce the same splits of a node S (a connected union of pieces) into two
+// connected unions of pieces {C, R}, C holding the lowest part of S; only the work differs:
+//   naive      every union of the pieces of S that holds the lowest piece, both sides tested for
+//              connectivity: 2^(pieces-1) candidates;
+//   connected  C grown as a connected set (DPccp's enumeration of connected subgraphs), R then
+//              tested: work proportional to the connected sets holding the lowest piece;
+//   fast       C grown only while R can still be made connected (the idea of MinCutBranch,
+//              Fender and Moerkotte): every call of `state` emits a split, so the work is
+//              proportional to the splits produced (times a breadth-first search per branch).
+// The emitted C is always connected; `emit(C, R)` receives both sides.
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include "aoplan/graph_settings.hpp"
+#include "aoplan/part_set.hpp"
+
+namespace aoplan::detail {
+
+using Word = std::uint64_t;
+
+// Set operations with one spelling for both types.
+inline bool none(Word w) { return w == 0; }
+inline Word minus(Word a, Word b) { return a & ~b; }
+inline bool subset(Word a, Word b) { return (a & ~b) == 0; }
+inline PartIndex lowest(Word w) { return static_cast<PartIndex>(std::countr_zero(w)); }
+template <class F>
+void each(Word w, F&& f) {
+    for (; w != 0; w &= w - 1) f(static_cast<PartIndex>(std::countr_zero(w)));
+}
+inline std::size_t count(Word w) { return static_cast<std::size_t>(std::popcount(w)); }
+
+inline bool none(const PartSet& s) { return s.empty(); }
+inline PartSet minus(const PartSet& a, const PartSet& b) { return a - b; }
+inline bool subset(const PartSet& a, const PartSet& b) { return a.is_subset_of(b); }
+inline PartIndex lowest(const PartSet& s) { return s.lowest(); }
+template <class F>
+void each(const PartSet& s, F&& f) {
+    s.for_each(f);
+}
+inline std::size_t count(const PartSet& s) { return s.size(); }
+
+inline Word to_word(const PartSet& s) {
+    Word w = 0;
+    s.for_each([&](PartIndex i) { w |= Word{1} << i; });
+    return w;
+}
+inline PartSet to_part_set(Word w) {
+    PartSet s;
+    each(w, [&](PartIndex i) { s.insert(i); });
+    return s;
+}
+
+// The connection graph and the pieces, per part.
+template <class Set>
+struct SplitGraph {
+    std::vector<Set> neighbors;  // [part]
+    std::vector<Set> piece;      // [part]: the piece holding it
+
+    [[nodiscard]] Set reach(const Set& s) const {  // the union of the neighbours of s's parts
+        Set out{};
+        each(s, [&](PartIndex i) { out |= neighbors[i]; });
+        return out;
+    }
+    // The connected component of `within` that holds `seed` (seed ⊆ within, non-empty).
+    [[nodiscard]] Set component(const Set& within, const Set& seed) const {
+        Set reached = seed;
+        Set frontier = seed;
+        while (!none(frontier)) {
+            Set next = reach(frontier);
+            next &= within;
+            next = minus(next, reached);
+            reached |= next;
+            frontier = std::move(next);
+        }
+        return reached;
+    }
+    [[nodiscard]] bool connected(const Set& s) const {
+        if (none(s)) return false;
+        return component(s, piece[lowest(s)]) == s;
+    }
+};
+
+template <class Set, class Emit>
+class FastSplits {
+public:
+    FastSplits(const SplitGraph<Set>& g, const Set& s, Emit& emit) : g_(g), s_(s), emit_(emit) {}
+
+    void run() {
+        const Set c0 = g_.piece[lowest(s_)];
+        if (c0 == s_) return;
+        branch(c0, g_.reach(c0), minus(s_, c0), Set{});
+    }
+
+private:
+    // C connected, holding the lowest part; R = S - C, non-empty, possibly disconnected; X ⊆ R
+    // is excluded from C. The final complement lies in one component of R: the one holding X,
+    // or, when X is empty, any of them; the other components join C (each touches C, since S
+    // is connected).
+    void branch(const Set& c, const Set& nc, const Set& r, const Set& x) {
+        if (!none(x)) {
+            const Set k = g_.component(r, g_.piece[lowest(x)]);
+            if (!subset(x, k)) return;  // X is split: no complement can hold it
+            const Set absorbed = minus(r, k);
+            if (none(absorbed))
+                state(c, nc, k, x);
+            else
+                state(c | absorbed, nc | g_.reach(absorbed), k, x);
+            return;
+        }
+        Set rest = r;
+        while (!none(rest)) {
+            const Set k = g_.component(r, g_.piece[lowest(rest)]);
+            rest = minus(rest, k);
+            const Set absorbed = minus(r, k);
+            if (none(absorbed))
+                state(c, nc, k, x);
+            else
+                state(c | absorbed, nc | g_.reach(absorbed), k, x);
+        }
+    }
+    // C and R = S - C both connected: a split. Then every larger C that keeps X out, by the
+    // first frontier piece it takes.
+    void state(const Set& c, const Set& nc, const Set& r, const Set& x) {
+        emit_(c, r);
+        Set frontier = minus(nc & r, x);
+        Set excluded = x;
+        while (!none(frontier)) {
+            const Set& v = g_.piece[lowest(frontier)];
+            frontier = minus(frontier, v);
+            Set r2 = minus(r, v);
+            if (!none(r2)) branch(c | v, nc | g_.reach(v), r2, excluded);
+            excluded |= v;
+        }
+    }
+
+    const SplitGraph<Set>& g_;
+    const Set& s_;
+    Emit& emit_;
+};
+
+// C grown as a connected set, one frontier piece at a time (taken, or excluded for good); R
+// tested afterwards. The algorithm aoplan had first, kept as a reference.
+template <class Set, class Emit>
+void connected_splits(const SplitGraph<Set>& g, const Set& s, const Set& taken, const Set& excluded,
+                      const Set& reach, Emit& emit) {
+    const Set frontier = minus(minus(reach & s, taken), excluded);
+    if (none(frontier)) {
+        if (taken == s) return;
+        const Set rest = minus(s, taken);
+        if (g.connected(rest)) emit(taken, rest);
+        return;
+    }
+    const Set& piece = g.piece[lowest(frontier)];
+    connected_splits(g, s, taken | piece, excluded, reach | g.reach(piece), emit);
+    connected_splits(g, s, taken, excluded | piece, reach, emit);
+}
+
+// Every union of the pieces of S holding the lowest one: the plain subset loop.
+template <class Set, class Emit>
+void naive_splits(const SplitGraph<Set>& g, const Set& s, Emit& emit) {
+    std::vector<Set> pieces;
+    Set left = s;
+    while (!none(left)) {
+        const Set& p = g.piece[lowest(left)];
+        pieces.push_back(p);
+        left = minus(left, p);
+    }
+    if (pieces.size() < 2 || pieces.size() > 63) {
+        if (pieces.size() > 63) {  // 2^62 subsets would never finish; the connected growth gives the same splits
+            connected_splits(g, s, pieces[0], Set{}, g.reach(pieces[0]), emit);
+        }
+        return;
+    }
+    const std::uint64_t subsets = std::uint64_t{1} << (pieces.size() - 1);
+    for (std::uint64_t m = 0; m < subsets; ++m) {
+        Set c = pieces[0];
+        for (std::size_t k = 1; k < pieces.size(); ++k)
+            if ((m >> (k - 1)) & 1) c |= pieces[k];
+        if (c == s) continue;
+        const Set r = minus(s, c);
+        if (g.connected(c) && g.connected(r)) emit(c, r);
+    }
+}
+
+enum class Algorithm { naive, connected, fast };
+
+inline Algorithm algorithm_of(SplitGenerator g) {
+    switch (g) {
+        case SplitGenerator::naive: return Algorithm::naive;
+        case SplitGenerator::connected: return Algorithm::connected;
+        case SplitGenerator::fast: return Algorithm::fast;
+    }
+    return Algorithm::fast;
+}
+
+template <class Set, class Emit>
+void splits(const SplitGraph<Set>& g, Algorithm a, const Set& s, Emit& emit) {
+    if (none(s)) return;
+    switch (a) {
+        case Algorithm::naive: naive_splits(g, s, emit); return;
+        case Algorithm::connected: {
+            const Set& start = g.piece[lowest(s)];
+            connected_splits(g, s, start, Set{}, g.reach(start), emit);
+            return;
+        }
+        case Algorithm::fast:
+            // A disconnected node (only ever a root: the whole product) has at most one split,
+            // its two components; the fast search assumes a connected node.
+            if (!g.connected(s)) {
+                const Set& start = g.piece[lowest(s)];
+                connected_splits(g, s, start, Set{}, g.reach(start), emit);
+                return;
+            }
+            FastSplits<Set, Emit>(g, s, emit).run();
+            return;
+    }
+}
+
+}  // namespace aoplan::detail

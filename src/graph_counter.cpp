@@ -1,0 +1,432 @@
+#include "aoplan/graph_counter.hpp"
+
+#include <chrono>
+#include <limits>
+#include <type_traits>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "aoplan/errors.hpp"
+#include "detail/split_algorithms.hpp"
+
+namespace aoplan {
+namespace {
+
+using detail::Word;
+__extension__ typedef unsigned __int128 Wide;
+
+
+// DESIGN §3 rules 1 (unstable) to 5 for a split already known to be two connected halves.
+// With words: the geometric test is, per direction, the union of the blockers of the smaller
+// side intersected with the other; attachments that stop every crossing task are words too.
+template <class Set>
+class TaskTest;
+
+template <>
+class TaskTest<Word> {
+public:
+    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode), notes_(f.has_split_notes()) {
+        const std::size_t n = f.part_count();
+        blockers_.assign(f.direction_count() * n, 0);
+        for (DirectionIndex d = 0; d < f.direction_count(); ++d)
+            for (PartIndex i = 0; i < n; ++i) blockers_[d * n + i] = detail::to_word(f.blockers(d, i));
+        for (std::size_t k = 0; k < f.attachment_parts().size(); ++k)
+            if (f.attachment_stops(k, mode)) stopping_.push_back(detail::to_word(f.attachment_parts()[k]));
+        for (const PartSet& u : f.model().unstable) unstable_.insert(detail::to_word(u));
+        parts_ = n;
+    }
+    [[nodiscard]] bool operator()(Word a, Word b) const {
+        if (!unstable_.empty() && ((detail::count(a) > 1 && unstable_.count(a)) || (detail::count(b) > 1 && unstable_.count(b))))
+            return false;
+        if (notes_) return f_.is_task(detail::to_part_set(a), detail::to_part_set(b), mode_);
+        for (Word s : stopping_)
+            if ((s & a) != 0 && (s & b) != 0) return false;
+        const bool a_smaller = detail::count(a) <= detail::count(b);
+        const Word side = a_smaller ? a : b, other = a_smaller ? b : a;
+        const std::size_t dirs = blockers_.size() / (parts_ == 0 ? 1 : parts_);
+        for (std::size_t d = 0; d < dirs; ++d) {
+            const Word* row = blockers_.data() + d * parts_;
+            Word hit = 0;
+            detail::each(side, [&](PartIndex i) { hit |= row[i]; });
+            if ((hit & other) == 0) return true;
+        }
+        return false;
+    }
+
+private:
+    const Feasibility& f_;
+    Mode mode_;
+    bool notes_;
+    std::size_t parts_ = 0;
+    std::vector<Word> blockers_;  // [direction * parts + part]
+    std::vector<Word> stopping_;
+    std::unordered_set<Word> unstable_;
+};
+
+template <>
+class TaskTest<PartSet> {
+public:
+    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode) {}
+    [[nodiscard]] bool operator()(const PartSet& a, const PartSet& b) const {
+        if (f_.has_unstable() && ((a.size() > 1 && f_.unstable(a)) || (b.size() > 1 && f_.unstable(b)))) return false;
+        return f_.is_task(a, b, mode_);
+    }
+
+private:
+    const Feasibility& f_;
+    Mode mode_;
+};
+
+// Node tables: set -> node id.
+class DenseTable {  // every subset of up to 20 parts has a slot
+public:
+    explicit DenseTable(std::size_t parts) : slots_(std::size_t{1} << parts, none) {}
+    std::pair<std::uint32_t, bool> insert(Word w, std::uint32_t next) {
+        std::uint32_t& slot = slots_[w];
+        if (slot != none) return {slot, false};
+        slot = next;
+        return {next, true};
+    }
+    void erase(Word w) { slots_[w] = none; }
+
+private:
+    static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> slots_;
+};
+
+class HashTable {  // open addressing; 0 (the empty set) is never a node
+public:
+    HashTable() : keys_(1024, 0), values_(1024, 0) {}
+    std::pair<std::uint32_t, bool> insert(Word w, std::uint32_t next) {
+        if (2 * (used_ + 1) > keys_.size()) grow();
+        std::size_t i = slot(w);
+        if (keys_[i] == w) return {values_[i], false};
+        keys_[i] = w;
+        values_[i] = next;
+        ++used_;
+        return {next, true};
+    }
+    void erase(Word) {}  // only before giving up: the table is dropped
+
+private:
+    [[nodiscard]] std::size_t slot(Word w) const {
+        const std::size_t mask = keys_.size() - 1;
+        std::size_t i = static_cast<std::size_t>((w * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+        while (keys_[i] != 0 && keys_[i] != w) i = (i + 1) & mask;
+        return i;
+    }
+    void grow() {
+        std::vector<Word> keys(keys_.size() * 2, 0);
+        std::vector<std::uint32_t> values(keys.size(), 0);
+        keys.swap(keys_);
+        values.swap(values_);
+        for (std::size_t k = 0; k < keys.size(); ++k)
+            if (keys[k] != 0) {
+                const std::size_t i = slot(keys[k]);
+                keys_[i] = keys[k];
+                values_[i] = values[k];
+            }
+    }
+    std::vector<Word> keys_;
+    std::vector<std::uint32_t> values_;
+    std::size_t used_ = 0;
+};
+
+class SetTable {
+public:
+    std::pair<std::uint32_t, bool> insert(const PartSet& s, std::uint32_t next) {
+        auto [it, inserted] = map_.emplace(s, next);
+        return {it->second, inserted};
+    }
+    void erase(const PartSet& s) { map_.erase(s); }
+
+private:
+    std::unordered_map<PartSet, std::uint32_t> map_;
+};
+
+struct Overflow {};  // a 128-bit count overflowed: count again with GMP
+
+// Number kinds: 128-bit with overflow checks, or GMP.
+struct WideNumbers {
+    using Number = Wide;
+    static void one(Number& x) { x = 1; }
+    static bool zero(const Number& x) { return x == 0; }
+    static void add_product(Number& acc, const Number& a, const Number& b) {
+        Number p;
+        if (__builtin_mul_overflow(a, b, &p) || __builtin_add_overflow(acc, p, &acc)) throw Overflow{};
+    }
+    static void add_product(Number& acc, const Number& a, const Number& b, const Number& c, Number&) {
+        Number p, q;
+        if (__builtin_mul_overflow(a, b, &p) || __builtin_mul_overflow(p, c, &q) || __builtin_add_overflow(acc, q, &acc))
+            throw Overflow{};
+    }
+    static Count to_count(const Number& x) {
+        Count hi(static_cast<unsigned long>(static_cast<std::uint64_t>(x >> 64)));
+        Count lo(static_cast<unsigned long>(static_cast<std::uint64_t>(x)));
+        return (hi << 64) + lo;
+    }
+};
+
+struct GmpNumbers {
+    using Number = Count;
+    static void one(Number& x) { x = 1; }
+    static bool zero(const Number& x) { return x == 0; }
+    static void add_product(Number& acc, const Number& a, const Number& b) {
+        mpz_addmul(acc.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+    }
+    static void add_product(Number& acc, const Number& a, const Number& b, const Number& c, Number& scratch) {
+        mpz_mul(scratch.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+        mpz_addmul(acc.get_mpz_t(), scratch.get_mpz_t(), c.get_mpz_t());
+    }
+    static Count to_count(const Number& x) { return x; }
+    static Number binomial(std::size_t n, std::size_t k) {
+        Count c;
+        mpz_bin_uiui(c.get_mpz_t(), n, k);
+        return c;
+    }
+};
+
+template <class Set, class Table, class Numbers>
+class Pass {
+    using Number = typename Numbers::Number;
+
+public:
+    Pass(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, Table table)
+        : settings_(f.graph_settings()),
+          graph_(g),
+          test_(f, mode),
+          algorithm_(detail::algorithm_of(f.graph_settings().generator)),
+          table_(std::move(table)),
+          parts_count_(f.part_count()),
+          started_(std::chrono::steady_clock::now()),
+          next_progress_(started_ + std::chrono::seconds(1)) {
+        const std::size_t n = parts_count_;
+        const std::size_t table_size = n <= 124 ? n : 0;
+        binomials_.resize((table_size + 1) * (table_size + 1));
+        for (std::size_t a = 0; a <= table_size; ++a)
+            for (std::size_t b = 0; a + b <= table_size; ++b) binomials_[a * (table_size + 1) + b] = binomial_of(a + b, a);
+        table_width_ = table_size + 1;
+        buffers_.resize(n + 2);
+    }
+
+    GraphCounts run(const Set& root) {
+        const std::uint32_t r = intern(root);
+        tally(r, 0);
+        return {parts_.size(), hyperarcs_, Numbers::to_count(trees_[r]), Numbers::to_count(sequences_[r])};
+    }
+
+private:
+    static Number binomial_of(std::size_t n, std::size_t k) {
+        if constexpr (std::is_same_v<Number, Wide>) {
+            // Pascal's rule with overflow checks: exact while it fits.
+            Number c = 1;
+            for (std::size_t i = 1; i <= k; ++i) {
+                Number p;
+                if (__builtin_mul_overflow(c, static_cast<Number>(n - k + i), &p)) return 0;  // 0: does not fit
+                c = p / i;
+            }
+            return c;
+        } else {
+            return Numbers::binomial(n, k);
+        }
+    }
+    // C(a + b, a): interleavings of a and b tasks.
+    Number interleavings(std::size_t a, std::size_t b) {
+        if (a + b < table_width_) {
+            const Number& c = binomials_[a * table_width_ + b];
+            if constexpr (std::is_same_v<Number, Wide>)
+                if (c == 0) throw Overflow{};
+            return c;
+        }
+        if constexpr (std::is_same_v<Number, Wide>) throw Overflow{};
+        else return Numbers::binomial(a + b, a);
+    }
+
+    [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+        throw LimitExceeded(kind,
+                            fmt::format("{} after {} nodes and {} hyperarcs in {:.1f} s", why, parts_.size(), hyperarcs_, seconds),
+                            parts_.size(), hyperarcs_, seconds);
+    }
+    void poll() {
+        if (settings_.stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
+        if (settings_.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
+        if (settings_.memory_limit != 0 && parts_.size() * counted_node_bytes > settings_.memory_limit)
+            stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings_.memory_limit >> 20));
+        if (settings_.progress) {
+            const auto now = std::chrono::steady_clock::now();
+            if (now >= next_progress_) {
+                next_progress_ = now + std::chrono::milliseconds(250);
+                settings_.progress({parts_.size(), hyperarcs_, std::chrono::duration<double>(now - started_).count()});
+            }
+        }
+    }
+
+    std::uint32_t intern(const Set& s) {
+        const std::uint32_t next = static_cast<std::uint32_t>(parts_.size());
+        auto [id, inserted] = table_.insert(s, next);
+        if (inserted) {
+            if (settings_.max_nodes != 0 && parts_.size() >= settings_.max_nodes) {
+                table_.erase(s);
+                stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
+            }
+            if (parts_.size() >= std::numeric_limits<std::uint32_t>::max() - 1)
+                stop(LimitExceeded::Kind::memory, "the graph has more nodes than a 32-bit node id can name");
+            parts_.push_back(s);
+            trees_.emplace_back();
+            sequences_.emplace_back();
+            done_.push_back(0);
+        }
+        return id;
+    }
+
+    void tally(std::uint32_t id, std::size_t depth) {
+        if (done_[id]) return;
+        const Set s = parts_[id];
+        const std::size_t size = detail::count(s);
+        if (size == 1) {
+            Numbers::one(trees_[id]);
+            Numbers::one(sequences_[id]);
+            done_[id] = 1;
+            return;
+        }
+        // Splits go to a buffer of this depth, so that the enumeration of this node is over
+        // before its children are counted: memory is the splits of the nodes on one path.
+        std::vector<std::pair<Set, Set>>& tasks = buffers_[depth];
+        tasks.clear();
+        auto emit = [&](const Set& a, const Set& b) {
+            if ((++polls_ & 0x3FFF) == 0) poll();
+            if (test_(a, b)) tasks.emplace_back(a, b);
+        };
+        detail::splits(graph_, algorithm_, s, emit);
+        hyperarcs_ += tasks.size();
+        Number trees{}, sequences{};
+        for (const auto& [a, b] : tasks) {
+            const std::uint32_t ia = intern(a);
+            const std::uint32_t ib = intern(b);
+            tally(ia, depth + 1);
+            if (Numbers::zero(trees_[ia])) {
+                tally(ib, depth + 1);
+                continue;
+            }
+            tally(ib, depth + 1);
+            if (Numbers::zero(trees_[ib])) continue;
+            Numbers::add_product(trees, trees_[ia], trees_[ib]);
+            const Number c = interleavings(detail::count(a) - 1, detail::count(b) - 1);
+            Numbers::add_product(sequences, sequences_[ia], sequences_[ib], c, scratch_);
+        }
+        trees_[id] = std::move(trees);
+        sequences_[id] = std::move(sequences);
+        done_[id] = 1;
+    }
+
+    const GraphSettings& settings_;
+    const detail::SplitGraph<Set>& graph_;
+    TaskTest<Set> test_;
+    detail::Algorithm algorithm_;
+    Table table_;
+    std::size_t parts_count_;
+    std::vector<Set> parts_;
+    std::vector<Number> trees_;
+    std::vector<Number> sequences_;
+    std::vector<std::uint8_t> done_;
+    std::vector<std::vector<std::pair<Set, Set>>> buffers_;  // [depth]; sized once, never moved
+    std::vector<Number> binomials_;
+    std::size_t table_width_ = 0;
+    Number scratch_{};
+    std::size_t hyperarcs_ = 0;
+    std::size_t polls_ = 0;
+    std::chrono::steady_clock::time_point started_;
+    std::chrono::steady_clock::time_point next_progress_;
+};
+
+template <class Set>
+detail::SplitGraph<Set> split_graph(const Feasibility& f) {
+    detail::SplitGraph<Set> g;
+    for (PartIndex i = 0; i < f.part_count(); ++i) {
+        if constexpr (std::is_same_v<Set, Word>) {
+            g.neighbors.push_back(detail::to_word(f.neighbors(i)));
+            g.piece.push_back(Word{1} << i);
+        } else {
+            g.neighbors.push_back(f.neighbors(i));
+            g.piece.push_back(PartSet::single(i));
+        }
+    }
+    return g;
+}
+
+template <class Set, class Table, class Make>
+GraphCounts count_with(const Feasibility& f, Mode mode, const Set& root, Make make_table) {
+    const detail::SplitGraph<Set> g = split_graph<Set>(f);
+    try {
+        return Pass<Set, Table, WideNumbers>(f, mode, g, make_table()).run(root);
+    } catch (const Overflow&) {
+        return Pass<Set, Table, GmpNumbers>(f, mode, g, make_table()).run(root);
+    }
+}
+
+}  // namespace
+
+GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
+    const std::size_t n = feasibility.part_count();
+    if (n == 0) return {1, 0, 0, 0};
+    check_memory_estimate(feasibility, mode, counted_node_bytes, 0);
+    if (n <= 20) return count_with<Word, DenseTable>(feasibility, mode, (Word{1} << n) - 1, [n] { return DenseTable(n); });
+    if (n <= 64)
+        return count_with<Word, HashTable>(feasibility, mode, n == 64 ? ~Word{0} : (Word{1} << n) - 1, [] { return HashTable(); });
+    return count_with<PartSet, SetTable>(feasibility, mode, PartSet::first(n), [] { return SetTable(); });
+}
+
+SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap) {
+    SizeEstimate e;
+    const std::size_t n = feasibility.part_count();
+    if (n < 2) return e;
+    struct Full {};
+    auto count_root = [&](const auto& g, const auto& root, const auto& test) {
+        std::size_t polls = 0;
+        auto emit = [&](const auto& a, const auto& b) {
+            if ((++polls & 0xFFFF) == 0) {
+                if (feasibility.graph_settings().stop.interrupted() || feasibility.graph_settings().stop.out_of_time()) throw Full{};
+            }
+            if (!test(a, b)) return;
+            if (++e.root_tasks > cap) {
+                e.root_tasks = cap;
+                e.capped = true;
+                throw Full{};
+            }
+        };
+        try {
+            detail::splits(g, detail::algorithm_of(SplitGenerator::fast), root, emit);
+        } catch (const Full&) {
+        }
+    };
+    if (n <= 64) {
+        const auto g = split_graph<Word>(feasibility);
+        count_root(g, n == 64 ? ~Word{0} : (Word{1} << n) - 1, TaskTest<Word>(feasibility, mode));
+    } else {
+        const auto g = split_graph<PartSet>(feasibility);
+        count_root(g, PartSet::first(n), TaskTest<PartSet>(feasibility, mode));
+    }
+    return e;
+}
+
+void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_t node_bytes, std::size_t arc_bytes) {
+    const std::size_t limit = feasibility.graph_settings().memory_limit;
+    if (limit == 0) return;
+    const std::size_t per_task = 2 * node_bytes + arc_bytes;  // each task of the root has two halves of its own
+    const std::size_t cap = limit / per_task + 1;
+    const SizeEstimate e = estimate_full_graph(feasibility, mode, cap);
+    if (!e.capped) return;
+    const double gb = static_cast<double>(e.root_tasks) * static_cast<double>(per_task) / 1e9;
+    throw LimitExceeded(LimitExceeded::Kind::memory,
+                        fmt::format("the graph cannot fit in memory: the whole product alone has more than {} tasks, so "
+                                    "the graph has more than {} nodes, over {:.1f} GB at {} bytes per node, more than "
+                                    "the {:.1f} GB allowed",
+                                    e.root_tasks, e.nodes_at_least(), gb, node_bytes, static_cast<double>(limit) / 1e9),
+                        0, 0, 0);
+}
+
+}  // namespace aoplan

@@ -1,0 +1,285 @@
+// The three split generators (naive subset loop, connected growth, MinCutBranch-style fast
+// search) give identical AND/OR graphs, counts and plans; count_full_graph, which never stores
+// a hyperarc, agrees with the graph and TreeCounter.
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "aoplan/and_or_graph.hpp"
+#include "aoplan/graph_counter.hpp"
+#include "aoplan/search_space.hpp"
+#include "aoplan/split_enumerator.hpp"
+#include "aoplan/tree_counter.hpp"
+#include "aoplan/tree_enumerator.hpp"
+#include "reference/random_model.hpp"
+#include "support/loaded.hpp"
+#include "support/products.hpp"
+
+namespace aoplan {
+namespace {
+
+using testing::Loaded;
+using Edges = std::vector<std::pair<std::size_t, std::size_t>>;
+
+constexpr SplitGenerator generators[] = {SplitGenerator::naive, SplitGenerator::connected, SplitGenerator::fast};
+
+std::vector<std::size_t> scrambled(std::size_t n, std::uint64_t seed) {
+    std::vector<std::size_t> p(n);
+    for (std::size_t i = 0; i < n; ++i) p[i] = i;
+    std::mt19937_64 rng(seed);
+    for (std::size_t i = n; i > 1; --i) std::swap(p[i - 1], p[rng() % i]);
+    return p;
+}
+std::string scrambled_chain(std::size_t n, std::uint64_t seed) {
+    const auto p = scrambled(n, seed);
+    Edges e;
+    for (std::size_t i = 0; i + 1 < n; ++i) e.emplace_back(p[i], p[i + 1]);
+    return testing::contact_product(n, e);
+}
+std::string scrambled_star(std::size_t n, std::uint64_t seed) {
+    const auto p = scrambled(n, seed);
+    Edges e;
+    for (std::size_t i = 1; i < n; ++i) e.emplace_back(p[0], p[i]);
+    return testing::contact_product(n, e);
+}
+std::string grid(std::size_t rows, std::size_t cols, std::uint64_t seed) {
+    const auto p = scrambled(rows * cols, seed);
+    Edges e;
+    for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t c = 0; c < cols; ++c) {
+            if (c + 1 < cols) e.emplace_back(p[r * cols + c], p[r * cols + c + 1]);
+            if (r + 1 < rows) e.emplace_back(p[r * cols + c], p[(r + 1) * cols + c]);
+        }
+    return testing::contact_product(rows * cols, e);
+}
+
+// A graph as sets: its nodes, and its hyperarcs as (parent, first, second).
+struct GraphSets {
+    std::set<std::vector<PartIndex>> nodes;
+    std::set<std::tuple<std::vector<PartIndex>, std::vector<PartIndex>, std::vector<PartIndex>>> arcs;
+    std::set<std::tuple<std::vector<PartIndex>, std::vector<PartIndex>>> splits;  // every admissible split met
+    Count trees, sequences;
+    std::set<std::vector<std::tuple<std::vector<PartIndex>, std::vector<PartIndex>>>> plans;
+    bool operator==(const GraphSets&) const = default;
+};
+
+GraphSets graph_sets(Feasibility& f, Mode mode, SplitGenerator g, const std::optional<Pieces>& pieces, bool plans) {
+    GraphSettings settings;
+    settings.generator = g;
+    f.set_graph_settings(settings);
+    AndOrGraph graph(f, mode, pieces);
+    graph.expand_all();
+    GraphSets out;
+    for (NodeId n = 0; n < graph.node_count(); ++n) {
+        out.nodes.insert(graph.parts(n).indices());
+        for (const Split& s : graph.admissible_splits(n)) {
+            EXPECT_TRUE(s.first.contains(graph.parts(n).lowest()));
+            EXPECT_EQ(s.first | s.second, graph.parts(n));
+            EXPECT_FALSE(s.first.intersects(s.second));
+            out.splits.emplace(s.first.indices(), s.second.indices());
+        }
+    }
+    for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
+        const Hyperarc& h = graph.hyperarc(k);
+        out.arcs.emplace(graph.parts(h.parent).indices(), graph.parts(h.first).indices(), graph.parts(h.second).indices());
+    }
+    EXPECT_EQ(out.arcs.size(), graph.hyperarc_count()) << "a hyperarc produced twice";
+    std::unique_ptr<GoalSet> goals;
+    if (pieces) goals = std::make_unique<PieceGoals>(graph.pieces());
+    else goals = std::make_unique<SinglePartGoals>();
+    SearchSpace space(graph, *goals);
+    const TreeCounts c = TreeCounter(space).count(graph.root());
+    out.trees = c.trees;
+    out.sequences = c.sequences;
+    if (plans && c.trees <= 3000) {  // all of them: the generators list them in different orders
+        TreeEnumerator trees(space, graph.root());
+        for (;;) {
+            auto t = trees.next();
+            if (!t) break;
+            std::vector<std::tuple<std::vector<PartIndex>, std::vector<PartIndex>>> tasks;
+            for (const auto& v : t->vertices)
+                if (v.arc != SolutionTree::tip) {
+                    const Hyperarc& h = graph.hyperarc(v.arc);
+                    tasks.emplace_back(graph.parts(h.first).indices(), graph.parts(h.second).indices());
+                }
+            std::sort(tasks.begin(), tasks.end());
+            EXPECT_TRUE(out.plans.insert(tasks).second) << "a plan produced twice";
+        }
+    }
+    if (!pieces) {
+        const GraphCounts counted = count_full_graph(f, mode);
+        EXPECT_EQ(counted.nodes, graph.node_count());
+        EXPECT_EQ(counted.hyperarcs, graph.hyperarc_count());
+        EXPECT_EQ(counted.trees, c.trees);
+        EXPECT_EQ(counted.sequences, c.sequences);
+    }
+    return out;
+}
+
+void expect_same(const std::string& text, const std::optional<std::vector<PartSet>>& piece_list = std::nullopt,
+                 bool plans = true) {
+    Loaded p(text);
+    for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+        std::optional<Pieces> pieces;
+        if (piece_list) pieces = Pieces(p.model.part_count(), *piece_list);
+        const GraphSets reference = graph_sets(p.feasibility, mode, SplitGenerator::naive, pieces, plans);
+        for (SplitGenerator g : generators) {
+            SCOPED_TRACE(static_cast<int>(g));
+            const GraphSets other = graph_sets(p.feasibility, mode, g, pieces, plans);
+            EXPECT_EQ(other.nodes, reference.nodes);
+            EXPECT_EQ(other.arcs, reference.arcs);
+            EXPECT_EQ(other.splits, reference.splits);
+            EXPECT_EQ(other.trees, reference.trees);
+            EXPECT_EQ(other.sequences, reference.sequences);
+            EXPECT_EQ(other.plans, reference.plans);
+        }
+    }
+}
+
+// The pieces of consecutive parts in `order`, `size` at a time.
+std::vector<PartSet> runs(const std::vector<std::size_t>& order, std::size_t size) {
+    std::vector<PartSet> out;
+    for (std::size_t i = 0; i < order.size(); i += size) {
+        PartSet s;
+        for (std::size_t j = i; j < std::min(order.size(), i + size); ++j) s.insert(order[j]);
+        out.push_back(s);
+    }
+    return out;
+}
+
+TEST(SplitEnumerator, RandomProductsGiveIdenticalGraphs) {
+    for (std::uint64_t seed = 0; seed < 150; ++seed) {
+        SCOPED_TRACE(seed);
+        expect_same(reference::random_model_json(seed));
+    }
+}
+
+TEST(SplitEnumerator, LargerRandomProductsGiveIdenticalGraphs) {
+    reference::RandomModelOptions o;
+    o.min_parts = 8;
+    o.max_parts = 11;
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+        SCOPED_TRACE(seed);
+        expect_same(reference::random_model_json(seed, o), std::nullopt, false);
+    }
+}
+
+TEST(SplitEnumerator, RandomProductsWithPieces) {
+    // Random groups of parts as pieces, connected or not (a disconnected piece takes the
+    // reference path of the fast generator).
+    for (std::uint64_t seed = 0; seed < 60; ++seed) {
+        SCOPED_TRACE(seed);
+        const std::string text = reference::random_model_json(seed);
+        const Loaded p(text);
+        const auto order = scrambled(p.model.part_count(), seed);
+        expect_same(text, runs(order, 1 + seed % 3));
+    }
+}
+
+TEST(SplitEnumerator, ChainsWithScrambledPartOrder) {
+    for (std::size_t n : {2, 3, 5, 8, 11}) {
+        for (std::uint64_t seed = 0; seed < 4; ++seed) {
+            SCOPED_TRACE(n * 100 + seed);
+            expect_same(scrambled_chain(n, seed), std::nullopt, n <= 8);
+        }
+    }
+}
+
+TEST(SplitEnumerator, StarsGridsAndCompleteProducts) {
+    for (std::size_t n : {3, 6, 9}) expect_same(scrambled_star(n, n), std::nullopt, n <= 6);
+    expect_same(grid(2, 3, 1));
+    expect_same(grid(3, 3, 2), std::nullopt, false);
+    expect_same(grid(3, 4, 3), std::nullopt, false);
+    for (std::size_t n : {1, 2, 4, 7}) expect_same(testing::complete_product(n), std::nullopt, n <= 5);
+}
+
+TEST(SplitEnumerator, ProductsWithPieces) {
+    // Dominoes of a scrambled grid, runs of a scrambled chain, groups of a complete product.
+    const auto g = scrambled(12, 5);
+    std::vector<PartSet> dominoes;
+    for (std::size_t r = 0; r < 3; ++r)
+        for (std::size_t c = 0; c < 4; c += 2) {
+            PartSet s;
+            s.insert(g[r * 4 + c]);
+            s.insert(g[r * 4 + c + 1]);
+            dominoes.push_back(s);
+        }
+    expect_same(grid(3, 4, 5), dominoes);
+    const auto c = scrambled(10, 7);
+    std::vector<std::size_t> along(c.begin(), c.end());
+    expect_same(scrambled_chain(10, 7), runs(along, 2));
+    expect_same(scrambled_chain(10, 7), runs(along, 3));
+    expect_same(testing::complete_product(8), runs(scrambled(8, 9), 3));
+}
+
+TEST(SplitEnumerator, FastIsOutputLinearOnAChainWithTheLowestPartInTheMiddle) {
+    // The chain p1 - p2 - ... - p0 - ... : the connected growth meets every connected set
+    // holding p0, the fast search only the splits.
+    const std::size_t n = 101;
+    Edges e;
+    std::vector<std::size_t> order;
+    for (std::size_t i = 1; i <= n / 2; ++i) order.push_back(i);
+    order.push_back(0);
+    for (std::size_t i = n / 2 + 1; i < n; ++i) order.push_back(i);
+    for (std::size_t i = 0; i + 1 < n; ++i) e.emplace_back(order[i], order[i + 1]);
+    const Loaded p(testing::contact_product(n, e));
+    const Pieces singles = Pieces::singletons(n);
+    const SplitEnumerator fast(p.feasibility, singles, SplitGenerator::fast);
+    const SplitEnumerator grown(p.feasibility, singles, SplitGenerator::connected);
+    const auto a = fast.admissible_splits(p.model.all_parts());
+    const auto b = grown.admissible_splits(p.model.all_parts());
+    EXPECT_EQ(a.size(), n - 1);
+    EXPECT_EQ(b.size(), n - 1);
+}
+
+TEST(GraphCounter, ClosedFormsWithoutMaterialising) {
+    // Complete, chain, star of DESIGN §8, beyond what the materialised graph needs to be.
+    {
+        const Loaded p(testing::complete_product(14));
+        const GraphCounts c = count_full_graph(p.feasibility, Mode::assembly);
+        EXPECT_EQ(c.nodes, (1u << 14) - 1);
+        EXPECT_EQ(Count(c.hyperarcs), (Count(4782969) - Count(32768) + 1) / 2);  // (3^14 - 2^15 + 1) / 2
+        Count f;
+        mpz_fac_ui(f.get_mpz_t(), 14);
+        Count g;
+        mpz_fac_ui(g.get_mpz_t(), 13);
+        EXPECT_EQ(c.sequences, f * g / Count(8192));
+        Count dfact = 1;
+        for (long k = 25; k > 1; k -= 2) dfact *= k;
+        EXPECT_EQ(c.trees, dfact);
+    }
+    {
+        const std::size_t n = 100;  // more than 64 parts; counts past 128 bits
+        const Loaded p(testing::chain_product(n));
+        const GraphCounts c = count_full_graph(p.feasibility, Mode::assembly);
+        EXPECT_EQ(c.nodes, n * (n + 1) / 2);
+        EXPECT_EQ(c.hyperarcs, (n * n * n - n) / 6);
+        Count cat;
+        mpz_bin_uiui(cat.get_mpz_t(), 2 * (n - 1), n - 1);
+        EXPECT_EQ(c.trees, cat / Count(static_cast<unsigned long>(n)));
+        Count f;
+        mpz_fac_ui(f.get_mpz_t(), n - 1);
+        EXPECT_EQ(c.sequences, f);
+    }
+    {
+        const std::size_t n = 12;
+        const Loaded p(scrambled_star(n, 3));
+        const GraphCounts c = count_full_graph(p.feasibility, Mode::disassembly);
+        EXPECT_EQ(c.nodes, n + (1u << (n - 1)) - 1);
+        EXPECT_EQ(c.hyperarcs, (n - 1) << (n - 2));
+        Count f;
+        mpz_fac_ui(f.get_mpz_t(), n - 1);
+        EXPECT_EQ(c.trees, f);
+        EXPECT_EQ(c.sequences, f);
+    }
+}
+
+}  // namespace
+}  // namespace aoplan
