@@ -129,7 +129,7 @@ TEST(BestPlans, SatelliteRepairUnderEachCriterion) {
     const Model model = load_model(testing::examples_dir() + "/satellite.json");
     const Feasibility f(model, model.resources);
     const CostModel costs(f);
-    ReplacePart repair(f, {PartSet::single(*model.find_part("M")), {}, false});
+    ReplacePart repair(f, repair_of(PartSet::single(*model.find_part("M")), false));
     // By hand (examples/satellite.json): take off P+A (10 + screws 20 = 30 s), lift out M
     // (10 + bolts 30 = 40 s), fit the spare (60 s), put M back (12 + 40 = 52 s), then P+A
     // (12 + 25 = 37 s): 4 tasks, 219 s. Taking B out too would add 2 tasks and 15 + 17 s.

@@ -73,7 +73,9 @@ TEST(BestPlansVsReference, FullPlans) {
                 if (c == Criterion::changes) {
                     const auto best = best_assembly_sequences(f, mode, costs, 1, Deadline());
                     const auto top = best_assembly_sequences(f, mode, costs, kTop, Deadline());
-                    if (!best.plans.empty()) EXPECT_NEAR(best.plans[0].cost.total, top.plans.at(0).cost.total, 1e-9);
+                    if (!best.plans.empty()) {
+                        EXPECT_NEAR(best.plans[0].cost.total, top.plans.at(0).cost.total, 1e-9);
+                    }
                     for (const auto& p : top.plans) got.push_back(p.cost.total);
                 } else {
                     AndOrGraph graph(f, mode);
@@ -111,10 +113,10 @@ TEST(BestPlansVsReference, RepairPlans) {
                 const auto want = smallest(
                     ref::all_plan_costs(model, part, 0, modules, model.resources, reference_criterion(c)), kTop);
                 std::vector<double> got;
-                ReplacePart repair(f, {PartSet::single(part), {}, modules});
+                ReplacePart repair(f, repair_of(PartSet::single(part), modules));
                 if (c == Criterion::changes) {
                     const auto best = best_repair_sequences(repair, costs, 1, Deadline());
-                    ReplacePart again(f, {PartSet::single(part), {}, modules});
+                    ReplacePart again(f, repair_of(PartSet::single(part), modules));
                     const auto top = best_repair_sequences(again, costs, kTop, Deadline());
                     for (const auto& p : top.plans) got.push_back(p.cost.total);
                     if (!want.empty()) {
@@ -154,7 +156,7 @@ TEST(BestPlansVsReference, SeveralFaultyParts) {
                                                 << "\n" << text);
                 const auto want = smallest(
                     ref::all_plan_costs(model, mask, 0, modules, model.resources, reference_criterion(c)), kTop);
-                ReplacePart repair(f, {faulty, {}, modules});
+                ReplacePart repair(f, repair_of(faulty, modules));
                 RepairRanker ranker(repair, costs, c);
                 std::vector<double> got;
                 while (got.size() < kTop) {

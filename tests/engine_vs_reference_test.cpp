@@ -139,7 +139,9 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
                 const ref::Mask extra = (seed + part) % 3 == 0 ? ref::part_bit((part + 1) % n) : 0;
                 SCOPED_TRACE(testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
                                                 << " extra " << extra << "\n" << text);
-                RepairRequest request{PartSet::single(part), {}, modules};
+                RepairRequest request;
+                request.faulty = PartSet::single(part);
+                request.use_modules = modules;
                 if (extra) request.extra_spares.insert((part + 1) % n);
                 ++cases;
                 if (ref::disassembly_trees(e.model, part, extra, modules, e.model.resources).size() >
@@ -173,6 +175,56 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
     EXPECT_GT(with_plans, kProducts);
     EXPECT_GT(compared_lists, kProducts);
     EXPECT_GT(compared_counts, cases * 8 / 10);
+}
+
+// Several faulty parts (the generalisation in docs/REPAIR.md): counts and plans, in the
+// reference's general form (disassembly tree, replaced pieces, reassembly tree).
+TEST(EngineVsReference, SeveralFaultyParts) {
+    std::size_t compared = 0;
+    for (std::uint64_t seed = 0; seed < kProducts / 2; ++seed) {
+        const std::string text = ref::random_model_json(seed);
+        const Engine e(text);
+        const std::size_t n = e.model.part_count();
+        if (n < 3) continue;
+        for (PartIndex second = 1; second < n; second += 2) {
+            const PartSet faulty = PartSet::single(0) | PartSet::single(second);
+            const ref::FaultyParts mask{ref::to_mask(faulty)};
+            for (bool modules : {false, true}) {
+                SCOPED_TRACE(testing::Message() << "seed " << seed << " parts p0 p" << second << (modules ? " --modules" : "")
+                                                << "\n" << text);
+                if (ref::disassembly_trees(e.model, mask, 0, modules, e.model.resources).size() >
+                    kMaxReferenceDisassemblyTrees)
+                    continue;
+                ReplacePart engine(e.feasibility, repair_of(faulty, modules));
+                const RepairCounts got = engine.count();
+                const ref::RepairCounts expected = ref::repair_counts(e.model, mask, 0, modules, e.model.resources);
+                ASSERT_EQ(got.disassembly_trees, expected.disassembly_trees);
+                ASSERT_EQ(got.plans, expected.plans);
+                ASSERT_EQ(got.sequences, expected.sequences);
+                if (expected.plans > kMaxListed) continue;
+                std::vector<ref::ReferenceRepairPlan> listed;
+                while (auto plan = engine.next_plan()) {
+                    ref::ReferenceRepairPlan r;
+                    r.disassembly_tree = tree_of(plan->disassembly);
+                    for (const Replacement& rep : plan->replacements)
+                        r.replaced_pieces.emplace_back(ref::to_mask(rep.piece), kind_of(rep.kind));
+                    std::sort(r.replaced_pieces.begin(), r.replaced_pieces.end());
+                    r.reassembly = tree_of(plan->reassembly);
+                    if (plan->replacements.size() == 1) {  // one piece to replace: the reference's ordered form too
+                        for (std::size_t k = 0; k < plan->disassembly.size(); ++k)
+                            r.disassembly.emplace_back(ref::to_mask(plan->disassembly[k].node), ref::to_mask(plan->removed[k]));
+                        r.replaced = r.replaced_pieces[0].first;
+                        r.replacement = r.replaced_pieces[0].second;
+                    }
+                    listed.push_back(std::move(r));
+                }
+                std::sort(listed.begin(), listed.end());
+                ASSERT_EQ(listed, ref::repair_plans(e.model, mask, 0, modules, e.model.resources));
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, kProducts / 2);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace {
 using testing::Loaded;
 
 RepairCounts repair(const Loaded& p, const std::string& part, bool modules = false) {
-    ReplacePart r(p.feasibility, {PartSet::single(*p.model.find_part(part)), {}, modules});
+    ReplacePart r(p.feasibility, repair_of(PartSet::single(*p.model.find_part(part)), modules));
     return r.count();
 }
 
@@ -56,7 +56,7 @@ TEST(ReplacePart, FourPartProductOfThePaper) {
 
 TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
     const Loaded p(testing::complete_product(5));
-    ReplacePart r(p.feasibility, {PartSet::single(2), {}, false});
+    ReplacePart r(p.feasibility, repair_of(PartSet::single(2), false));
     std::set<std::string> seen;
     std::size_t n = 0;
     while (auto plan = r.next_plan()) {
@@ -77,7 +77,7 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     const Model model = load_model(testing::examples_dir() + "/satellite.json");
     const Feasibility f(model, model.resources);
     auto count = [&](const char* part, bool modules) {
-        ReplacePart r(f, {PartSet::single(*model.find_part(part)), {}, modules});
+        ReplacePart r(f, repair_of(PartSet::single(*model.find_part(part)), modules));
         return r.count();
     };
     const RepairCounts m = count("M", false);
@@ -88,7 +88,7 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     EXPECT_EQ(a.disassembly_trees, 1);
     EXPECT_EQ(a.plans, 1);
 
-    ReplacePart swap(f, {PartSet::single(*model.find_part("A")), {}, true});
+    ReplacePart swap(f, repair_of(PartSet::single(*model.find_part("A")), true));
     auto plan = swap.next_plan();
     ASSERT_TRUE(plan);
     ASSERT_EQ(plan->replacements.size(), 1u);
@@ -97,7 +97,7 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
 
     const Resources weak = load_resources(testing::examples_dir() + "/satellite-weak-robot.json");
     const Feasibility weak_f(model, weak);
-    ReplacePart none(weak_f, {PartSet::single(*model.find_part("M")), {}, false});
+    ReplacePart none(weak_f, repair_of(PartSet::single(*model.find_part("M")), false));
     EXPECT_EQ(none.count().plans, 0);
     const std::string why = none.why_no_plan();
     EXPECT_NE(why.find("bolts-M"), std::string::npos) << why;

@@ -33,6 +33,15 @@ struct RepairRequest {
     bool replaced = false;
 };
 
+// The repair of the untouched product.
+[[nodiscard]] inline RepairRequest repair_of(PartSet faulty, bool use_modules = false, PartSet extra_spares = {}) {
+    RepairRequest r;
+    r.faulty = std::move(faulty);
+    r.use_modules = use_modules;
+    r.extra_spares = std::move(extra_spares);
+    return r;
+}
+
 struct RepairCounts {
     Count disassembly_trees;
     Count plans;
