@@ -180,4 +180,63 @@ TEST_F(Cli, SvgThroughGraphviz) {
     EXPECT_NE(drawn.find("royalblue"), std::string::npos);
 }
 
+TEST_F(Cli, BestAndTopInTheShapesOfDesignNine) {
+    Outcome r = run("replace " + example("satellite.json") + " --part M --best --criterion time --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["part"], "M");
+    EXPECT_EQ(j["criterion"], "time");
+    EXPECT_EQ(j["cost"], 219.0);  // worked out in tests/best_plans_test.cpp
+    EXPECT_EQ(j["plan"]["disassembly"].size(), 2u);
+    r = run("replace " + example("satellite.json") + " --part M --top 3 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["plans"].size(), 3u);
+    EXPECT_EQ(j["plans"][0]["cost"], 219.0);
+    EXPECT_EQ(j["plans"][2]["cost"], 251.0);
+    r = run("plan " + example("four-part.json") + " --best --criterion makespan --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j.contains("part"));
+    EXPECT_EQ(j["cost"], 2.0);  // two joins in parallel, then the last
+    r = run("replace " + example("satellite.json") + " --part M --best --criterion changes");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Cost (changes): 254 s"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tool changes: 2 x 15 s"), std::string::npos) << r.out;
+    r = run("replace " + example("satellite.json") + " --part M --best --top 2");
+    EXPECT_EQ(r.status, 2);  // one or the other
+    r = run("replace " + example("satellite.json") + " --part M --best --criterion cheapest");
+    EXPECT_EQ(r.status, 2);
+}
+
+TEST_F(Cli, ReplanContinuesAndNamesTheSeizedBolt) {
+    const std::string fresh = write("fresh.json", R"({"faulty": ["M"]})");
+    Outcome a = run("replan " + example("satellite.json") + " --state " + fresh + " --count --json");
+    Outcome b = run("replace " + example("satellite.json") + " --part M --count --json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(a.out, b.out);
+    const std::string midway = write("mid.json", R"({"faulty": ["M"], "bench": [["P", "A"], ["F", "M", "B"]]})");
+    a = run("replan " + example("satellite.json") + " --state " + midway + " --best --json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(nlohmann::json::parse(a.out)["cost"], 189.0);  // 219 less the 30 s of taking P+A off
+    const std::string seized = write("seized.json", R"({"faulty": ["M"], "bench": [["P", "A"], ["F", "M", "B"]],
+                                                        "seized": ["bolts-M"]})");
+    a = run("replan " + example("satellite.json") + " --state " + seized + " --best");
+    EXPECT_EQ(a.status, 1);
+    EXPECT_NE(a.err.find("bolts-M, which is seized"), std::string::npos) << a.err;
+    const std::string bad = write("bad.json", R"({"faulty": ["M"], "bench": [["P", "A"]]})");
+    a = run("replan " + example("satellite.json") + " --state " + bad);
+    EXPECT_EQ(a.status, 2);
+    EXPECT_NE(a.err.find(bad + ": /bench"), std::string::npos) << a.err;
+}
+
+TEST_F(Cli, SeveralFaultyParts) {
+    Outcome r = run("replace " + example("four-part.json") + " --part a,d --count --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["part"], nlohmann::json::parse(R"(["a", "d"])"));
+    const Outcome again = run("replace " + example("four-part.json") + " --part a --part d --count --json");
+    EXPECT_EQ(again.out, r.out);
+}
+
 }  // namespace
