@@ -35,7 +35,8 @@ std::size_t physical_memory() {
 
 void catch_interrupts() { std::signal(SIGINT, on_interrupt); }
 
-GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit, bool deadline) {
+GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit, bool deadline,
+                             double max_memory_mb) {
     GraphSettings s;
     s.generator = generator == "naive" ? SplitGenerator::naive
                   : generator == "connected" ? SplitGenerator::connected
@@ -44,7 +45,8 @@ GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes
     s.time_limit = time_limit;
     s.stop = TerminationCondition(deadline && time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline(),
                                   &interrupted);
-    s.memory_limit = physical_memory() / 10 * 8;  // leave a fifth to the rest of the machine
+    s.memory_limit = max_memory_mb > 0 ? static_cast<std::size_t>(max_memory_mb * 1024 * 1024)
+                                       : physical_memory() / 10 * 8;  // leave a fifth to the rest of the machine
     if (::isatty(STDERR_FILENO)) {
         s.progress = [](const BuildProgress& p) {
             std::cerr << fmt::format("\r\033[Kbuilding the graph: {} nodes, {} hyperarcs, {:.1f} s", p.nodes, p.hyperarcs,
@@ -68,7 +70,8 @@ std::string describe(const LimitExceeded& e) {
         case LimitExceeded::Kind::nodes: help = "raise --max-nodes (0 for no limit), or simplify the model"; break;
         case LimitExceeded::Kind::time: help = "raise --time-limit (0 for no limit)"; break;
         case LimitExceeded::Kind::memory:
-            help = "the whole graph is too large for this machine; `replace` and `plan --limit N` need only part of it";
+            help = "the whole graph is too large (raise --max-memory if the machine has more); `replace` and `plan --limit N` "
+                   "need only part of it";
             break;
         case LimitExceeded::Kind::interrupted: help = "stopped at your request"; break;
     }

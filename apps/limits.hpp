@@ -16,7 +16,7 @@ void catch_interrupts();
 // Settings for graph building from the command line's options. `time_limit` and `max_nodes`
 // are 0 for none.
 [[nodiscard]] GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit,
-                                           bool deadline);
+                                           bool deadline, double max_memory_mb);
 
 // Clears the progress line, if one was drawn.
 void end_progress();

@@ -422,9 +422,9 @@ void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_
     if (!e.capped) return;
     const double gb = static_cast<double>(e.root_tasks) * static_cast<double>(per_task) / 1e9;
     throw LimitExceeded(LimitExceeded::Kind::memory,
-                        fmt::format("the graph cannot fit in memory: the whole product alone has more than {} tasks, so "
-                                    "the graph has more than {} nodes, over {:.1f} GB at {} bytes per node, more than "
-                                    "the {:.1f} GB allowed",
+                        fmt::format("refused before building: the whole product alone has more than {} tasks, so the graph "
+                                    "has more than {} nodes and needs more than {:.2f} GB ({} bytes per node), over the "
+                                    "{:.2f} GB allowed",
                                     e.root_tasks, e.nodes_at_least(), gb, node_bytes, static_cast<double>(limit) / 1e9),
                         0, 0, 0);
 }

@@ -1,0 +1,119 @@
+// Limits on graph building at the command line: --max-nodes, --time-limit, the memory estimate
+// (--max-memory) and Ctrl-C each stop the command with status 1 and a message saying how far it
+// got and what would help; --generator gives the same answers whichever generator.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "support/products.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The command's status and standard error (standard output too, for the counts).
+struct Result {
+    int status = -1;
+    std::string out, err;
+};
+
+class Limits : public ::testing::Test {
+protected:
+    fs::path dir_ = fs::path(::testing::TempDir()) / ("aoplan-limits-" + std::to_string(::getpid()));
+
+    void SetUp() override { fs::create_directories(dir_); }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    [[nodiscard]] std::string text_of(const std::string& name) const {
+        std::ifstream in(dir_ / name);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+    Result run(const std::string& args) {
+        const int raw = std::system((std::string(AOPLAN_CLI) + " " + args + " >" + (dir_ / "o").string() + " 2>" +
+                                     (dir_ / "e").string())
+                                        .c_str());
+        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text_of("o"), text_of("e")};
+    }
+    std::string write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+        return (dir_ / name).string();
+    }
+};
+
+TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
+    const std::string model = write("complete.json", aoplan::testing::complete_product(10));
+    for (const std::string command : {"count", "graph", "plan"}) {
+        SCOPED_TRACE(command);
+        const Result r = run(command + " " + model + " --max-nodes 50" + (command == "plan" ? " --limit 100000" : ""));
+        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_NE(r.err.find("the node limit (50) was reached after 50 nodes and"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("hyperarcs in"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("raise --max-nodes"), std::string::npos) << r.err;
+    }
+    // Within the limit the answer is as before.
+    const Result ok = run("count " + model + " --max-nodes 1023 --json");
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_NE(ok.out.find("\"nodes\": 1023"), std::string::npos) << ok.out;
+}
+
+TEST_F(Limits, MaxNodesStopsReplace) {
+    const std::string model = write("complete.json", aoplan::testing::complete_product(8));
+    const Result r = run("replace " + model + " --part p3 --count --max-nodes 5");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("the node limit (5) was reached"), std::string::npos) << r.err;
+}
+
+TEST_F(Limits, TimeLimitStopsCount) {
+    const std::string model = write("complete.json", aoplan::testing::complete_product(20));
+    const Result r = run("count " + model + " --time-limit 0.3");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("the time limit was reached after"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
+}
+
+TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
+    const std::string model = write("complete.json", aoplan::testing::complete_product(30));
+    for (const std::string command : {"count", "graph"}) {
+        const Result r = run(command + " " + model + " --max-memory 2");
+        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_NE(r.err.find("refused before building: the whole product alone has more than"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("GB allowed"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
+    }
+}
+
+TEST_F(Limits, InterruptStopsCleanly) {
+    const std::string model = write("complete.json", aoplan::testing::complete_product(22));
+    // A background job of a non-interactive shell starts with SIGINT ignored; aoplan installs its
+    // own handler, so the signal still reaches it.
+    const std::string script = std::string(AOPLAN_CLI) + " count " + model + " 2>" + (dir_ / "e").string() +
+                               " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid";
+    const int raw = std::system(("sh -c '" + script + "'").c_str());
+    ASSERT_TRUE(WIFEXITED(raw));
+    EXPECT_EQ(WEXITSTATUS(raw), 1);
+    const std::string message = text_of("e");
+    EXPECT_NE(message.find("interrupted after"), std::string::npos) << message;
+    EXPECT_NE(message.find("nodes and"), std::string::npos) << message;
+}
+
+TEST_F(Limits, GeneratorsGiveTheSameCounts) {
+    const std::string model = write("chain.json", aoplan::testing::chain_product(12));
+    std::string first;
+    for (const std::string g : {"fast", "connected", "naive"}) {
+        const Result r = run("count " + model + " --json --generator " + g);
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (first.empty()) first = r.out;
+        EXPECT_EQ(r.out, first);
+    }
+    const Result bad = run("count " + model + " --generator quick");
+    EXPECT_EQ(bad.status, 2);
+}
+
+}  // namespace
