@@ -4,3 +4,11 @@ find_package(benchmark REQUIRED)
 add_executable(import_bench import_bench.cpp)
 target_link_libraries(import_bench PRIVATE aoplan_import benchmark::benchmark)
 target_compile_definitions(import_bench PRIVATE AOPLAN_IKEA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ikea")
+
+# Best and k-best plans against enumerating every plan (docs/PERFORMANCE.md).
+add_executable(best_plan_bench best_plan_bench.cpp)
+target_link_libraries(best_plan_bench PRIVATE aoplan benchmark::benchmark)
+
+# Graph generation, counting and repair queries (docs/PERFORMANCE.md, bench/run).
+add_executable(graph_bench graph_bench.cpp)
+target_link_libraries(graph_bench PRIVATE aoplan benchmark::benchmark)

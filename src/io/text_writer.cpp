@@ -6,7 +6,13 @@
 namespace aoplan {
 namespace {
 
-std::string braces(const Model& model, const PartSet& s) { return "{" + model.label(s) + "}"; }
+// Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "{" + std::string + "}".
+std::string braces(const Model& model, const PartSet& s) {
+    std::string out = "{";
+    out += model.label(s);
+    out += '}';
+    return out;
+}
 
 void write_task(std::ostream& out, const Model& model, const TaskStep& step, std::size_t number) {
     const TaskDetails& t = step.details;
