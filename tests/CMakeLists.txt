@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+if(AOPLAN_SANITIZE)
+  add_compile_definitions(AOPLAN_SANITIZED=1)  # tests/support/scale.hpp
+endif()
 
 add_library(aoplan_test_support STATIC
   support/products.cpp

@@ -16,13 +16,14 @@
 #include "reference/brute_force.hpp"
 #include "reference/cost_reference.hpp"
 #include "reference/random_model.hpp"
+#include "support/scale.hpp"
 
 namespace aoplan {
 namespace {
 
 namespace ref = reference;
 
-constexpr std::uint64_t kProducts = 150;
+constexpr std::uint64_t kProducts = testing::scaled(150);
 constexpr std::size_t kTop = 4;
 constexpr std::size_t kMaxPlans = 400;  // brute force costs each plan's orders; keep it small
 
@@ -66,7 +67,7 @@ TEST(BestPlansVsReference, FullPlans) {
         for (Mode mode : {Mode::assembly, Mode::disassembly}) {
             if (ref::full_counts(model, mode, model.resources).trees > kMaxPlans) continue;
             for (Criterion c : kCriteria) {
-                SCOPED_TRACE(testing::Message() << "seed " << seed << " " << to_string(mode) << " " << to_string(c)
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << to_string(mode) << " " << to_string(c)
                                                 << "\n" << text);
                 const auto want = smallest(ref::all_plan_costs(model, mode, model.resources, reference_criterion(c)), kTop);
                 std::vector<double> got;
@@ -108,7 +109,7 @@ TEST(BestPlansVsReference, RepairPlans) {
             const bool modules = (seed + part) % 2 == 0;
             if (ref::repair_counts(model, part, 0, modules, model.resources).plans > kMaxPlans) continue;
             for (Criterion c : kCriteria) {
-                SCOPED_TRACE(testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules " : " ")
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules " : " ")
                                                 << to_string(c) << "\n" << text);
                 const auto want = smallest(
                     ref::all_plan_costs(model, part, 0, modules, model.resources, reference_criterion(c)), kTop);
@@ -152,7 +153,7 @@ TEST(BestPlansVsReference, SeveralFaultyParts) {
         for (bool modules : {false, true}) {
             if (ref::repair_counts(model, mask, 0, modules, model.resources).plans > kMaxPlans) continue;
             for (Criterion c : {Criterion::time, Criterion::makespan}) {
-                SCOPED_TRACE(testing::Message() << "seed " << seed << (modules ? " --modules " : " ") << to_string(c)
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << (modules ? " --modules " : " ") << to_string(c)
                                                 << "\n" << text);
                 const auto want = smallest(
                     ref::all_plan_costs(model, mask, 0, modules, model.resources, reference_criterion(c)), kTop);

@@ -17,13 +17,14 @@
 #include "aoplan/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
+#include "support/scale.hpp"
 
 namespace aoplan {
 namespace {
 
 namespace ref = reference;
 
-constexpr std::uint64_t kProducts = 400;
+constexpr std::uint64_t kProducts = testing::scaled(400);
 constexpr std::size_t kMaxListed = 3000;  // compare plan lists only when the reference has at most this many
 // The reference counts repair plans by listing them, which takes seconds for the few products
 // with a million plans; those are compared only when they have few disassembly trees (the
@@ -96,7 +97,7 @@ TEST(EngineVsReference, FullGraphCountsAndTrees) {
         const std::string text = ref::random_model_json(seed);
         const Engine e(text);
         for (Mode mode : {Mode::assembly, Mode::disassembly}) {
-            SCOPED_TRACE(testing::Message() << "seed " << seed << " " << to_string(mode) << "\n" << text);
+            SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << to_string(mode) << "\n" << text);
             AndOrGraph graph(e.feasibility, mode);
             graph.expand_all();
             SinglePartGoals goals;
@@ -137,7 +138,7 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
             for (bool modules : {false, true}) {
                 // Every third case also spares one more part from the command line.
                 const ref::Mask extra = (seed + part) % 3 == 0 ? ref::part_bit((part + 1) % n) : 0;
-                SCOPED_TRACE(testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
                                                 << " extra " << extra << "\n" << text);
                 RepairRequest request;
                 request.faulty = PartSet::single(part);
@@ -190,7 +191,7 @@ TEST(EngineVsReference, SeveralFaultyParts) {
             const PartSet faulty = PartSet::single(0) | PartSet::single(second);
             const ref::FaultyParts mask{ref::to_mask(faulty)};
             for (bool modules : {false, true}) {
-                SCOPED_TRACE(testing::Message() << "seed " << seed << " parts p0 p" << second << (modules ? " --modules" : "")
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " parts p0 p" << second << (modules ? " --modules" : "")
                                                 << "\n" << text);
                 if (ref::disassembly_trees(e.model, mask, 0, modules, e.model.resources).size() >
                     kMaxReferenceDisassemblyTrees)

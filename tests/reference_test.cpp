@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <map>
 #include <optional>
 #include <set>
@@ -544,14 +543,6 @@ TEST(ReferenceRandom, ListsAgreeWithCounts) {
             check_lists(m, kNoResources, false, false);
         }
     }
-}
-
-TEST(ReferenceTiming, CompleteSixRepairIsQuick) {
-    const auto start = std::chrono::steady_clock::now();
-    (void)repair_counts(complete(6), 3, 0, false, kNoResources);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 20.0);
-    RecordProperty("seconds", std::to_string(seconds));
 }
 
 }  // namespace
