@@ -84,15 +84,8 @@ void RepairRanker::open_forest(const std::vector<std::uint32_t>& ranks) {
     partial.disassembly = d->steps;
     const double taking_apart = evaluate(partial, criterion_ == Criterion::makespan ? Criterion::makespan : timing, costs_).total;
 
-    const auto options = repair_.options(*d);
-    std::vector<std::size_t> index(options.size(), 0);
-    for (;;) {
-        std::vector<ReplacementKind> choice;
-        double replacing = 0;
-        for (std::size_t i = 0; i < options.size(); ++i) {
-            choice.push_back(options[i][index[i]]);
-            replacing += costs_.replacement_cost({choice.back(), d->held[i]}, timing);
-        }
+    for (std::vector<ReplacementKind>& choice : repair_.choices(*d)) {
+        const double replacing = costs_.replacement_cost(repair_.replacements(*d, choice), timing);
         auto s = std::make_unique<Stream>(
             repair_.feasibility(), repair_.reassembly_pieces(*d, choice),
             [this](const PartSet& a, const PartSet& b) { return costs_.task_weight(a, b, Mode::assembly, criterion_); },
@@ -105,9 +98,6 @@ void RepairRanker::open_forest(const std::vector<std::uint32_t>& ranks) {
             streams_.push_back(std::move(s));
             queue(key, streams_.size() - 1);
         }
-        std::size_t i = index.size();
-        while (i > 0 && ++index[i - 1] == options[i - 1].size()) index[--i] = 0;
-        if (i == 0) break;
     }
 }
 

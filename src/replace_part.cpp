@@ -66,26 +66,6 @@ private:
     bool finished_ = false;
 };
 
-namespace {
-
-// Advances an odometer of choices; false after the last combination.
-bool advance(std::vector<std::size_t>& choice, const std::vector<std::vector<ReplacementKind>>& options) {
-    for (std::size_t i = choice.size(); i-- > 0;) {
-        if (++choice[i] < options[i].size()) return true;
-        choice[i] = 0;
-    }
-    return false;
-}
-
-std::vector<ReplacementKind> kinds(const std::vector<std::size_t>& choice,
-                                   const std::vector<std::vector<ReplacementKind>>& options) {
-    std::vector<ReplacementKind> out;
-    for (std::size_t i = 0; i < choice.size(); ++i) out.push_back(options[i][choice[i]]);
-    return out;
-}
-
-}  // namespace
-
 ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request)
     : feasibility_(feasibility),
       request_(std::move(request)),
@@ -144,6 +124,27 @@ std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly
     return out;
 }
 
+std::vector<std::vector<ReplacementKind>> ReplacePart::choices(const Disassembly& d) const {
+    const auto opts = options(d);
+    std::vector<std::vector<ReplacementKind>> out{{}};
+    for (const auto& piece_options : opts) {
+        std::vector<std::vector<ReplacementKind>> longer;
+        for (const auto& prefix : out)
+            for (ReplacementKind k : piece_options) {
+                longer.push_back(prefix);
+                longer.back().push_back(k);
+            }
+        out = std::move(longer);
+    }
+    return out;
+}
+
+std::vector<Replacement> ReplacePart::replacements(const Disassembly& d, const std::vector<ReplacementKind>& choice) const {
+    std::vector<Replacement> out;
+    for (std::size_t i = 0; i < d.held.size(); ++i) out.push_back({choice[i], d.held[i]});
+    return out;
+}
+
 std::vector<PartSet> ReplacePart::reassembly_pieces(const Disassembly& d, const std::vector<ReplacementKind>& choice) const {
     std::vector<PartSet> pieces;
     for (const PartSet& p : d.pieces)
@@ -163,7 +164,7 @@ RepairPlan ReplacePart::plan_of(const Disassembly& d, const std::vector<Replacem
     plan.faulty = request_.faulty;
     plan.disassembly = d.steps;
     plan.removed = d.removed;
-    for (std::size_t i = 0; i < d.held.size(); ++i) plan.replacements.push_back({choice[i], d.held[i]});
+    plan.replacements = replacements(d, choice);
     plan.reassembly = std::move(reassembly);
     return plan;
 }
@@ -181,10 +182,8 @@ RepairCounts ReplacePart::count() {
     while (auto trees = forests.next()) {
         const Count orders = linear_orders(*trees);
         const Disassembly d = disassembly_of(std::move(*trees));
-        const auto opts = options(d);
-        std::vector<std::size_t> choice(opts.size(), 0);
-        do {
-            std::vector<PartSet> pieces = reassembly_pieces(d, kinds(choice, opts));
+        for (const auto& choice : choices(d)) {
+            std::vector<PartSet> pieces = reassembly_pieces(d, choice);
             std::sort(pieces.begin(), pieces.end());
             auto it = by_pieces.find(pieces);
             if (it == by_pieces.end()) {
@@ -193,7 +192,7 @@ RepairCounts ReplacePart::count() {
             }
             out.plans += it->second.trees;
             out.sequences += orders * it->second.sequences;
-        } while (advance(choice, opts));
+        }
     }
     return out;
 }
@@ -202,20 +201,19 @@ std::optional<RepairPlan> ReplacePart::next_plan() {
     for (;;) {
         if (current_) {
             if (auto tree = current_->trees.next())
-                return plan_of(*current_disassembly_, kinds(choice_, options_), task_steps(*tree, current_->graph));
+                return plan_of(*current_disassembly_, choices_[choice_], task_steps(*tree, current_->graph));
             current_.reset();
-            if (advance(choice_, options_)) {
-                current_ = std::make_unique<Reassembly>(
-                    feasibility_, reassembly_pieces(*current_disassembly_, kinds(choice_, options_)));
+            if (++choice_ < choices_.size()) {
+                current_ = std::make_unique<Reassembly>(feasibility_, reassembly_pieces(*current_disassembly_, choices_[choice_]));
                 continue;
             }
         }
         auto trees = forests_->next();
         if (!trees) return std::nullopt;
         current_disassembly_ = disassembly_of(std::move(*trees));
-        options_ = options(*current_disassembly_);
-        choice_.assign(options_.size(), 0);
-        current_ = std::make_unique<Reassembly>(feasibility_, reassembly_pieces(*current_disassembly_, kinds(choice_, options_)));
+        choices_ = choices(*current_disassembly_);
+        choice_ = 0;
+        current_ = std::make_unique<Reassembly>(feasibility_, reassembly_pieces(*current_disassembly_, choices_[0]));
     }
 }
 
@@ -231,8 +229,7 @@ std::string ReplacePart::why_no_plan() {
     auto trees = forests.next();
     if (!trees) return "no disassembly exists\n";
     const Disassembly d = disassembly_of(std::move(*trees));
-    const auto opts = options(d);
-    Reassembly r(feasibility_, reassembly_pieces(d, kinds(std::vector<std::size_t>(opts.size(), 0), opts)));
+    Reassembly r(feasibility_, reassembly_pieces(d, choices(d).front()));
     std::string pieces;
     for (const PartSet& p : r.graph.pieces().all()) pieces += fmt::format(" {{{}}}", model.label(p));
     return fmt::format(

@@ -241,15 +241,8 @@ private:
         std::set<std::size_t> chosen(s.chosen.begin(), s.chosen.end());
         for (NodeId r : repair_->disassembly_roots()) trees.push_back(tree_from(r, chosen));
         auto d = std::make_shared<const Disassembly>(repair_->disassembly_of(std::move(trees)));
-        const auto options = repair_->options(*d);
-        std::vector<std::size_t> index(options.size(), 0);
-        for (;;) {
-            std::vector<ReplacementKind> choice;
-            double replacing = 0;
-            for (std::size_t i = 0; i < options.size(); ++i) {
-                choice.push_back(options[i][index[i]]);
-                replacing += costs_.replacement_cost({choice.back(), d->held[i]}, Criterion::time);
-            }
+        for (const std::vector<ReplacementKind>& choice : repair_->choices(*d)) {
+            const double replacing = costs_.replacement_cost(repair_->replacements(*d, choice), Criterion::time);
             std::vector<PartSet> pieces = repair_->reassembly_pieces(*d, choice);
             std::sort(pieces.begin(), pieces.end());
             std::string pieces_key;
@@ -275,9 +268,6 @@ private:
                 t.parent = static_cast<int>(id);
                 push(std::move(t));
             }
-            std::size_t i = index.size();
-            while (i > 0 && ++index[i - 1] == options[i - 1].size()) index[--i] = 0;
-            if (i == 0) break;
         }
     }
 

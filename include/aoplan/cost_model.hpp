@@ -33,6 +33,11 @@ public:
     // A spare part or module counts once, a piece rebuilt from spares once per part; nothing
     // under `tasks`.
     [[nodiscard]] double replacement_cost(const Replacement& r, Criterion c) const;
+    [[nodiscard]] double replacement_cost(const std::vector<Replacement>& rs, Criterion c) const {
+        double total = 0;
+        for (const Replacement& r : rs) total += replacement_cost(r, c);
+        return total;
+    }
     // The least any assembly task costs under the criterion: every reassembly join costs at
     // least this, which makes the lower bounds of the repair searches.
     [[nodiscard]] double least_task_weight(Mode mode, Criterion c) const {

@@ -86,6 +86,11 @@ public:
     [[nodiscard]] Disassembly disassembly_of(std::vector<SolutionTree> trees) const;
     // Each held piece's replacement options.
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> options(const Disassembly& d) const;
+    // Every choice of one option per held piece, the last piece's varying fastest.
+    [[nodiscard]] std::vector<std::vector<ReplacementKind>> choices(const Disassembly& d) const;
+    // The replacements a choice makes: one per held piece.
+    [[nodiscard]] std::vector<Replacement> replacements(const Disassembly& d,
+                                                        const std::vector<ReplacementKind>& choice) const;
     // The pieces reassembly starts from, for one choice of options.
     [[nodiscard]] std::vector<PartSet> reassembly_pieces(const Disassembly& d,
                                                          const std::vector<ReplacementKind>& choice) const;
@@ -107,8 +112,8 @@ private:
     // Streaming state.
     std::unique_ptr<Forests> forests_;
     std::optional<Disassembly> current_disassembly_;
-    std::vector<std::vector<ReplacementKind>> options_;
-    std::vector<std::size_t> choice_;  // index into options_ per held piece
+    std::vector<std::vector<ReplacementKind>> choices_;
+    std::size_t choice_ = 0;  // index into choices_
     std::unique_ptr<Reassembly> current_;
 };
 
