@@ -4,6 +4,7 @@ if(AOPLAN_SANITIZE)
 endif()
 
 add_library(aoplan_test_support STATIC
+  support/cli_fixture.cpp
   support/products.cpp
 )
 target_include_directories(aoplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

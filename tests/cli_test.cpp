@@ -12,49 +12,16 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "support/cli_fixture.hpp"
 #include "support/products.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using aoplan::testing::Outcome;
+using aoplan::testing::slurp;
 
-struct Outcome {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("aoplan-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    Outcome run(const std::string& args) {
-        const fs::path out = dir_ / "out", err = dir_ / "err";
-        const std::string command = std::string(AOPLAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-        const int raw = std::system(command.c_str());
-        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-    }
-    std::string write(const std::string& name, const std::string& text) {
-        const fs::path p = dir_ / name;
-        std::ofstream(p) << text;
-        return p.string();
-    }
-    static std::string example(const std::string& name) { return aoplan::testing::examples_dir() + "/" + name; }
-
-    fs::path dir_;
-};
+class Cli : public aoplan::testing::CliFixture {};
 
 TEST_F(Cli, CountJsonHasTheContractFields) {
     const Outcome r = run("count " + example("four-part.json") + " --json");

@@ -12,47 +12,17 @@
 
 #include "aoplan/import/triangle_mesh.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/products.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-    int status = -1;
-    std::string out, err;
-};
+using aoplan::testing::Outcome;
+using aoplan::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class ImportCli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("aoplan-import-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    Outcome run(const std::string& args) {
-        const fs::path out = dir_ / "out", err = dir_ / "err";
-        const std::string command = std::string(AOPLAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-        const int raw = std::system(command.c_str());
-        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-    }
-    std::string write(const std::string& name, const std::string& text) {
-        const fs::path p = dir_ / name;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p) << text;
-        return p.string();
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-    fs::path dir_;
-};
+class ImportCli : public aoplan::testing::CliFixture {};
 
 TEST_F(ImportCli, MatricesToAModelThePlannerUses) {
     const std::string l = write("l.csv", ",A,B,C\nA,0,1,0\nB,1,0,1\nC,0,1,0\n");
