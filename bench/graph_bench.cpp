@@ -270,8 +270,8 @@ void register_all() {
     struct Repair {
         std::string name, text;
     };
-    for (const Repair& r : {Repair{"complete7", complete(7)}, Repair{"grid3x3", grid(3, 3)}, Repair{"random20", random_sparse(20, 20)},
-                            Repair{"layered4x4", layered(4, 4)}}) {
+    for (const Repair& r : {Repair{"complete7", complete(7)}, Repair{"grid3x3", grid(3, 3)}, Repair{"chain12", chain(12)},
+                            Repair{"layered3x3", layered(3, 3)}}) {
         for (auto [q, label] : {std::pair{Query::count, "count"}, std::pair{Query::first, "first"}, std::pair{Query::best, "best"},
                                 std::pair{Query::stream, "stream"}})
             benchmark::RegisterBenchmark((std::string("Repair/") + r.name + "/" + label).c_str(), repair, r.text, q)

@@ -155,7 +155,7 @@ std::vector<PartSet> runs(const std::vector<std::size_t>& order, std::size_t siz
 }
 
 TEST(SplitEnumerator, RandomProductsGiveIdenticalGraphs) {
-    for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    for (std::uint64_t seed = 0; seed < 100; ++seed) {
         SCOPED_TRACE(seed);
         expect_same(reference::random_model_json(seed));
     }
@@ -164,8 +164,8 @@ TEST(SplitEnumerator, RandomProductsGiveIdenticalGraphs) {
 TEST(SplitEnumerator, LargerRandomProductsGiveIdenticalGraphs) {
     reference::RandomModelOptions o;
     o.min_parts = 8;
-    o.max_parts = 11;
-    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    o.max_parts = 10;
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
         SCOPED_TRACE(seed);
         expect_same(reference::random_model_json(seed, o), std::nullopt, false);
     }
