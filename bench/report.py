@@ -64,6 +64,11 @@ def main():
         r = runs.get(name)
         return None if r is None else r.get(key)
 
+    def size_cells(f):  # nodes, hyperarcs, time, time per hyperarc of one run
+        arcs = get(f, "hyperarcs")
+        per = get(f) * 1e6 / arcs if arcs else None
+        return [fmt_int(get(f, "nodes")), fmt_int(arcs), fmt_ms(get(f)), "{:.0f} ns".format(per) if per else ""]
+
     products = OrderedDict()
     for name in runs:
         parts = name.split("/")
@@ -93,11 +98,9 @@ def main():
         if f not in runs:
             continue
         c, n = "Count/{}/connected".format(p), "Count/{}/naive".format(p)
-        arcs = get(f, "hyperarcs")
-        per = get(f, "ms") * 1e6 / arcs if arcs else None
-        out.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} |".format(
-            p, fmt_int(get(f, "nodes")), fmt_int(arcs), fmt_ms(get(f)), "{:.0f} ns".format(per) if per else "",
-            fmt_ms(get(c)), ratio(get(c), get(f)), fmt_ms(get(n)), ratio(get(n), get(f)), get(f, "peak_MB") or 0))
+        cells = [p] + size_cells(f) + [fmt_ms(get(c)), ratio(get(c), get(f)), fmt_ms(get(n)), ratio(get(n), get(f)),
+                                       "{:.0f}".format(get(f, "peak_MB") or 0)]
+        out.append("| " + " | ".join(cells) + " |")
     out.append("")
     out.append("### Building the whole graph (`AndOrGraph::expand_all`, then `TreeCounter`)")
     out.append("")
@@ -107,12 +110,9 @@ def main():
         f = "Build/{}/fast".format(p)
         if f not in runs:
             continue
-        arcs = get(f, "hyperarcs")
-        per = get(f) * 1e6 / arcs if arcs else None
-        out.append("| {} | {} | {} | {} | {} | {} | {} | {} |".format(
-            p, fmt_int(get(f, "nodes")), fmt_int(arcs), fmt_ms(get(f)), "{:.0f} ns".format(per) if per else "",
-            fmt_ms(get("Build/{}/connected".format(p))), ratio(get("Build/{}/connected".format(p)), get(f)),
-            ratio(get(f), get("Count/{}/fast".format(p)))))
+        c = "Build/{}/connected".format(p)
+        cells = [p] + size_cells(f) + [fmt_ms(get(c)), ratio(get(c), get(f)), ratio(get(f), get("Count/{}/fast".format(p)))]
+        out.append("| " + " | ".join(cells) + " |")
     out.append("")
     out.append("Peak memory is the process's maximum resident set so far (it only grows through the run), so it "
                "is meaningful for the largest product of a family. The counting pass keeps about 64 bytes a node; "
