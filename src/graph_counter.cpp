@@ -22,6 +22,9 @@ __extension__ typedef unsigned __int128 Wide;
 // DESIGN §3 rules 1 (unstable) to 5 for a split already known to be two connected halves.
 // With words: the geometric test is, per direction, the union of the blockers of the smaller
 // side intersected with the other; attachments that stop every crossing task are words too.
+PartSet as_part_set(const PartSet& s) { return s; }
+PartSet as_part_set(const detail::Bits4& s) { return detail::to_part_set(s); }
+
 template <class Set>
 class TaskTest;
 
@@ -66,11 +69,12 @@ private:
     std::unordered_set<Word> unstable_;
 };
 
-template <>
-class TaskTest<PartSet> {
+template <class Set>
+class TaskTest {
 public:
     TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode) {}
-    [[nodiscard]] bool operator()(const PartSet& a, const PartSet& b) const {
+    [[nodiscard]] bool operator()(const Set& sa, const Set& sb) const {
+        const PartSet a = as_part_set(sa), b = as_part_set(sb);
         if (f_.has_unstable() && ((a.size() > 1 && f_.unstable(a)) || (b.size() > 1 && f_.unstable(b)))) return false;
         return f_.is_task(a, b, mode_);
     }
@@ -135,16 +139,17 @@ private:
     std::size_t used_ = 0;
 };
 
+template <class Set, class Hash = std::hash<Set>>
 class SetTable {
 public:
-    std::pair<std::uint32_t, bool> insert(const PartSet& s, std::uint32_t next) {
+    std::pair<std::uint32_t, bool> insert(const Set& s, std::uint32_t next) {
         auto [it, inserted] = map_.emplace(s, next);
         return {it->second, inserted};
     }
-    void erase(const PartSet& s) { map_.erase(s); }
+    void erase(const Set& s) { map_.erase(s); }
 
 private:
-    std::unordered_map<PartSet, std::uint32_t> map_;
+    std::unordered_map<Set, std::uint32_t, Hash> map_;
 };
 
 struct Overflow {};  // a 128-bit count overflowed: count again with GMP
@@ -350,6 +355,9 @@ detail::SplitGraph<Set> split_graph(const Feasibility& f) {
         if constexpr (std::is_same_v<Set, Word>) {
             g.neighbors.push_back(detail::to_word(f.neighbors(i)));
             g.piece.push_back(Word{1} << i);
+        } else if constexpr (std::is_same_v<Set, detail::Bits4>) {
+            g.neighbors.push_back(detail::to_bits<4>(f.neighbors(i)));
+            g.piece.push_back(detail::to_bits<4>(PartSet::single(i)));
         } else {
             g.neighbors.push_back(f.neighbors(i));
             g.piece.push_back(PartSet::single(i));
@@ -377,7 +385,10 @@ GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
     if (n <= 20) return count_with<Word, DenseTable>(feasibility, mode, (Word{1} << n) - 1, [n] { return DenseTable(n); });
     if (n <= 64)
         return count_with<Word, HashTable>(feasibility, mode, n == 64 ? ~Word{0} : (Word{1} << n) - 1, [] { return HashTable(); });
-    return count_with<PartSet, SetTable>(feasibility, mode, PartSet::first(n), [] { return SetTable(); });
+    if (n <= 256)
+        return count_with<detail::Bits4, SetTable<detail::Bits4, detail::BitsHash<4>>>(
+            feasibility, mode, detail::to_bits<4>(PartSet::first(n)), [] { return SetTable<detail::Bits4, detail::BitsHash<4>>(); });
+    return count_with<PartSet, SetTable<PartSet>>(feasibility, mode, PartSet::first(n), [] { return SetTable<PartSet>(); });
 }
 
 SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap) {

@@ -10,6 +10,7 @@ using detail::Word;
 
 struct SplitEnumerator::Impl {
     std::optional<detail::SplitGraph<Word>> words;     // products of up to 64 parts
+    std::optional<detail::SplitGraph<detail::Bits4>> bits;  // up to 256
     std::optional<detail::SplitGraph<PartSet>> sets;   // larger ones
     detail::Algorithm algorithm = detail::Algorithm::fast;
     // A piece that is not connected on its own (never for single parts or subassemblies on the
@@ -35,6 +36,13 @@ SplitEnumerator::SplitEnumerator(const Feasibility& feasibility, const Pieces& p
             g.piece.push_back(detail::to_word(pieces.piece_of(i)));
         }
         impl->words = std::move(g);
+    } else if (n <= 256) {
+        detail::SplitGraph<detail::Bits4> g;
+        for (PartIndex i = 0; i < n; ++i) {
+            g.neighbors.push_back(detail::to_bits<4>(feasibility.neighbors(i)));
+            g.piece.push_back(detail::to_bits<4>(pieces.piece_of(i)));
+        }
+        impl->bits = std::move(g);
     } else {
         detail::SplitGraph<PartSet> g;
         for (PartIndex i = 0; i < n; ++i) {
@@ -59,6 +67,12 @@ void SplitEnumerator::for_each_split(const PartSet& s, const std::function<void(
             if (accept(pa, pb)) f(pa, pb);
         };
         detail::splits(*impl.words, impl.algorithm, detail::to_word(s), emit);
+    } else if (impl.bits) {
+        auto emit = [&](const detail::Bits4& a, const detail::Bits4& b) {
+            const PartSet pa = detail::to_part_set(a), pb = detail::to_part_set(b);
+            if (accept(pa, pb)) f(pa, pb);
+        };
+        detail::splits(*impl.bits, impl.algorithm, detail::to_bits<4>(s), emit);
     } else {
         auto emit = [&](const PartSet& a, const PartSet& b) {
             if (accept(a, b)) f(a, b);

@@ -14,6 +14,7 @@
 //              proportional to the splits produced (times a breadth-first search per branch).
 // The emitted C is always connected; `emit(C, R)` receives both sides.
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -56,6 +57,78 @@ inline PartSet to_part_set(Word w) {
     each(w, [&](PartIndex i) { s.insert(i); });
     return s;
 }
+
+// A fixed number of words: products of 65 to 64 W parts, without allocating.
+template <std::size_t W>
+struct Bits {
+    std::array<Word, W> w{};
+    Bits& operator|=(const Bits& o) {
+        for (std::size_t k = 0; k < W; ++k) w[k] |= o.w[k];
+        return *this;
+    }
+    Bits& operator&=(const Bits& o) {
+        for (std::size_t k = 0; k < W; ++k) w[k] &= o.w[k];
+        return *this;
+    }
+    friend Bits operator|(Bits a, const Bits& b) { return a |= b; }
+    friend Bits operator&(Bits a, const Bits& b) { return a &= b; }
+    friend bool operator==(const Bits&, const Bits&) = default;
+};
+template <std::size_t W>
+bool none(const Bits<W>& s) {
+    for (Word x : s.w)
+        if (x != 0) return false;
+    return true;
+}
+template <std::size_t W>
+Bits<W> minus(Bits<W> a, const Bits<W>& b) {
+    for (std::size_t k = 0; k < W; ++k) a.w[k] &= ~b.w[k];
+    return a;
+}
+template <std::size_t W>
+bool subset(const Bits<W>& a, const Bits<W>& b) {
+    for (std::size_t k = 0; k < W; ++k)
+        if ((a.w[k] & ~b.w[k]) != 0) return false;
+    return true;
+}
+template <std::size_t W>
+PartIndex lowest(const Bits<W>& s) {
+    for (std::size_t k = 0; k < W; ++k)
+        if (s.w[k] != 0) return 64 * k + static_cast<PartIndex>(std::countr_zero(s.w[k]));
+    return PartSet::npos;
+}
+template <std::size_t W, class F>
+void each(const Bits<W>& s, F&& f) {
+    for (std::size_t k = 0; k < W; ++k)
+        for (Word x = s.w[k]; x != 0; x &= x - 1) f(64 * k + static_cast<PartIndex>(std::countr_zero(x)));
+}
+template <std::size_t W>
+std::size_t count(const Bits<W>& s) {
+    std::size_t n = 0;
+    for (Word x : s.w) n += static_cast<std::size_t>(std::popcount(x));
+    return n;
+}
+template <std::size_t W>
+Bits<W> to_bits(const PartSet& s) {
+    Bits<W> b;
+    s.for_each([&](PartIndex i) { b.w[i / 64] |= Word{1} << (i % 64); });
+    return b;
+}
+template <std::size_t W>
+PartSet to_part_set(const Bits<W>& b) {
+    PartSet s;
+    each(b, [&](PartIndex i) { s.insert(i); });
+    return s;
+}
+template <std::size_t W>
+struct BitsHash {
+    std::size_t operator()(const Bits<W>& b) const {
+        std::uint64_t h = 0;
+        for (Word x : b.w) h = (h ^ x) * 0x9E3779B97F4A7C15ULL;
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+};
+using Bits4 = Bits<4>;  // up to 256 parts
 
 // The connection graph and the pieces, per part.
 template <class Set>
