@@ -121,8 +121,9 @@ def main():
     out.append("Notes. The complete product is the connected growth's best case (every connected set holding the "
                "lowest part has a connected complement), so there the two generators tie; chains with the lowest "
                "part in the middle, stars and sparse products are where it pays (`random60`: 1,000×). Products "
-               "of more than 64 parts (`chain100`, `chain200`) use the general PartSet, which allocates, so their "
-               "cost per hyperarc is higher. The layered products block only along -z, so their graphs equal the "
+               "of 65 to 256 parts use four-word sets, larger ones the allocating PartSet. On a long chain each "
+               "step of the fast search runs a breadth-first search along the chain, so its cost per hyperarc "
+               "grows with the length (`chain100`, `chain200`). The layered products block only along -z, so their graphs equal the "
                "grids'. Counting and graph building run on one thread (`--threads` is not implemented).")
     out.append("")
     stream = [n for n in runs if n.startswith("Stream/")]
