@@ -74,6 +74,7 @@ add_library(aoplan_import
   src/import/triangle_mesh.cpp
 )
 target_link_libraries(aoplan_import PUBLIC aoplan Eigen3::Eigen PRIVATE fcl assimp::assimp)
+target_include_directories(aoplan_import PRIVATE src)  # src/io/json_reader.hpp: read_file
 # Geometry in a Debug build is slow: optimise it under the sanitizers (still instrumented), so
 # that the sanitizer run of the tests stays short.
 if(AOPLAN_SANITIZE)

@@ -6,18 +6,11 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
+#include "io/json_reader.hpp"
 
 namespace aoplan::import {
 namespace {
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, "", "cannot read the file");
-    return text.str();
-}
 
 std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r\n");
@@ -179,7 +172,7 @@ CsvMatrix parse_csv_matrix(const std::string& text, const std::string& file) {
     return m;
 }
 
-CsvMatrix read_csv_matrix(const std::string& path) { return parse_csv_matrix(read_text(path), path); }
+CsvMatrix read_csv_matrix(const std::string& path) { return parse_csv_matrix(io::read_file(path), path); }
 
 std::string csv_text(std::size_t size, const std::vector<std::uint8_t>& cells, const std::vector<std::string>& labels) {
     auto field = [](const std::string& s) {
@@ -211,7 +204,7 @@ std::string csv_text(std::size_t size, const std::vector<std::uint8_t>& cells, c
 }
 
 std::vector<std::string> read_names(const std::string& path) {
-    std::istringstream in(read_text(path));
+    std::istringstream in(io::read_file(path));
     std::vector<std::string> out;
     for (std::string line; std::getline(in, line);) {
         line = trim(line);
