@@ -21,10 +21,32 @@ AndOrGraph::AndOrGraph(const Feasibility& feasibility, Mode mode, std::optional<
     intern(root ? *root : PartSet::first(feasibility.part_count()));
 }
 
+std::size_t AndOrGraph::slot_of(const PartSet& s, std::size_t hash) const {
+    const std::size_t mask = index_.size() - 1;
+    const auto tag = static_cast<std::uint32_t>(hash >> 32);
+    for (std::size_t k = hash & mask;; k = (k + 1) & mask) {
+        const NodeId n = index_[k];
+        if (n == free_slot || (tags_[k] == tag && nodes_[n].parts == s)) return k;
+    }
+}
+
+void AndOrGraph::grow_index() {
+    const std::size_t size = index_.empty() ? 64 : 2 * index_.size();
+    index_.assign(size, free_slot);
+    tags_.assign(size, 0);
+    for (NodeId n = 0; n < nodes_.size(); ++n) {
+        const std::size_t h = nodes_[n].parts.hash();
+        const std::size_t k = slot_of(nodes_[n].parts, h);
+        index_[k] = n;
+        tags_[k] = static_cast<std::uint32_t>(h >> 32);
+    }
+}
+
 std::optional<NodeId> AndOrGraph::find(const PartSet& s) const {
-    auto it = index_.find(s);
-    if (it == index_.end()) return std::nullopt;
-    return it->second;
+    if (index_.empty()) return std::nullopt;
+    const NodeId n = index_[slot_of(s, s.hash())];
+    if (n == free_slot) return std::nullopt;
+    return n;
 }
 
 void AndOrGraph::stop(LimitExceeded::Kind kind, const std::string& why) const {
@@ -35,19 +57,19 @@ void AndOrGraph::stop(LimitExceeded::Kind kind, const std::string& why) const {
 }
 
 NodeId AndOrGraph::intern(const PartSet& s) {
-    auto [it, inserted] = index_.emplace(s, static_cast<NodeId>(nodes_.size()));
-    if (inserted) {
-        if (nodes_.size() >= std::numeric_limits<NodeId>::max()) {
-            index_.erase(it);
-            stop(LimitExceeded::Kind::memory, "the graph has more nodes than a 32-bit node id can name");
-        }
-        if (settings_.max_nodes != 0 && nodes_.size() >= settings_.max_nodes) {
-            index_.erase(it);
-            stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
-        }
-        nodes_.push_back({s, false, {}});
-    }
-    return it->second;
+    if (2 * (nodes_.size() + 1) > index_.size()) grow_index();  // at most half full
+    const std::size_t h = s.hash();
+    const std::size_t k = slot_of(s, h);
+    if (index_[k] != free_slot) return index_[k];
+    if (nodes_.size() >= std::numeric_limits<NodeId>::max())
+        stop(LimitExceeded::Kind::memory, "the graph has more nodes than a 32-bit node id can name");
+    if (settings_.max_nodes != 0 && nodes_.size() >= settings_.max_nodes)
+        stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
+    const auto n = static_cast<NodeId>(nodes_.size());
+    nodes_.push_back({s, false, {}});
+    index_[k] = n;
+    tags_[k] = static_cast<std::uint32_t>(h >> 32);
+    return n;
 }
 
 void AndOrGraph::poll() {
@@ -71,9 +93,8 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
     const PartSet s = nodes_[n].parts;  // copy: interning children may move the node table
     const std::size_t begin = arcs_.size();
     try {
-        splitter_.for_each_split(s, [&](const PartSet& first, const PartSet& second) {
+        splitter_.for_each_task(s, mode_, [&](const PartSet& first, const PartSet& second) {
             if ((++polls_ & 0xFFFF) == 0) poll();
-            if (!feasibility_.is_task(first, second, mode_)) return;
             const NodeId a = intern(first);
             const NodeId b = intern(second);
             arcs_.push_back({n, a, b});

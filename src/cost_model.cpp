@@ -21,10 +21,20 @@ std::optional<Criterion> parse_criterion(const std::string& name) {
     return std::nullopt;
 }
 
+CostModel::CostModel(const Feasibility& feasibility) : feasibility_(feasibility), costs_(feasibility.model().costs) {
+    const Model& model = feasibility.model();
+    for (Mode m : {Mode::assembly, Mode::disassembly})
+        for (std::size_t k = 0; k < model.attachments.size(); ++k)
+            if (model.attachments[k].time[m] != 0) timed_[m == Mode::assembly ? 0 : 1].push_back(k);
+}
+
 double CostModel::task_time(const PartSet& a, const PartSet& b, Mode mode) const {
     const Model& model = feasibility_.model();
     double t = costs_.task[mode];
-    for (std::size_t k : feasibility_.crossing_attachments(a, b)) t += model.attachments[k].time[mode];
+    for (std::size_t k : timed_[mode == Mode::assembly ? 0 : 1]) {
+        const PartSet& parts = feasibility_.attachment_parts()[k];
+        if (parts.intersects(a) && parts.intersects(b)) t += model.attachments[k].time[mode];
+    }
     if (const TaskAnnotation* note = feasibility_.annotation(a, b)) t += note->time[mode];
     return t;
 }

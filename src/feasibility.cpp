@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -68,9 +69,13 @@ Feasibility::Feasibility(const Model& model, std::optional<Resources> resources)
 bool Feasibility::is_task(const PartSet& a, const PartSet& b, Mode mode) const {
     if (!words_ || has_split_notes()) return judge(a, b, mode).is_task();
     // judge's rules, in words: the sets fit in the low word (PartSet keeps no empty high words).
-    const std::uint64_t wa = a.low_word(), wb = b.low_word();
+    std::uint64_t wa = a.low_word(), wb = b.low_word();
     for (std::uint64_t s : words_->stopping[index(mode)])
         if ((s & wa) != 0 && (s & wb) != 0) return false;
+    // The blocking relation is symmetric (a part that hits another along d is hit by it along
+    // -d, and the directions are closed under negation), so one half has a free direction
+    // exactly when the other has: the smaller half is the cheaper to test.
+    if (std::popcount(wb) < std::popcount(wa)) std::swap(wa, wb);
     const std::size_t n = part_count();
     for (std::size_t d = 0; d < blockers_.size(); ++d) {
         const std::uint64_t* row = words_->blockers.data() + d * n;

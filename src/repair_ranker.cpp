@@ -34,12 +34,8 @@ RepairRanker::RepairRanker(ReplacePart& repair, const CostModel& costs, Criterio
       combine_(combine_for(criterion)),
       disassembly_(
           repair.disassembly_space(),
-          [this](const PartSet& a, const PartSet& b) {
-              // Under a sum criterion every disassembly task adds at least one reassembly join.
-              const double join = combine_ == Combine::sum ? costs_.least_task_weight(Mode::assembly, criterion_) : 0.0;
-              return costs_.task_weight(a, b, Mode::disassembly, criterion_) + join;
-          },
-          combine_for(criterion)) {
+          [this](const PartSet& a, const PartSet& b) { return costs_.task_weight(a, b, Mode::disassembly, criterion_) + join_bound(); },
+          combine_for(criterion), repair.disassembly_roots(), [this](const PartSet& s) { return disassembly_bound(s); }) {
     const RepairRequest& request = repair.request();
     if (!request.replaced) {
         // Each faulty part is replaced in some piece; with modules one piece may hold them all.
@@ -48,15 +44,46 @@ RepairRanker::RepairRanker(ReplacePart& repair, const CostModel& costs, Criterio
     }
     if (combine_ == Combine::sum)
         reassembly_bound_ = static_cast<double>(request.bench.size() - 1) * costs.least_task_weight(Mode::assembly, criterion);
-    const std::vector<std::uint32_t> first(repair.disassembly_roots().size(), 0);
-    if (auto bound = forest_bound(first)) {
-        forests_.emplace(*bound, first);
-        forests_queued_.insert(first);
-    }
+    std::vector<std::uint32_t> first(repair.disassembly_roots().size(), 0);
+    forests_queued_.insert(first);
+    if (auto bound = forest_bound(first)) add_forest(*bound, true, std::move(first));
     queue_forest_frontier();
 }
 
 RepairRanker::~RepairRanker() = default;
+
+// Under a sum criterion every disassembly task adds at least one reassembly join.
+double RepairRanker::join_bound() const {
+    return combine_ == Combine::sum ? costs_.least_task_weight(Mode::assembly, criterion_) : 0.0;
+}
+
+// Without modules every faulty part ends alone and every other tip lies in one connected
+// component of the node without its faulty parts, so a tree of it has at least that many tips
+// and one task fewer. Under the critical path only a chain (one faulty part) adds up all its
+// tasks; with modules a spared piece may end the tree after one task.
+double RepairRanker::disassembly_bound(const PartSet& s) const {
+    const double task = costs_.least_task_weight(Mode::disassembly, criterion_) + join_bound();
+    const RepairRequest& request = repair_.request();
+    const PartSet faulty = s & request.faulty;
+    if (request.use_modules || (combine_ == Combine::max && faulty.size() != 1)) return task;
+    const Feasibility& f = repair_.feasibility();
+    std::size_t tips = faulty.size();
+    PartSet rest = s - faulty;
+    while (!rest.empty()) {
+        PartSet reached = PartSet::single(rest.lowest()), frontier = reached;
+        while (!frontier.empty()) {
+            PartSet next;
+            frontier.for_each([&](PartIndex i) { next |= f.neighbors(i); });
+            next &= rest;
+            next -= reached;
+            reached |= next;
+            frontier = std::move(next);
+        }
+        rest -= reached;
+        ++tips;
+    }
+    return task * static_cast<double>(std::max<std::size_t>(tips, 2) - 1);
+}
 
 std::optional<double> RepairRanker::forest_bound(const std::vector<std::uint32_t>& ranks) {
     double total = 0;
@@ -70,9 +97,13 @@ std::optional<double> RepairRanker::forest_bound(const std::vector<std::uint32_t
 
 void RepairRanker::queue(double key, std::size_t stream) { heap_.push({key, order_++, stream}); }
 
+void RepairRanker::add_forest(double bound, bool exact, std::vector<std::uint32_t> ranks) {
+    forests_.push({bound, forest_order_++, exact, std::move(ranks)});
+}
+
 void RepairRanker::queue_forest_frontier() {
     if (forests_.empty()) return;
-    queue(forests_.top().first + replacement_bound_ + reassembly_bound_, next_forest);
+    queue(forests_.top().bound + replacement_bound_ + reassembly_bound_, next_forest);
 }
 
 void RepairRanker::open_forest(const std::vector<std::uint32_t>& ranks) {
@@ -106,15 +137,20 @@ std::optional<RankedPlan> RepairRanker::next() {
         const Entry e = heap_.top();
         heap_.pop();
         if (e.stream == next_forest) {
-            const std::vector<std::uint32_t> ranks = forests_.top().second;
+            Forest f = forests_.top();
             forests_.pop();
-            for (std::size_t i = 0; i < ranks.size(); ++i) {
-                std::vector<std::uint32_t> succ = ranks;
-                ++succ[i];
-                if (!forests_queued_.insert(succ).second) continue;
-                if (auto bound = forest_bound(succ)) forests_.emplace(*bound, std::move(succ));
+            if (!f.exact) {
+                // Its own bound now (or none: the roots have no trees of these ranks).
+                if (auto bound = forest_bound(f.ranks)) add_forest(*bound, true, std::move(f.ranks));
+                queue_forest_frontier();
+                continue;
             }
-            open_forest(ranks);
+            for (std::size_t i = 0; i < f.ranks.size(); ++i) {
+                std::vector<std::uint32_t> succ = f.ranks;
+                ++succ[i];
+                if (forests_queued_.insert(succ).second) add_forest(f.bound, false, std::move(succ));
+            }
+            open_forest(f.ranks);
             queue_forest_frontier();
             continue;
         }

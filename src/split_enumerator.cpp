@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "detail/split_algorithms.hpp"
+#include "detail/task_test.hpp"
 
 namespace aoplan {
 
@@ -12,6 +13,9 @@ struct SplitEnumerator::Impl {
     std::optional<detail::SplitGraph<Word>> words;     // products of up to 64 parts
     std::optional<detail::SplitGraph<detail::Bits4>> bits;  // up to 256
     std::optional<detail::SplitGraph<PartSet>> sets;   // larger ones
+    // The task tests on the same sets, by mode (assembly, disassembly).
+    std::vector<detail::TaskTest<Word>> word_tasks;
+    std::vector<detail::TaskTest<detail::Bits4>> bits_tasks;
     detail::Algorithm algorithm = detail::Algorithm::fast;
     // A piece that is not connected on its own (never for single parts or subassemblies on the
     // bench): then both halves are checked with Feasibility::admissible, as the first algorithm did.
@@ -36,6 +40,7 @@ SplitEnumerator::SplitEnumerator(const Feasibility& feasibility, const Pieces& p
             g.piece.push_back(detail::to_word(pieces.piece_of(i)));
         }
         impl->words = std::move(g);
+        for (Mode m : {Mode::assembly, Mode::disassembly}) impl->word_tasks.emplace_back(feasibility, m);
     } else if (n <= 256) {
         detail::SplitGraph<detail::Bits4> g;
         for (PartIndex i = 0; i < n; ++i) {
@@ -43,6 +48,7 @@ SplitEnumerator::SplitEnumerator(const Feasibility& feasibility, const Pieces& p
             g.piece.push_back(detail::to_bits<4>(pieces.piece_of(i)));
         }
         impl->bits = std::move(g);
+        for (Mode m : {Mode::assembly, Mode::disassembly}) impl->bits_tasks.emplace_back(feasibility, m);
     } else {
         detail::SplitGraph<PartSet> g;
         for (PartIndex i = 0; i < n; ++i) {
@@ -78,6 +84,35 @@ void SplitEnumerator::for_each_split(const PartSet& s, const std::function<void(
             if (accept(a, b)) f(a, b);
         };
         detail::splits(*impl.sets, impl.algorithm, s, emit);
+    }
+}
+
+void SplitEnumerator::for_each_task(const PartSet& s, Mode mode,
+                                    const std::function<void(const PartSet&, const PartSet&)>& f) const {
+    const Impl& impl = *impl_;
+    const std::size_t m = mode == Mode::assembly ? 0 : 1;
+    // The task test includes rule 1's unstable sets; only a disconnected piece needs more.
+    auto admissible = [&](const PartSet& a, const PartSet& b) {
+        return !impl.check_admissible || (feasibility_.admissible(a) && feasibility_.admissible(b));
+    };
+    if (impl.words) {
+        auto emit = [&](Word a, Word b) {
+            if (!impl.word_tasks[m](a, b)) return;
+            const PartSet pa = PartSet::from_low_word(a), pb = PartSet::from_low_word(b);
+            if (admissible(pa, pb)) f(pa, pb);
+        };
+        detail::splits(*impl.words, impl.algorithm, detail::to_word(s), emit);
+    } else if (impl.bits) {
+        auto emit = [&](const detail::Bits4& a, const detail::Bits4& b) {
+            if (!impl.bits_tasks[m](a, b)) return;
+            const PartSet pa = detail::to_part_set(a), pb = detail::to_part_set(b);
+            if (admissible(pa, pb)) f(pa, pb);
+        };
+        detail::splits(*impl.bits, impl.algorithm, detail::to_bits<4>(s), emit);
+    } else {
+        for_each_split(s, [&](const PartSet& a, const PartSet& b) {
+            if (feasibility_.is_task(a, b, mode)) f(a, b);
+        });
     }
 }
 

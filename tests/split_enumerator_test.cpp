@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "aoplan/and_or_graph.hpp"
@@ -439,6 +440,75 @@ TEST(GraphCounter, ClosedFormsOfScrambledChainsRingsAndSpiders) {
         EXPECT_EQ(c.nodes, (L + 1) * (L + 1) * (L + 1) + 3 * L * (L + 1) / 2);
         EXPECT_EQ(c.hyperarcs, 3 * (L + 1) * (L + 1) * L * (L + 1) / 2 + 3 * (L * L * L - L) / 6);
     }
+}
+
+// The tasks of a node, tested on words as the splits come (what AndOrGraph expands with),
+// against every split judged by Feasibility::is_task, in both modes, on random products with
+// annotations, unstable sets, permanent attachments and resources, some made larger than 64
+// parts by a chain hung on (four-word sets). A replan forbids tasks after the graphs exist, so
+// half the products forbid a few of their tasks once the enumerator has been built.
+TEST(SplitEnumerator, TasksAreTheSplitsThatAreTasks) {
+    std::size_t tasks_seen = 0, forbidden_seen = 0;
+    for (std::uint64_t seed = 0; seed < 150; ++seed) {
+        SCOPED_TRACE(seed);
+        std::string text = reference::random_model_json(seed);
+        Loaded p(text);
+        if (seed % 5 == 4) {
+            // Its contacts with a 70-part chain hung on its first part, random blocking along
+            // the axes and a permanent attachment on the chain.
+            Edges e;
+            const std::size_t n = p.model.part_count(), total = n + 70;
+            for (const Contact& c : p.model.contacts) e.emplace_back(c.first, c.second);
+            e.emplace_back(0, n);
+            for (std::size_t i = n; i + 1 < total; ++i) e.emplace_back(i, i + 1);
+            std::mt19937_64 rng(seed);
+            static const char* axes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+            std::string blocking;
+            for (std::size_t k = 0; k < 3 * total; ++k) {
+                const std::size_t a = rng() % total, b = rng() % total, d = rng() % 6, d2 = (d + 1 + rng() % 5) % 6;
+                if (a == b) continue;
+                blocking += fmt::format("{}{{\"part\": \"p{}\", \"by\": \"p{}\", \"directions\": [\"{}\", \"{}\"]}}",
+                                        blocking.empty() ? "" : ", ", a, b, axes[d], axes[d2]);
+            }
+            text = testing::contact_product(
+                total, e,
+                fmt::format(R"(, "blocking": [{}], "attachments": [{{"id": "weld", "parts": ["p{}", "p{}"], "permanent": true}}])",
+                            blocking, n + 3, n + 4));
+        }
+        Loaded l(text);
+        const SplitEnumerator splits(l.feasibility, Pieces::singletons(l.feasibility.part_count()));
+        std::vector<PartSet> nodes;
+        {
+            AndOrGraph g(l.feasibility, Mode::assembly);
+            if (l.feasibility.part_count() <= 12) g.expand_all();
+            for (NodeId n = 0; n < g.node_count() && nodes.size() < 400; ++n) nodes.push_back(g.parts(n));
+            if (g.node_count() == 1) nodes.push_back(g.parts(g.root()));
+        }
+        if (seed % 2 == 1)
+            for (const PartSet& s : nodes) {
+                const auto all = splits.admissible_splits(s);
+                for (std::size_t k = 0; k < all.size(); k += 3) {
+                    l.feasibility.forbid(all[k].first, all[k].second, k % 2 == 0 ? Mode::assembly : Mode::disassembly);
+                    ++forbidden_seen;
+                }
+            }
+        for (Mode mode : {Mode::assembly, Mode::disassembly})
+            for (const PartSet& s : nodes) {
+                std::vector<Split> want, got;
+                splits.for_each_split(s, [&](const PartSet& a, const PartSet& b) {
+                    if (l.feasibility.is_task(a, b, mode)) want.push_back({a, b});
+                });
+                splits.for_each_task(s, mode, [&](const PartSet& a, const PartSet& b) { got.push_back({a, b}); });
+                ASSERT_EQ(got.size(), want.size());
+                for (std::size_t k = 0; k < got.size(); ++k) {
+                    EXPECT_EQ(got[k].first, want[k].first);
+                    EXPECT_EQ(got[k].second, want[k].second);
+                }
+                tasks_seen += got.size();
+            }
+    }
+    EXPECT_GT(tasks_seen, 1000u);
+    EXPECT_GT(forbidden_seen, 100u);
 }
 
 }  // namespace

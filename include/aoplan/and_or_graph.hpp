@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "aoplan/errors.hpp"
@@ -77,6 +76,9 @@ private:
         ArcRange arcs;
     };
     NodeId intern(const PartSet& s);
+    // The slot of `s` in index_: the node there holds it, or the slot is free.
+    [[nodiscard]] std::size_t slot_of(const PartSet& s, std::size_t hash) const;
+    void grow_index();
     void poll();  // limits and progress, now and then
     [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const;
 
@@ -86,7 +88,11 @@ private:
     SplitEnumerator splitter_;
     std::vector<Node> nodes_;
     std::vector<Hyperarc> arcs_;
-    std::unordered_map<PartSet, NodeId> index_;
+    // Node ids by subassembly, open addressing with linear probing: the sets live in nodes_
+    // only, and finding one costs no allocation (interning is most of building a graph).
+    static constexpr NodeId free_slot = static_cast<NodeId>(-1);
+    std::vector<NodeId> index_;
+    std::vector<std::uint32_t> tags_;  // per slot, the high bits of the hash, compared first
     const GraphSettings& settings_;
     std::chrono::steady_clock::time_point started_;
     std::chrono::steady_clock::time_point next_progress_;

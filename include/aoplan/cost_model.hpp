@@ -18,7 +18,7 @@ enum class Criterion { tasks, time, makespan, changes };
 
 class CostModel {
 public:
-    explicit CostModel(const Feasibility& feasibility) : feasibility_(feasibility), costs_(feasibility.model().costs) {}
+    explicit CostModel(const Feasibility& feasibility);
 
     [[nodiscard]] const Feasibility& feasibility() const { return feasibility_; }
     [[nodiscard]] const Costs& costs() const { return costs_; }
@@ -47,6 +47,9 @@ public:
 private:
     const Feasibility& feasibility_;
     Costs costs_;
+    // Per mode, the attachments whose time in that mode is not zero: the only ones a task's
+    // time has to look for (weights are asked for every hyperarc a search meets).
+    std::vector<std::size_t> timed_[2];
 };
 
 // A plan's cost, broken down for people.

@@ -25,6 +25,12 @@ public:
     }
     // All parts 0..n-1.
     static PartSet first(std::size_t n);
+    // Parts 0 to 63 from a machine word (the inverse of low_word).
+    static PartSet from_low_word(std::uint64_t w) {
+        PartSet s;
+        s.low_ = w;
+        return s;
+    }
 
     void insert(PartIndex i) {
         if (i < 64) {

@@ -5,7 +5,8 @@
 // A plan's cost is its disassembly's + its replacements' + its reassembly's, and the reassembly
 // depends on the pieces the disassembly leaves. So disassembly forests come out of a TreeRanker
 // in order of a lower bound on the whole plan (each disassembly task will need at least one
-// reassembly join, so it is weighed with the cheapest join added); each forest, once taken,
+// reassembly join, so it is weighed with the cheapest join added), best-first, so only the
+// disassembly nodes a cheap enough forest could pass through are expanded; each forest, once taken,
 // opens one stream of reassembly trees per choice of replacements, ranked exactly. A heap over
 // the streams and the next forest's bound yields plans in order: no plan comes out before a
 // cheaper one could still appear. Ties come in the order they are found.
@@ -14,6 +15,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "aoplan/cost_model.hpp"
@@ -48,8 +50,11 @@ private:
     };
     static constexpr std::size_t next_forest = static_cast<std::size_t>(-1);
 
+    [[nodiscard]] double join_bound() const;
+    [[nodiscard]] double disassembly_bound(const PartSet& s) const;  // below a non-goal node
     [[nodiscard]] std::optional<double> forest_bound(const std::vector<std::uint32_t>& ranks);
     void queue_forest_frontier();
+    void add_forest(double bound, bool exact, std::vector<std::uint32_t> ranks);
     void open_forest(const std::vector<std::uint32_t>& ranks);
     void queue(double key, std::size_t stream);
 
@@ -61,10 +66,18 @@ private:
     double replacement_bound_ = 0;  // the least any plan's replacements cost
     double reassembly_bound_ = 0;   // the least the joins of the bench as it is cost
 
-    // Forests as rank tuples, one rank per disassembly root, in order of their bound.
-    std::priority_queue<std::pair<double, std::vector<std::uint32_t>>,
-                        std::vector<std::pair<double, std::vector<std::uint32_t>>>, std::greater<>>
-        forests_;
+    // Forests as rank tuples, one rank per disassembly root, in order of their bound. A
+    // successor waits with its predecessor's bound (no more than its own) until it comes to the
+    // front: working out its own may expand more of the graph, and the best plan rarely needs it.
+    struct Forest {
+        double bound;
+        std::size_t order;  // ties first in, first out
+        bool exact;         // bound is this forest's own
+        std::vector<std::uint32_t> ranks;
+        bool operator>(const Forest& o) const { return std::tie(bound, order) > std::tie(o.bound, o.order); }
+    };
+    std::priority_queue<Forest, std::vector<Forest>, std::greater<>> forests_;
+    std::size_t forest_order_ = 0;
     std::set<std::vector<std::uint32_t>> forests_queued_;
 
     std::vector<std::unique_ptr<Stream>> streams_;

@@ -34,6 +34,9 @@ public:
     [[nodiscard]] std::vector<Split> admissible_splits(const PartSet& s) const;
     // The same splits, in the same order, one call each (nothing is collected).
     void for_each_split(const PartSet& s, const std::function<void(const PartSet&, const PartSet&)>& f) const;
+    // Of those, the tasks in `mode` (Feasibility::is_task), in the same order: up to 256 parts
+    // tested on words as the splits come, so a split that is no task costs no call.
+    void for_each_task(const PartSet& s, Mode mode, const std::function<void(const PartSet&, const PartSet&)>& f) const;
 
     [[nodiscard]] SplitGenerator generator() const { return generator_; }
 

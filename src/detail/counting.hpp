@@ -1,8 +1,7 @@
 #pragma once
 // What the counting passes over the full graph share (src/graph_counter.cpp, one thread;
-// src/parallel_counter.cpp, several): the task test on bit sets, the two kinds of exact
-// numbers, the interleaving counts and the split graph of the whole product. Internal to the
-// library (src/detail).
+// src/parallel_counter.cpp, several): the two kinds of exact numbers, the interleaving counts
+// and the split graph of the whole product. Internal to the library (src/detail).
 
 #include <cstdint>
 #include <type_traits>
@@ -12,86 +11,11 @@
 #include "aoplan/feasibility.hpp"
 #include "aoplan/tree_counter.hpp"
 #include "detail/split_algorithms.hpp"
+#include "detail/task_test.hpp"
 
 namespace aoplan::detail {
 
 __extension__ typedef unsigned __int128 Wide;
-
-// DESIGN §3 rules 1 (unstable) to 5 for a split already known to be two connected halves.
-// With words: the geometric test is, per direction, the union of the blockers of the smaller
-// side intersected with the other; attachments that stop every crossing task are words too.
-
-// Sets of up to 256 parts as words: Word and Bits4.
-template <class Set>
-struct WordSet;
-template <>
-struct WordSet<Word> {
-    static Word from(const PartSet& s) { return to_word(s); }
-    using Hash = std::hash<Word>;
-};
-template <>
-struct WordSet<Bits4> {
-    static Bits4 from(const PartSet& s) { return to_bits<4>(s); }
-    using Hash = BitsHash<4>;
-};
-
-template <class Set>
-class TaskTest {
-public:
-    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode), notes_(f.has_split_notes()) {
-        const std::size_t n = f.part_count();
-        blockers_.assign(f.direction_count() * n, Set{});
-        for (DirectionIndex d = 0; d < f.direction_count(); ++d)
-            for (PartIndex i = 0; i < n; ++i) blockers_[d * n + i] = WordSet<Set>::from(f.blockers(d, i));
-        for (std::size_t k = 0; k < f.attachment_parts().size(); ++k)
-            if (f.attachment_stops(k, mode)) stopping_.push_back(WordSet<Set>::from(f.attachment_parts()[k]));
-        for (const PartSet& u : f.model().unstable) unstable_.insert(WordSet<Set>::from(u));
-        parts_ = n;
-    }
-    [[nodiscard]] bool operator()(const Set& a, const Set& b) const {
-        if (!unstable_.empty() && ((count(a) > 1 && unstable_.count(a)) || (count(b) > 1 && unstable_.count(b))))
-            return false;
-        if (notes_) return f_.is_task(to_part_set(a), to_part_set(b), mode_);
-        for (const Set& s : stopping_)
-            if (!none(s & a) && !none(s & b)) return false;
-        const bool a_smaller = count(a) <= count(b);
-        const Set& side = a_smaller ? a : b;
-        const Set& other = a_smaller ? b : a;
-        const std::size_t dirs = blockers_.size() / (parts_ == 0 ? 1 : parts_);
-        for (std::size_t d = 0; d < dirs; ++d) {
-            const Set* row = blockers_.data() + d * parts_;
-            Set hit{};
-            each(side, [&](PartIndex i) { hit |= row[i]; });
-            if (none(hit & other)) return true;
-        }
-        return false;
-    }
-
-private:
-    const Feasibility& f_;
-    Mode mode_;
-    bool notes_;
-    std::size_t parts_ = 0;
-    std::vector<Set> blockers_;  // [direction * parts + part]
-    std::vector<Set> stopping_;
-    std::unordered_set<Set, typename WordSet<Set>::Hash> unstable_;
-};
-
-// Larger products: the feasibility's own judgement.
-template <>
-class TaskTest<PartSet> {
-public:
-    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode) {}
-    [[nodiscard]] bool operator()(const PartSet& a, const PartSet& b) const {
-        if (f_.has_unstable() && ((a.size() > 1 && f_.unstable(a)) || (b.size() > 1 && f_.unstable(b)))) return false;
-        return f_.is_task(a, b, mode_);
-    }
-
-private:
-    const Feasibility& f_;
-    Mode mode_;
-};
-
 
 struct Overflow {};  // a 128-bit count overflowed: count again with GMP
 

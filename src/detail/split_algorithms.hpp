@@ -56,11 +56,7 @@ inline Word to_word(const PartSet& s) {
     s.for_each([&](PartIndex i) { w |= Word{1} << i; });
     return w;
 }
-inline PartSet to_part_set(Word w) {
-    PartSet s;
-    each(w, [&](PartIndex i) { s.insert(i); });
-    return s;
-}
+inline PartSet to_part_set(Word w) { return PartSet::from_low_word(w); }
 
 // A fixed number of words: products of 65 to 64 W parts, without allocating.
 template <std::size_t W>

@@ -1,0 +1,109 @@
+#pragma once
+// DESIGN §3 rules 1 (unstable) to 5 for a split already known to be two connected halves, on
+// bit sets: what the counting passes and the lazy graph (through SplitEnumerator::for_each_task)
+// test every split with. Internal to the library (src/detail).
+//
+// With words the geometric test is, per direction, the union of the blockers of the smaller
+// side intersected with the other (the blocking relation is symmetric under negating the
+// direction, so either side may be tested). The blockers are stored by part, all directions
+// side by side, so one pass over the smaller side gathers every direction's union at once;
+// attachments that stop every crossing task are words too. Annotated or forbidden splits go
+// to the feasibility's own judgement, checked at each call since a replan forbids tasks after
+// the graphs exist.
+
+#include <array>
+#include <unordered_set>
+#include <vector>
+
+#include "aoplan/feasibility.hpp"
+#include "detail/split_algorithms.hpp"
+
+namespace aoplan::detail {
+
+// Sets of up to 256 parts as words: Word and Bits4.
+template <class Set>
+struct WordSet;
+template <>
+struct WordSet<Word> {
+    static Word from(const PartSet& s) { return to_word(s); }
+    using Hash = std::hash<Word>;
+};
+template <>
+struct WordSet<Bits4> {
+    static Bits4 from(const PartSet& s) { return to_bits<4>(s); }
+    using Hash = BitsHash<4>;
+};
+
+template <class Set>
+class TaskTest {
+public:
+    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode), parts_(f.part_count()), directions_(f.direction_count()) {
+        by_part_.assign(parts_ * directions_, Set{});
+        for (PartIndex i = 0; i < parts_; ++i)
+            for (DirectionIndex d = 0; d < directions_; ++d) by_part_[i * directions_ + d] = WordSet<Set>::from(f.blockers(d, i));
+        for (std::size_t k = 0; k < f.attachment_parts().size(); ++k)
+            if (f.attachment_stops(k, mode)) stopping_.push_back(WordSet<Set>::from(f.attachment_parts()[k]));
+        for (const PartSet& u : f.model().unstable) unstable_.insert(WordSet<Set>::from(u));
+    }
+    [[nodiscard]] bool operator()(const Set& a, const Set& b) const {
+        if (!unstable_.empty() && ((count(a) > 1 && unstable_.count(a)) || (count(b) > 1 && unstable_.count(b))))
+            return false;
+        if (f_.has_split_notes()) return f_.is_task(to_part_set(a), to_part_set(b), mode_);
+        for (const Set& s : stopping_)
+            if (!none(s & a) && !none(s & b)) return false;
+        const bool a_smaller = count(a) <= count(b);
+        const Set& side = a_smaller ? a : b;
+        const Set& other = a_smaller ? b : a;
+        switch (directions_) {
+            case 6: return free_along<6>(side, other);  // the six axes: the common case
+            default: return free_along(side, other);
+        }
+    }
+
+private:
+    // A direction along which `side` moves clear of `other`, D of them.
+    template <std::size_t D>
+    [[nodiscard]] bool free_along(const Set& side, const Set& other) const {
+        std::array<Set, D> hit{};
+        each(side, [&](PartIndex i) {
+            const Set* row = by_part_.data() + i * D;
+            for (std::size_t d = 0; d < D; ++d) hit[d] |= row[d];
+        });
+        for (const Set& h : hit)
+            if (none(h & other)) return true;
+        return false;
+    }
+    [[nodiscard]] bool free_along(const Set& side, const Set& other) const {
+        for (std::size_t d = 0; d < directions_; ++d) {
+            Set hit{};
+            each(side, [&](PartIndex i) { hit |= by_part_[i * directions_ + d]; });
+            if (none(hit & other)) return true;
+        }
+        return false;
+    }
+
+    const Feasibility& f_;
+    Mode mode_;
+    std::size_t parts_;
+    std::size_t directions_;
+    std::vector<Set> by_part_;  // [part * directions + direction]: what the part hits along it
+    std::vector<Set> stopping_;
+    std::unordered_set<Set, typename WordSet<Set>::Hash> unstable_;
+};
+
+// Larger products: the feasibility's own judgement.
+template <>
+class TaskTest<PartSet> {
+public:
+    TaskTest(const Feasibility& f, Mode mode) : f_(f), mode_(mode) {}
+    [[nodiscard]] bool operator()(const PartSet& a, const PartSet& b) const {
+        if (f_.has_unstable() && ((a.size() > 1 && f_.unstable(a)) || (b.size() > 1 && f_.unstable(b)))) return false;
+        return f_.is_task(a, b, mode_);
+    }
+
+private:
+    const Feasibility& f_;
+    Mode mode_;
+};
+
+}  // namespace aoplan::detail
