@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "aoplan/io/model_loader.hpp"
@@ -28,7 +29,7 @@ TEST(ReplacePart, CompleteProductMatchesKnownCounts) {
         SCOPED_TRACE(n);
         const Loaded p(testing::complete_product(n));
         for (std::size_t part = 0; part < n; part += n - 1) {  // first and last: all parts are alike
-            const RepairCounts c = repair(p, "p" + std::to_string(part));
+            const RepairCounts c = repair(p, fmt::format("p{}", part));  // not "p" + to_string: GCC 12's false -Wrestrict
             EXPECT_EQ(c.disassembly_trees, trees[n - 2]);
             EXPECT_EQ(c.plans, plans[n - 2]);
             EXPECT_EQ(c.sequences, sequences[n - 2]);
