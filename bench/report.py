@@ -353,7 +353,9 @@ def main():
     out.append("")
     out.append("Peak memory is the process's maximum resident set so far (it only grows through the run), so it "
                "is meaningful for the largest product of a family. The counting pass keeps about 64 bytes a node; "
-               "the materialised graph about 160 bytes a node and 12 a hyperarc.")
+               "the materialised graph about 110 bytes a node and 12 a hyperarc (measured on the star of 20 parts, "
+               "524,307 nodes and 4,980,736 hyperarcs: 117 MB resident for the whole graph, so a million nodes take "
+               "about 110 MB before their hyperarcs).")
     out.append("")
     out.append("Notes. The complete product is the connected growth's best case (every connected set holding the "
                "lowest part has a connected complement), so there the two generators tie; chains with the lowest "

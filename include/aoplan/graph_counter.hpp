@@ -31,7 +31,7 @@ struct GraphCounts {
 
 // Bytes per node and per hyperarc of the two ways of building, for estimates.
 inline constexpr std::size_t counted_node_bytes = 64;     // count_full_graph
-inline constexpr std::size_t graph_node_bytes = 160;      // AndOrGraph (node, index entry)
+inline constexpr std::size_t graph_node_bytes = 112;      // AndOrGraph (node 56, index slots, growth)
 inline constexpr std::size_t graph_hyperarc_bytes = 12;   // AndOrGraph (one hyperarc)
 
 // A lower bound on the size of the full graph: the whole product's tasks, counted up to `cap`.
