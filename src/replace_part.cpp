@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -169,59 +170,148 @@ RepairPlan ReplacePart::plan_of(const Disassembly& d, const std::vector<Replacem
     return plan;
 }
 
+namespace {
+
+// A point part-way through a disassembly: the nodes still to take apart and the tips reached,
+// as graph node ids, each list sorted: [number of open nodes, open..., tips...]. Different
+// disassemblies reach the same state in different orders, and what can follow depends on the
+// state alone.
+using DisassemblyState = std::vector<NodeId>;
+
+struct DisassemblyStateHash {
+    std::size_t operator()(const DisassemblyState& s) const {
+        std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+        for (NodeId n : s) h = (h ^ n) * 0xBF58476D1CE4E5B9ULL;
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+};
+
+// The disassemblies that reach a state: as trees (each taking apart the first open node
+// first, one way to order a forest's tasks, so each forest once) and as orders (any open node
+// next: every linear order of the forest's tasks).
+struct StateCounts {
+    Count trees;
+    Count orders;
+};
+
+// Bytes a state takes in its table, about (the ids, the table entry, two integers): for the
+// memory limit.
+std::size_t state_bytes(const DisassemblyState& s) { return 160 + sizeof(NodeId) * s.size(); }
+
+}  // namespace
+
 RepairCounts ReplacePart::count() {
     RepairCounts out;
     TreeCounter dis(disassembly_space_);
     out.disassembly_trees = 1;
     for (NodeId r : roots_) out.disassembly_trees *= dis.count(r).trees;
     if (out.disassembly_trees == 0) return out;
-    // The reassembly count depends only on the pieces on the bench, and different disassembly
-    // orders often leave the same pieces: count each set of pieces once.
+    // Plans are counted over the benches the disassemblies leave, each bench once with the
+    // number of disassembly trees (and orders) that leave it, never tree by tree: random sparse
+    // products of 40 parts have 10^12 disassembly trees but some 10^4 benches. The trees are
+    // followed one task at a time, all the states with the same number of tasks together, and
+    // disassemblies that reach the same state merge there. The reassembly count depends only
+    // on the pieces on the bench: each set of pieces is counted once.
     std::map<std::vector<PartSet>, TreeCounts> by_pieces;
-    Forests forests(disassembly_space_, roots_);
-    // The plans are summed over the disassembly trees one by one, which can take very long
-    // (random sparse products of 40 parts have 10^12 of them): the limits are checked here too,
-    // and a limit says how far the count got.
-    const TerminationCondition& stop = feasibility_.graph_settings().stop;
-    Count done = 0;
+    const GraphSettings& settings = feasibility_.graph_settings();
+    const TerminationCondition& stop = settings.stop;
+    Count done = 0;  // disassembly trees whose bench has been counted
+    std::size_t states_seen = 0;
     auto stopped = [&](LimitExceeded::Kind kind, const std::string& why, std::size_t nodes, std::size_t arcs, double seconds) {
         return LimitExceeded(kind,
                              fmt::format("{} while counting repair plans, after {} of the {} disassembly trees ({} "
-                                         "different benches)",
-                                         why, done.get_str(), out.disassembly_trees.get_str(), by_pieces.size()),
+                                         "different benches, {} states of the disassembly)",
+                                         why, done.get_str(), out.disassembly_trees.get_str(), by_pieces.size(),
+                                         states_seen),
                              nodes, arcs, seconds);
     };
-    auto timed_out = [&] { return stop.interrupted() || stop.out_of_time(); };
-    auto why_timed_out = [&] { return stop.interrupted() ? "interrupted" : "the time limit was reached"; };
-    auto kind_timed_out = [&] { return stop.interrupted() ? LimitExceeded::Kind::interrupted : LimitExceeded::Kind::time; };
-    bool cut_short = false;
+
+    // The bench a finished state leaves: its tips and the bench pieces not taken apart.
+    auto count_bench = [&](const DisassemblyState& state, const StateCounts& c) {
+        Disassembly d;
+        for (std::size_t k = 1; k < state.size(); ++k) d.pieces.push_back(disassembly_graph_.parts(state[k]));
+        for (const PartSet& piece : request_.bench) {
+            const bool taken_apart = std::any_of(roots_.begin(), roots_.end(),
+                                                 [&](NodeId r) { return disassembly_graph_.parts(r) == piece; });
+            if (!taken_apart) d.pieces.push_back(piece);
+        }
+        if (!request_.replaced)
+            for (const PartSet& p : d.pieces)
+                if (p.intersects(request_.faulty)) d.held.push_back(p);
+        for (const auto& choice : choices(d)) {
+            std::vector<PartSet> pieces = reassembly_pieces(d, choice);
+            std::sort(pieces.begin(), pieces.end());
+            auto it = by_pieces.find(pieces);
+            if (it == by_pieces.end()) {
+                Reassembly r(feasibility_, pieces);
+                it = by_pieces.emplace(std::move(pieces), TreeCounter(r.space).count(r.graph.root())).first;
+            }
+            out.plans += c.trees * it->second.trees;
+            out.sequences += c.orders * it->second.sequences;
+        }
+        done += c.trees;
+    };
+
+    using Level = std::unordered_map<DisassemblyState, StateCounts, DisassemblyStateHash>;
+    DisassemblyState start{static_cast<NodeId>(roots_.size())};
+    start.insert(start.end(), roots_.begin(), roots_.end());
+    std::sort(start.begin() + 1, start.end());
+    Level level;
+    level.emplace(std::move(start), StateCounts{1, 1});
+    std::size_t level_bytes = 0;
+    std::optional<LimitExceeded> cut;  // a limit met by the count itself, between states
     try {
-        while (auto trees = forests.next()) {
-            if ((done.get_ui() & 0x3FF) == 0 && timed_out()) {
-                cut_short = true;
-                break;
-            }
-            const Count orders = linear_orders(*trees);
-            const Disassembly d = disassembly_of(std::move(*trees));
-            for (const auto& choice : choices(d)) {
-                std::vector<PartSet> pieces = reassembly_pieces(d, choice);
-                std::sort(pieces.begin(), pieces.end());
-                auto it = by_pieces.find(pieces);
-                if (it == by_pieces.end()) {
-                    Reassembly r(feasibility_, pieces);
-                    it = by_pieces.emplace(std::move(pieces), TreeCounter(r.space).count(r.graph.root())).first;
+        while (!level.empty() && !cut) {
+            Level next;
+            std::size_t next_bytes = 0;
+            for (const auto& [state, c] : level) {
+                if ((++states_seen & 0x3FF) == 0 && (stop.interrupted() || stop.out_of_time())) {
+                    cut = stopped(stop.interrupted() ? LimitExceeded::Kind::interrupted : LimitExceeded::Kind::time,
+                                  stop.interrupted() ? "interrupted" : "the time limit was reached", 0, 0, 0);
+                    break;
                 }
-                out.plans += it->second.trees;
-                out.sequences += orders * it->second.sequences;
+                const std::size_t open = state[0];
+                if (open == 0) {
+                    count_bench(state, c);
+                    continue;
+                }
+                for (std::size_t i = 0; i < open; ++i) {
+                    const ArcRange arcs = disassembly_graph_.hyperarcs(state[1 + i]);
+                    for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
+                        const Hyperarc h = disassembly_graph_.hyperarc(a);
+                        if (!disassembly_space_.solvable(h.first) || !disassembly_space_.solvable(h.second)) continue;
+                        // The open nodes without this one, with its non-goal halves; the tips with its goal halves.
+                        std::vector<NodeId> opened, tips(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
+                        for (std::size_t j = 0; j < open; ++j)
+                            if (j != i) opened.push_back(state[1 + j]);
+                        for (NodeId half : {h.first, h.second}) (disassembly_space_.is_goal(half) ? tips : opened).push_back(half);
+                        std::sort(opened.begin(), opened.end());
+                        std::sort(tips.begin(), tips.end());
+                        DisassemblyState after{static_cast<NodeId>(opened.size())};
+                        after.insert(after.end(), opened.begin(), opened.end());
+                        after.insert(after.end(), tips.begin(), tips.end());
+                        auto [it, inserted] = next.try_emplace(std::move(after));
+                        if (inserted) next_bytes += state_bytes(it->first);
+                        it->second.orders += c.orders;
+                        if (i == 0) it->second.trees += c.trees;
+                    }
+                }
+                if (settings.memory_limit != 0 && level_bytes + next_bytes > settings.memory_limit) {
+                    cut = stopped(LimitExceeded::Kind::memory,
+                                  fmt::format("the memory limit ({} MB) was reached", settings.memory_limit >> 20), 0, 0, 0);
+                    break;
+                }
             }
-            done += 1;
+            level = std::move(next);
+            level_bytes = next_bytes;
         }
     } catch (const LimitExceeded& e) {
-        // A reassembly graph stopped; its own figures are about that graph only.
+        // A graph stopped; its own figures are about that graph only.
         const bool timed = e.kind() == LimitExceeded::Kind::time || e.kind() == LimitExceeded::Kind::interrupted;
-        throw stopped(e.kind(), timed ? why_timed_out() : e.what(), e.nodes(), e.hyperarcs(), e.seconds());
+        throw stopped(e.kind(), timed ? (stop.interrupted() ? "interrupted" : "the time limit was reached") : e.what(),
+                      e.nodes(), e.hyperarcs(), e.seconds());
     }
-    if (cut_short) throw stopped(kind_timed_out(), why_timed_out(), 0, 0, 0);
+    if (cut) throw *cut;
     return out;
 }
 

@@ -74,6 +74,34 @@ TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
     EXPECT_EQ(n, 3103u);
 }
 
+// A leaf of a star (hub p0, leaves p1..p{n-1}): the other leaves come off one at a time, k of
+// them in any order, and then the hub with the leaves still on it lifts off p1 in one task. The
+// bench is then p1, the k leaves and the hub piece, which go back as a star of k + 2 pieces:
+// (k + 1)! trees, each with one order. So, with m = n - 2 other leaves,
+//   disassembly trees = sum over k of m!/(m-k)!,  plans = sequences = sum over k of C(m,k) k! (k+1)!.
+// For 12 parts that is 9,864,101 disassembly trees, counted over 1,024 benches.
+TEST(ReplacePart, StarLeafCountedOverBenches) {
+    const std::size_t n = 12, m = n - 2;
+    const Loaded p(testing::star_product(n));
+    auto factorial = [](std::size_t k) {
+        Count f;
+        mpz_fac_ui(f.get_mpz_t(), k);
+        return f;
+    };
+    Count trees = 0, plans = 0;
+    for (std::size_t k = 0; k <= m; ++k) {
+        trees += factorial(m) / factorial(m - k);
+        Count choose;
+        mpz_bin_uiui(choose.get_mpz_t(), m, k);
+        plans += choose * factorial(k) * factorial(k + 1);
+    }
+    const RepairCounts c = repair(p, "p1");
+    EXPECT_EQ(c.disassembly_trees, trees);
+    EXPECT_EQ(c.disassembly_trees, 9864101);
+    EXPECT_EQ(c.plans, plans);
+    EXPECT_EQ(c.sequences, plans);
+}
+
 TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     const Model model = load_model(testing::examples_dir() + "/satellite.json");
     const Feasibility f(model, model.resources);
