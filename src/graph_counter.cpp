@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
@@ -98,14 +99,17 @@ class Pass {
     using Number = typename Numbers::Number;
 
 public:
-    Pass(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, Table table)
+    // `leaders` holds one part of each piece (every part, for full plans): a node's pieces are
+    // its leaders, and every tree of a node of k pieces has k - 1 tasks.
+    Pass(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, const Set& leaders, std::size_t pieces, Table table)
         : settings_(f.graph_settings()),
           graph_(g),
+          leaders_(leaders),
           test_(f, mode),
           algorithm_(detail::algorithm_of(f.graph_settings().generator)),
           table_(std::move(table)),
           parts_count_(f.part_count()),
-          interleavings_(f.part_count()),
+          interleavings_(pieces),
           started_(std::chrono::steady_clock::now()),
           next_progress_(started_ + std::chrono::seconds(1)) {
         buffers_.resize(parts_count_ + 2);
@@ -113,6 +117,7 @@ public:
 
     GraphCounts run(const Set& root) {
         const std::uint32_t r = intern(root);
+        root_ = r;
         tally(r, 0);
         return {parts_.size(), hyperarcs_, Numbers::to_count(trees_[r]), Numbers::to_count(sequences_[r])};
     }
@@ -159,8 +164,7 @@ private:
     void tally(std::uint32_t id, std::size_t depth) {
         if (done_[id]) return;
         const Set s = parts_[id];
-        const std::size_t size = detail::count(s);
-        if (size == 1) {
+        if (detail::count(s & leaders_) == 1) {
             Numbers::one(trees_[id]);
             Numbers::one(sequences_[id]);
             done_[id] = 1;
@@ -174,7 +178,7 @@ private:
             if ((++polls_ & 0x3FFF) == 0) poll();
             if (test_(a, b)) tasks.emplace_back(a, b);
         };
-        detail::splits(graph_, algorithm_, s, emit);
+        detail::splits(graph_, algorithm_, s, emit, id != root_);  // below the root, halves of splits
         hyperarcs_ += tasks.size();
         Number trees{}, sequences{};
         for (const auto& [a, b] : tasks) {
@@ -188,7 +192,7 @@ private:
             tally(ib, depth + 1);
             if (Numbers::zero(trees_[ib])) continue;
             Numbers::add_product(trees, trees_[ia], trees_[ib]);
-            const Number c = interleavings_(detail::count(a) - 1, detail::count(b) - 1);
+            const Number c = interleavings_(detail::count(a & leaders_) - 1, detail::count(b & leaders_) - 1);
             Numbers::add_product(sequences, sequences_[ia], sequences_[ib], c, scratch_);
         }
         trees_[id] = std::move(trees);
@@ -198,6 +202,7 @@ private:
 
     const GraphSettings& settings_;
     const detail::SplitGraph<Set>& graph_;
+    Set leaders_;
     TaskTest<Set> test_;
     detail::Algorithm algorithm_;
     Table table_;
@@ -210,19 +215,69 @@ private:
     std::vector<std::vector<std::pair<Set, Set>>> buffers_;  // [depth]; sized once, never moved
     Number scratch_{};
     std::size_t hyperarcs_ = 0;
+    std::uint32_t root_ = 0;
     std::size_t polls_ = 0;
     std::chrono::steady_clock::time_point started_;
     std::chrono::steady_clock::time_point next_progress_;
 };
 
 template <class Set, class Table, class Make>
-GraphCounts count_with(const Feasibility& f, Mode mode, const Set& root, Make make_table) {
-    const detail::SplitGraph<Set> g = split_graph<Set>(f);
+GraphCounts count_with(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, const Set& root, const Set& leaders,
+                       std::size_t pieces, Make make_table) {
     try {
-        return Pass<Set, Table, WideNumbers>(f, mode, g, make_table()).run(root);
+        return Pass<Set, Table, WideNumbers>(f, mode, g, leaders, pieces, make_table()).run(root);
     } catch (const Overflow&) {
-        return Pass<Set, Table, GmpNumbers>(f, mode, g, make_table()).run(root);
+        return Pass<Set, Table, GmpNumbers>(f, mode, g, leaders, pieces, make_table()).run(root);
     }
+}
+
+// The split graph of the product over `pieces` (none: every part alone), its whole product and
+// one part of each piece.
+template <class Set>
+struct Over {
+    detail::SplitGraph<Set> graph;
+    Set whole{};
+    Set leaders{};
+};
+template <class Set>
+Over<Set> over(const Feasibility& f, const Pieces* pieces) {
+    Over<Set> o{split_graph<Set>(f), {}, {}};
+    auto of = [](const PartSet& s) {
+        if constexpr (std::is_same_v<Set, Word>) return detail::to_word(s);
+        else if constexpr (std::is_same_v<Set, detail::Bits4>) return detail::to_bits<4>(s);
+        else return s;
+    };
+    o.whole = of(PartSet::first(f.part_count()));
+    o.leaders = o.whole;
+    if (pieces) {
+        o.leaders = Set{};
+        for (const PartSet& p : pieces->all()) {
+            const Set w = of(p);
+            p.for_each([&](PartIndex i) { o.graph.piece[i] = w; });
+            o.leaders |= of(PartSet::single(p.lowest()));
+        }
+    }
+    return o;
+}
+
+// Full plans (pieces null) or plans from the pieces of a bench.
+GraphCounts count_graph(const Feasibility& feasibility, Mode mode, const Pieces* pieces, bool dense) {
+    const std::size_t n = feasibility.part_count();
+    const std::size_t count = pieces ? pieces->all().size() : n;
+    if (n <= 64) {
+        const Over<Word> o = over<Word>(feasibility, pieces);
+        if (dense && n <= 20)
+            return count_with<Word, DenseTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [n] { return DenseTable(n); });
+        return count_with<Word, HashTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return HashTable(); });
+    }
+    if (n <= 256) {
+        const Over<detail::Bits4> o = over<detail::Bits4>(feasibility, pieces);
+        return count_with<detail::Bits4, SetTable<detail::Bits4, detail::BitsHash<4>>>(
+            feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return SetTable<detail::Bits4, detail::BitsHash<4>>(); });
+    }
+    const Over<PartSet> o = over<PartSet>(feasibility, pieces);
+    return count_with<PartSet, SetTable<PartSet>>(feasibility, mode, o.graph, o.whole, o.leaders, count,
+                                                  [] { return SetTable<PartSet>(); });
 }
 
 }  // namespace
@@ -233,13 +288,15 @@ GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
     check_memory_estimate(feasibility, mode, counted_node_bytes, 0);
     if (feasibility.graph_settings().threads > 1)
         return detail::count_full_graph_in_parallel(feasibility, mode, feasibility.graph_settings().threads);
-    if (n <= 20) return count_with<Word, DenseTable>(feasibility, mode, (Word{1} << n) - 1, [n] { return DenseTable(n); });
-    if (n <= 64)
-        return count_with<Word, HashTable>(feasibility, mode, n == 64 ? ~Word{0} : (Word{1} << n) - 1, [] { return HashTable(); });
-    if (n <= 256)
-        return count_with<detail::Bits4, SetTable<detail::Bits4, detail::BitsHash<4>>>(
-            feasibility, mode, detail::to_bits<4>(PartSet::first(n)), [] { return SetTable<detail::Bits4, detail::BitsHash<4>>(); });
-    return count_with<PartSet, SetTable<PartSet>>(feasibility, mode, PartSet::first(n), [] { return SetTable<PartSet>(); });
+    return count_graph(feasibility, mode, nullptr, true);
+}
+
+GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces) {
+    for (const PartSet& p : pieces.all())
+        if (p.size() > 1 && !feasibility.connected(p))
+            throw std::invalid_argument("count_pieces_graph: a piece is not connected");
+    if (pieces.all().size() == 1) return {1, 0, 1, 1};
+    return count_graph(feasibility, mode, &pieces, false);
 }
 
 SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap) {

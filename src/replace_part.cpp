@@ -8,6 +8,7 @@
 
 #include "aoplan/diagnosis.hpp"
 #include "aoplan/errors.hpp"
+#include "aoplan/graph_counter.hpp"
 
 namespace aoplan {
 
@@ -243,8 +244,20 @@ RepairCounts ReplacePart::count() {
             std::sort(pieces.begin(), pieces.end());
             auto it = by_pieces.find(pieces);
             if (it == by_pieces.end()) {
-                Reassembly r(feasibility_, pieces);
-                it = by_pieces.emplace(std::move(pieces), TreeCounter(r.space).count(r.graph.root())).first;
+                // Without storing the graph when the pieces allow (connected: always, but for a
+                // bench of a replan that says otherwise).
+                const bool connected = std::all_of(pieces.begin(), pieces.end(), [&](const PartSet& p) {
+                    return p.size() == 1 || feasibility_.connected(p);
+                });
+                TreeCounts counts;
+                if (connected) {
+                    const GraphCounts g = count_pieces_graph(feasibility_, Mode::assembly, Pieces(feasibility_.part_count(), pieces));
+                    counts = {g.trees, g.sequences};
+                } else {
+                    Reassembly r(feasibility_, pieces);
+                    counts = TreeCounter(r.space).count(r.graph.root());
+                }
+                it = by_pieces.emplace(std::move(pieces), std::move(counts)).first;
             }
             out.plans += c.trees * it->second.trees;
             out.sequences += c.orders * it->second.sequences;

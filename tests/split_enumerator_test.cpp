@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -143,8 +144,15 @@ GraphSets graph_sets(Feasibility& f, Mode mode, SplitGenerator g, const std::opt
             EXPECT_TRUE(out.plans.insert(tasks).second) << "a plan produced twice";
         }
     }
-    if (!pieces) {
-        const GraphCounts counted = count_full_graph(f, mode);
+    // The counting pass, without a stored graph: over single parts, or over the pieces when
+    // they are connected (it refuses others).
+    const bool connected = !pieces || std::all_of(pieces->all().begin(), pieces->all().end(), [&](const PartSet& p) {
+        return p.size() == 1 || f.connected(p);
+    });
+    if (!connected) {
+        EXPECT_THROW((void)count_pieces_graph(f, mode, *pieces), std::invalid_argument);
+    } else {
+        const GraphCounts counted = pieces ? count_pieces_graph(f, mode, *pieces) : count_full_graph(f, mode);
         EXPECT_EQ(counted.nodes, graph.node_count());
         EXPECT_EQ(counted.hyperarcs, graph.hyperarc_count());
         EXPECT_EQ(counted.trees, c.trees);

@@ -13,6 +13,7 @@
 #include <cstddef>
 
 #include "aoplan/feasibility.hpp"
+#include "aoplan/pieces.hpp"
 #include "aoplan/tree_counter.hpp"
 
 namespace aoplan {
@@ -28,6 +29,12 @@ struct GraphCounts {
 // sequences of its full plans (goal nodes: single parts), as AndOrGraph, SearchSpace and
 // TreeCounter would give them.
 [[nodiscard]] GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode);
+
+// The same over the pieces of a bench (connected subassemblies that partition the product,
+// else std::invalid_argument): nodes are unions of pieces, goals the pieces themselves, and
+// every tree of a node of k pieces has k - 1 tasks. What AndOrGraph, PieceGoals and
+// TreeCounter would give for the reassembly of those pieces (one thread, no memory estimate).
+[[nodiscard]] GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces);
 
 // Bytes per node and per hyperarc of the two ways of building, for estimates.
 inline constexpr std::size_t counted_node_bytes = 64;     // count_full_graph

@@ -303,8 +303,9 @@ inline Algorithm algorithm_of(SplitGenerator g) {
     return Algorithm::fast;
 }
 
+// `connected`: S is known to be connected (every half a split gave), which saves the check.
 template <class Set, class Emit>
-void splits(const SplitGraph<Set>& g, Algorithm a, const Set& s, Emit& emit) {
+void splits(const SplitGraph<Set>& g, Algorithm a, const Set& s, Emit& emit, bool connected = false) {
     if (none(s)) return;
     switch (a) {
         case Algorithm::naive: naive_splits(g, s, emit); return;
@@ -316,7 +317,7 @@ void splits(const SplitGraph<Set>& g, Algorithm a, const Set& s, Emit& emit) {
         case Algorithm::fast:
             // A disconnected node (only ever a root: the whole product) has at most one split,
             // its two components; the fast search assumes a connected node.
-            if (!g.connected(s)) {
+            if (!connected && !g.connected(s)) {
                 const Set& start = g.piece[lowest(s)];
                 connected_splits(g, s, start, Set{}, g.reach(start), emit);
                 return;
