@@ -387,6 +387,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     if (o.count) {
         ReplacePart repair(l.feasibility, request);
         const RepairCounts c = repair.count();
+        cli::end_progress();
         if (o.json)
             std::cout << json_object({{"part", faulty_json(l.model, request.faulty).dump()}, json_count("disassembly_trees", c.disassembly_trees),
                                       json_count("plans", c.plans), json_count("sequences", c.sequences)})

@@ -52,9 +52,12 @@ GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes
                                        : physical_memory() / 10 * 8;  // leave a fifth to the rest of the machine
     if (::isatty(STDERR_FILENO)) {
         s.progress = [](const BuildProgress& p) {
-            std::cerr << fmt::format("\r\033[Kbuilding the graph: {} nodes, {} hyperarcs, {:.1f} s", p.nodes, p.hyperarcs,
-                                     p.seconds)
-                      << std::flush;
+            if (p.work.empty())
+                std::cerr << fmt::format("\r\033[Kbuilding the graph: {} nodes, {} hyperarcs, {:.1f} s", p.nodes, p.hyperarcs,
+                                         p.seconds);
+            else
+                std::cerr << fmt::format("\r\033[K{}, {:.1f} s", p.work, p.seconds);
+            std::cerr << std::flush;
             progress_drawn = true;
         };
     }

@@ -22,6 +22,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +40,7 @@
 
 #include "aoplan/and_or_graph.hpp"
 #include "aoplan/cost_model.hpp"
+#include "aoplan/errors.hpp"
 #include "aoplan/feasibility.hpp"
 #include "aoplan/graph_counter.hpp"
 #include "aoplan/import/mesh_import.hpp"
@@ -245,19 +247,10 @@ const char* name_of(Query q) {
     return "?";
 }
 
-// The disassembly trees of a repair (what ReplacePart::count enumerates, one reassembly count
-// per distinct set of pieces they leave).
-Count disassembly_trees(const Loaded& l, PartIndex part) {
-    ReplacePart r(l.feasibility, repair_of(PartSet::single(part)));
-    TreeCounter counter(r.disassembly_space());
-    Count trees = 1;
-    for (NodeId root : r.disassembly_roots()) trees *= counter.count(root).trees;
-    return trees;
-}
-
-// Above this many disassembly trees the repair count is not measured (it enumerates them, a
-// few microseconds each).
-constexpr double count_cap = 200000;
+// A repair count still running after this long is stopped and not measured: it follows the
+// disassembly state by state, and products whose benches are many (long chains: every way of
+// cutting each side into runs) have too many states.
+constexpr double count_budget_s = 30;
 
 // Repair of one part, from scratch each time: exact counts, the first plan, the best plan
 // (time criterion), plans streamed (the first 5000), and the disassembly trees alone counted
@@ -267,18 +260,21 @@ void repair(benchmark::State& state, std::string text, PartIndex part, Query q) 
     const CostModel costs(l.feasibility);
     std::size_t plans = 0;
     RepairCounts counts;
-    if (q == Query::count) {
-        const Count trees = disassembly_trees(l, part);
-        if (trees.get_d() > count_cap) {
-            state.SkipWithError(fmt::format("not measured: {} disassembly trees", trees.get_str()).c_str());
-            return;
-        }
-    }
     for (auto _ : state) {
+        if (q == Query::count) {
+            GraphSettings s = l.feasibility.graph_settings();
+            s.stop = TerminationCondition(Deadline(std::chrono::duration<double>(count_budget_s)), nullptr);
+            l.feasibility.set_graph_settings(s);
+        }
         ReplacePart r(l.feasibility, repair_of(PartSet::single(part)));
         switch (q) {
             case Query::count:
-                counts = r.count();
+                try {
+                    counts = r.count();
+                } catch (const LimitExceeded&) {
+                    state.SkipWithError(fmt::format("not measured: over {:g} s", count_budget_s).c_str());
+                    return;
+                }
                 benchmark::DoNotOptimize(counts.plans.get_mpz_t());
                 break;
             case Query::first: benchmark::DoNotOptimize(r.next_plan()); break;
@@ -361,10 +357,11 @@ void add(const std::string& kind, const std::string& name, const std::string& te
         ->UseRealTime();
 }
 
-void add_repairs(const std::string& name, const std::string& text, const std::vector<PartIndex>& parts, bool stream_too = true) {
+// `count_too`: also the exact repair count (not for long chains: see count_budget_s).
+void add_repairs(const std::string& name, const std::string& text, const std::vector<PartIndex>& parts, bool count_too = true) {
     for (PartIndex p : parts)
         for (Query q : {Query::disassembly, Query::count, Query::first, Query::best, Query::stream}) {
-            if (q == Query::stream && !stream_too) continue;
+            if (q == Query::count && !count_too) continue;
             benchmark::RegisterBenchmark(fmt::format("RepairPart/{}/p{}/{}", name, p, name_of(q)).c_str(), repair, text, p, q)
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
@@ -495,7 +492,7 @@ void register_all() {
         const std::string text = random_sparse(n, n);
         add_repairs(fmt::format("random{}", n), text, faulty_parts(text));
     }
-    for (std::size_t n : {100, 150, 200}) add_repairs(fmt::format("chain{}", n), chain(n), faulty_parts(chain(n), 3));
+    for (std::size_t n : {100, 150, 200}) add_repairs(fmt::format("chain{}", n), chain(n), faulty_parts(chain(n), 3), false);
     for (std::size_t n : {10, 14}) add_repairs(fmt::format("star{}", n), star(n), faulty_parts(star(n), 3));
 
     // The paper's SOLVE-ASSEMBLY, transcribed literally, against the engine.

@@ -142,9 +142,11 @@ def repair_part_section(runs, get, products, ikea):
                "(median over the parts). The parts are chosen deterministically: up to five (three for chains and "
                "stars) parts that have a repair plan, from p0, p1 and the parts a quarter, half and three quarters "
                "along and the last, then the others in index order (most parts of the sparse products cannot be "
-               "freed at all). Times are median / max over the parts, wall-clock. `ReplacePart::count` enumerates the "
-               "disassembly trees one by one (one reassembly count per distinct set of pieces they leave), a few "
-               "microseconds each, so it is not run above 200,000 disassembly trees (*not measured*).")
+               "freed at all). Times are median / max over the parts, wall-clock. `ReplacePart::count` follows the "
+               "disassembly one task at a time, merging the disassemblies that reach the same state, and counts "
+               "the reassembly of each distinct bench once (the counting pass over its pieces); a count still "
+               "running after 30 s is stopped (*not measured*). It is not run on the long chains: their benches are "
+               "every way of cutting each side of the faulty part into runs (2^98 for an end of the 100-part chain).")
     out.append("")
     out += [REPAIR_HEADER[0].format("product"), REPAIR_HEADER[1]]
     for p in rows:
@@ -168,12 +170,12 @@ def repair_part_section(runs, get, products, ikea):
                 fmt_ms(best[0]), fmt_ms(best_cpu[0]), fmt_ms(best[1]), fmt_ms(best_cpu[1]), best[3],
                 "met" if met_best else "not met"))
         if count[2]:
-            text.append("Repair count: not measured for {} of {} parts, whose disassembly trees number {} (counting "
+            text.append("Repair count: over 30 s for {} of {} parts, whose disassembly trees number {} (counting "
                         "those trees alone takes median {} wall-clock, {} CPU); not met.".format(
                             count[2], count[2] + count[3], counter_range(runs, "random40", parts, "disassembly",
                                                                         "disassembly_trees"),
                             fmt_ms(dis[0]), fmt_ms(dis_cpu[0])))
-        elif count[3]:
+        if count[3]:
             text.append("Repair count: median {} wall-clock ({} CPU), max {} ({} CPU): {}.".format(
                 fmt_ms(count[0]), fmt_ms(count_cpu[0]), fmt_ms(count[1]), fmt_ms(count_cpu[1]),
                 "met" if met_count else "not met"))

@@ -82,7 +82,7 @@ void AndOrGraph::poll() {
         const auto now = std::chrono::steady_clock::now();
         if (now >= next_progress_) {
             next_progress_ = now + std::chrono::milliseconds(250);
-            settings_.progress({nodes_.size(), arcs_.size(), std::chrono::duration<double>(now - started_).count()});
+            settings_.progress({nodes_.size(), arcs_.size(), std::chrono::duration<double>(now - started_).count(), {}});
         }
     }
 }

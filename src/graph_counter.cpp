@@ -138,7 +138,7 @@ private:
             const auto now = std::chrono::steady_clock::now();
             if (now >= next_progress_) {
                 next_progress_ = now + std::chrono::milliseconds(250);
-                settings_.progress({parts_.size(), hyperarcs_, std::chrono::duration<double>(now - started_).count()});
+                settings_.progress({parts_.size(), hyperarcs_, std::chrono::duration<double>(now - started_).count(), {}});
             }
         }
     }

@@ -311,7 +311,7 @@ private:
                 if (now >= next_progress_) {
                     next_progress_ = now + std::chrono::milliseconds(250);
                     settings.progress({pass_.nodes_.nodes(), pass_.hyperarcs_.load(std::memory_order_relaxed),
-                                       std::chrono::duration<double>(now - pass_.started_).count()});
+                                       std::chrono::duration<double>(now - pass_.started_).count(), {}});
                 }
             }
         }

@@ -1,6 +1,7 @@
 #include "aoplan/replace_part.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <unordered_map>
 
@@ -265,6 +266,19 @@ RepairCounts ReplacePart::count() {
         done += c.trees;
     };
 
+    const auto started = std::chrono::steady_clock::now();
+    auto next_report = started + std::chrono::seconds(1);
+    auto report_progress = [&] {
+        if (!settings.progress) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (now < next_report) return;
+        next_report = now + std::chrono::milliseconds(250);
+        settings.progress({disassembly_graph_.node_count(), disassembly_graph_.hyperarc_count(),
+                           std::chrono::duration<double>(now - started).count(),
+                           fmt::format("counting repair plans: {} of the {} disassembly trees, {} benches, {} states", done.get_str(),
+                                       out.disassembly_trees.get_str(), by_pieces.size(), states_seen)});
+    };
+
     using Level = std::unordered_map<DisassemblyState, StateCounts, DisassemblyStateHash>;
     DisassemblyState start{static_cast<NodeId>(roots_.size())};
     start.insert(start.end(), roots_.begin(), roots_.end());
@@ -278,10 +292,13 @@ RepairCounts ReplacePart::count() {
             Level next;
             std::size_t next_bytes = 0;
             for (const auto& [state, c] : level) {
-                if ((++states_seen & 0x3FF) == 0 && (stop.interrupted() || stop.out_of_time())) {
-                    cut = stopped(stop.interrupted() ? LimitExceeded::Kind::interrupted : LimitExceeded::Kind::time,
-                                  stop.interrupted() ? "interrupted" : "the time limit was reached", 0, 0, 0);
-                    break;
+                if ((++states_seen & 0x3FF) == 0) {
+                    if (stop.interrupted() || stop.out_of_time()) {
+                        cut = stopped(stop.interrupted() ? LimitExceeded::Kind::interrupted : LimitExceeded::Kind::time,
+                                      stop.interrupted() ? "interrupted" : "the time limit was reached", 0, 0, 0);
+                        break;
+                    }
+                    report_progress();
                 }
                 const std::size_t open = state[0];
                 if (open == 0) {

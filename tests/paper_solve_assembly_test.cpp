@@ -34,14 +34,19 @@ std::string set_text(const PartSet& s) {
 // A tree as text: the first half of each task, in preorder.
 std::string text_of(const paper::Tree& t) {
     if (t.trivial) return ".";
-    std::string out = "(" + set_text(t.task.first);
+    std::string out = "(";  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) about that
+    out += set_text(t.task.first);
     for (const paper::TreePtr& s : t.subtrees) out += text_of(*s);
     return out + ")";
 }
 std::string text_of(const AndOrGraph& g, const SolutionTree& t, int v = 0) {
     const SolutionTree::Vertex& x = t.vertices[static_cast<std::size_t>(v)];
     if (x.arc == SolutionTree::tip) return ".";
-    return "(" + set_text(g.parts(g.hyperarc(x.arc).first)) + text_of(g, t, x.first) + text_of(g, t, x.second) + ")";
+    std::string out = "(";
+    out += set_text(g.parts(g.hyperarc(x.arc).first));
+    out += text_of(g, t, x.first);
+    out += text_of(g, t, x.second);
+    return out + ")";
 }
 
 paper::TreeList paper_trees(const Loaded& p, Mode mode = Mode::assembly) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <string>
 
 #include "aoplan/deadline.hpp"
 
@@ -26,6 +27,8 @@ struct BuildProgress {
     std::size_t nodes = 0;
     std::size_t hyperarcs = 0;
     double seconds = 0;
+    // Work past building (counting repair plans over benches): what it is and how far it got.
+    std::string work;
 };
 
 // When a build must stop: a deadline, and a flag set from outside (a signal handler in the
