@@ -76,8 +76,8 @@ std::string describe(const LimitExceeded& e) {
         case LimitExceeded::Kind::nodes: help = "raise --max-nodes (0 for no limit), or simplify the model"; break;
         case LimitExceeded::Kind::time: help = "raise --time-limit (0 for no limit)"; break;
         case LimitExceeded::Kind::memory:
-            help = "the whole graph is too large (raise --max-memory if the machine has more); `replace` and `plan --limit N` "
-                   "need only part of it";
+            help = "raise --max-memory if the machine has more; listing plans (`replace` without --count, `plan --limit N`) "
+                   "needs only part of the graph";
             break;
         case LimitExceeded::Kind::interrupted: help = "stopped at your request"; break;
     }

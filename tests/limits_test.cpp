@@ -83,6 +83,17 @@ TEST_F(Limits, TimeLimitStopsARepairCountSayingHowFarItGot) {
     EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
 }
 
+TEST_F(Limits, MemoryLimitStopsARepairCount) {
+    // The same repair: its benches are every way of cutting each side of p15 into runs (2^14 times
+    // 2^13 of them), far more states than 50 MB hold.
+    const std::string model = write("chain.json", aoplan::testing::chain_product(30));
+    const Result r = run("replace " + model + " --part p15 --count --max-memory 50");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("the memory limit (50 MB) was reached while counting repair plans, after "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("raise --max-memory"), std::string::npos) << r.err;
+}
+
 TEST_F(Limits, TimeLimitStopsCount) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(20));
     const Result r = run("count " + model + " --time-limit 0.3");
