@@ -58,15 +58,18 @@ public:
     void erase(Word) {}  // only before giving up: the table is dropped
 
 private:
+    // Fibonacci hashing: the slot is the top bits of the product, which depend on every bit of
+    // the set (the low bits of a product do not depend on the high bits of a part set).
     [[nodiscard]] std::size_t slot(Word w) const {
         const std::size_t mask = keys_.size() - 1;
-        std::size_t i = static_cast<std::size_t>((w * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+        std::size_t i = static_cast<std::size_t>((w * 0x9E3779B97F4A7C15ULL) >> shift_);
         while (keys_[i] != 0 && keys_[i] != w) i = (i + 1) & mask;
         return i;
     }
     void grow() {
         std::vector<Word> keys(keys_.size() * 2, 0);
         std::vector<std::uint32_t> values(keys.size(), 0);
+        --shift_;
         keys.swap(keys_);
         values.swap(values_);
         for (std::size_t k = 0; k < keys.size(); ++k)
@@ -79,6 +82,7 @@ private:
     std::vector<Word> keys_;
     std::vector<std::uint32_t> values_;
     std::size_t used_ = 0;
+    unsigned shift_ = 64 - 10;  // 64 - log2 of the size
 };
 
 template <class Set, class Hash = std::hash<Set>>
