@@ -88,9 +88,8 @@ bool Feasibility::is_task(const PartSet& a, const PartSet& b, Mode mode) const {
 
 void Feasibility::forbid(const PartSet& a, const PartSet& b, Mode mode) { forbidden_[a | b].emplace_back(a, mode); }
 
-bool Feasibility::connected(const PartSet& s) const {
-    if (s.empty()) return false;
-    PartSet reached = PartSet::single(s.lowest());
+PartSet Feasibility::component(const PartSet& s, PartIndex seed) const {
+    PartSet reached = PartSet::single(seed);
     PartSet frontier = reached;
     while (!frontier.empty()) {
         PartSet next;
@@ -100,7 +99,15 @@ bool Feasibility::connected(const PartSet& s) const {
         reached |= next;
         frontier = std::move(next);
     }
-    return reached == s;
+    return reached;
+}
+
+bool Feasibility::connected(const PartSet& s) const { return !s.empty() && component(s, s.lowest()) == s; }
+
+std::size_t Feasibility::components(const PartSet& s) const {
+    std::size_t n = 0;
+    for (PartSet rest = s; !rest.empty(); ++n) rest -= component(rest, rest.lowest());
+    return n;
 }
 
 bool Feasibility::admissible(const PartSet& s) const {

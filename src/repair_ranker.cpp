@@ -66,22 +66,7 @@ double RepairRanker::disassembly_bound(const PartSet& s) const {
     const RepairRequest& request = repair_.request();
     const PartSet faulty = s & request.faulty;
     if (request.use_modules || (combine_ == Combine::max && faulty.size() != 1)) return task;
-    const Feasibility& f = repair_.feasibility();
-    std::size_t tips = faulty.size();
-    PartSet rest = s - faulty;
-    while (!rest.empty()) {
-        PartSet reached = PartSet::single(rest.lowest()), frontier = reached;
-        while (!frontier.empty()) {
-            PartSet next;
-            frontier.for_each([&](PartIndex i) { next |= f.neighbors(i); });
-            next &= rest;
-            next -= reached;
-            reached |= next;
-            frontier = std::move(next);
-        }
-        rest -= reached;
-        ++tips;
-    }
+    const std::size_t tips = faulty.size() + repair_.feasibility().components(s - faulty);
     return task * static_cast<double>(std::max<std::size_t>(tips, 2) - 1);
 }
 

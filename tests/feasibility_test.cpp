@@ -5,6 +5,7 @@
 #include "aoplan/feasibility.hpp"
 #include "reference/random_model.hpp"
 #include "support/loaded.hpp"
+#include "support/products.hpp"
 
 namespace aoplan {
 namespace {
@@ -24,6 +25,18 @@ const char* const peg = R"({
   "attachments": [{"id": "screw", "type": "screw", "parts": ["cap", "block"],
                    "requires": {"disassembly": {"torque": 3, "tools": ["t10"]}, "assembly": {"torque": 4, "tools": ["t10"]}}}]
 })";
+
+TEST(Feasibility, ComponentsOfASet) {
+    const testing::Loaded chain(testing::chain_product(6));
+    PartSet gaps = PartSet::first(6);
+    gaps.erase(2);
+    gaps.erase(4);
+    EXPECT_EQ(chain.feasibility.components(gaps), 3u);  // p0-p1, p3, p5
+    EXPECT_EQ(chain.feasibility.components(PartSet::first(6)), 1u);
+    EXPECT_EQ(chain.feasibility.components(PartSet{}), 0u);
+    const testing::Loaded star(testing::star_product(7));
+    EXPECT_EQ(star.feasibility.components(PartSet::first(7) - PartSet::single(0)), 6u);  // the leaves, without the hub
+}
 
 TEST(Feasibility, DirectionalBlocking) {
     const testing::Loaded p(peg);

@@ -58,6 +58,8 @@ public:
 
     [[nodiscard]] const PartSet& neighbors(PartIndex i) const { return adjacency_[i]; }
     [[nodiscard]] bool connected(const PartSet& s) const;
+    // The connected pieces of s (0 when s is empty).
+    [[nodiscard]] std::size_t components(const PartSet& s) const;
     [[nodiscard]] bool unstable(const PartSet& s) const { return unstable_.count(s) != 0; }
     // Connected and not listed unstable; single parts always are.
     [[nodiscard]] bool admissible(const PartSet& s) const;
@@ -98,6 +100,8 @@ public:
     [[nodiscard]] std::string explain(const PartSet& a, const PartSet& b, Mode mode) const;
 
 private:
+    [[nodiscard]] PartSet component(const PartSet& s, PartIndex seed) const;  // of s, holding seed
+
     const Model& model_;
     std::optional<Resources> resources_;
     std::vector<PartSet> adjacency_;
