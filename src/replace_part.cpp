@@ -99,6 +99,12 @@ Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
         }
         for (NodeId tip : tree.tips()) d.pieces.push_back(disassembly_graph_.parts(tip));
     }
+    complete_bench(d);
+    d.trees = std::move(trees);
+    return d;
+}
+
+void ReplacePart::complete_bench(Disassembly& d) const {
     for (const PartSet& piece : request_.bench) {
         const bool taken_apart = std::any_of(roots_.begin(), roots_.end(),
                                              [&](NodeId r) { return disassembly_graph_.parts(r) == piece; });
@@ -107,8 +113,6 @@ Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
     if (!request_.replaced)
         for (const PartSet& p : d.pieces)
             if (p.intersects(request_.faulty)) d.held.push_back(p);
-    d.trees = std::move(trees);
-    return d;
 }
 
 std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly& d) const {
@@ -232,14 +236,7 @@ RepairCounts ReplacePart::count() {
     auto count_bench = [&](const DisassemblyState& state, const StateCounts& c) {
         Disassembly d;
         for (std::size_t k = 1; k < state.size(); ++k) d.pieces.push_back(disassembly_graph_.parts(state[k]));
-        for (const PartSet& piece : request_.bench) {
-            const bool taken_apart = std::any_of(roots_.begin(), roots_.end(),
-                                                 [&](NodeId r) { return disassembly_graph_.parts(r) == piece; });
-            if (!taken_apart) d.pieces.push_back(piece);
-        }
-        if (!request_.replaced)
-            for (const PartSet& p : d.pieces)
-                if (p.intersects(request_.faulty)) d.held.push_back(p);
+        complete_bench(d);
         for (const auto& choice : choices(d)) {
             std::vector<PartSet> pieces = reassembly_pieces(d, choice);
             std::sort(pieces.begin(), pieces.end());

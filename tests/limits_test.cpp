@@ -71,27 +71,24 @@ TEST_F(Limits, MaxNodesStopsReplace) {
     EXPECT_NE(r.err.find("the node limit (5) was reached"), std::string::npos) << r.err;
 }
 
-TEST_F(Limits, TimeLimitStopsARepairCountSayingHowFarItGot) {
+TEST_F(Limits, TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot) {
     // The middle part of a 30-part chain: its disassembly cuts i pieces off the 15 parts on one
     // side and j off the 14 on the other, in any interleaving:
     // sum over i, j of C(14, i-1) C(13, j-1) C(i+j, i) = 4,703,712,233,037 disassembly trees.
+    // Its benches are every way of cutting each side into runs (2^14 times 2^13 of them): far
+    // more states than 0.3 s reach or 50 MB hold.
     const std::string model = write("chain.json", aoplan::testing::chain_product(30));
-    const Result r = run("replace " + model + " --part p15 --count --time-limit 0.3");
-    EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_NE(r.err.find("the time limit was reached while counting repair plans, after "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
-}
-
-TEST_F(Limits, MemoryLimitStopsARepairCount) {
-    // The same repair: its benches are every way of cutting each side of p15 into runs (2^14 times
-    // 2^13 of them), far more states than 50 MB hold.
-    const std::string model = write("chain.json", aoplan::testing::chain_product(30));
-    const Result r = run("replace " + model + " --part p15 --count --max-memory 50");
-    EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_NE(r.err.find("the memory limit (50 MB) was reached while counting repair plans, after "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("raise --max-memory"), std::string::npos) << r.err;
+    struct Case {
+        std::string option, reached, help;
+    };
+    for (const Case& c : {Case{"--time-limit 0.3", "the time limit was reached", "raise --time-limit"},
+                          Case{"--max-memory 50", "the memory limit (50 MB) was reached", "raise --max-memory"}}) {
+        const Result r = run("replace " + model + " --part p15 --count " + c.option);
+        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_NE(r.err.find(c.reached + " while counting repair plans, after "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.help), std::string::npos) << r.err;
+    }
 }
 
 TEST_F(Limits, TimeLimitStopsCount) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -159,38 +160,33 @@ TEST(TreeRanker, BestFirstRanksOnlyItsRoots) {
     EXPECT_THROW((void)lazy.cost(other, 0), std::invalid_argument);
 }
 
+// The best repair plan of `part` under the tasks criterion: its cost, its disassembly tasks,
+// and how many disassembly nodes the search expanded to find it.
+void expect_best_repair(const std::string& text, PartIndex part, double cost, std::size_t disassembly_tasks,
+                        std::size_t expanded) {
+    const Loaded l(text);
+    const CostModel costs(l.feasibility);
+    ReplacePart repair(l.feasibility, repair_of(PartSet::single(part)));
+    RepairRanker ranker(repair, costs, Criterion::tasks);
+    const auto best = ranker.next();
+    ASSERT_TRUE(best);
+    EXPECT_EQ(best->cost.total, cost);
+    EXPECT_EQ(best->plan.disassembly.size(), disassembly_tasks);
+    EXPECT_EQ(expanded_nodes(repair.disassembly_graph()), expanded);
+}
+
 // The best repair of an end of a product in which everything touches everything: lift the
 // rest off it in one task and put it back in one (tasks criterion: 2). Nothing below the
 // product needs looking at: one node expanded, where the whole disassembly graph has the
 // 2^7 subassemblies holding p0.
-TEST(RepairRankerBestFirst, CompleteProductExpandsOnlyTheProduct) {
-    const Loaded l(testing::complete_product(8));
-    const CostModel costs(l.feasibility);
-    ReplacePart repair(l.feasibility, repair_of(PartSet::single(0)));
-    RepairRanker ranker(repair, costs, Criterion::tasks);
-    const auto best = ranker.next();
-    ASSERT_TRUE(best);
-    EXPECT_EQ(best->cost.total, 2.0);
-    EXPECT_EQ(best->plan.disassembly.size(), 1u);
-    EXPECT_EQ(expanded_nodes(repair.disassembly_graph()), 1u);
-}
+TEST(RepairRankerBestFirst, CompleteProductExpandsOnlyTheProduct) { expect_best_repair(testing::complete_product(8), 0, 2, 1, 1); }
 
 // A chain of 30, repair of p15 in the middle: both sides must come off (each piece removed is
 // connected and holds no p15, so one side per task at best), then go back: 2 + 2 tasks. The
 // search looks at the product and at the two nodes one task away that still need only one
 // more task, p0-p15 and p15-p29; every other node holding p15 needs two more tasks after the
 // first and is left unexpanded.
-TEST(RepairRankerBestFirst, ChainExpandsOnlyTheNodesOfTheBestPlans) {
-    const Loaded l(testing::chain_product(30));
-    const CostModel costs(l.feasibility);
-    ReplacePart repair(l.feasibility, repair_of(PartSet::single(15)));
-    RepairRanker ranker(repair, costs, Criterion::tasks);
-    const auto best = ranker.next();
-    ASSERT_TRUE(best);
-    EXPECT_EQ(best->cost.total, 4.0);
-    EXPECT_EQ(best->plan.disassembly.size(), 2u);
-    EXPECT_EQ(expanded_nodes(repair.disassembly_graph()), 3u);
-}
+TEST(RepairRankerBestFirst, ChainExpandsOnlyTheNodesOfTheBestPlans) { expect_best_repair(testing::chain_product(30), 15, 4, 2, 3); }
 
 }  // namespace
 }  // namespace aoplan

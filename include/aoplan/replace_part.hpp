@@ -136,6 +136,8 @@ private:
     std::size_t reassembly_searches_ = 0;
 
     void start_reassembly();  // for choices_[choice_] of current_disassembly_
+    // Adds to a disassembly's tips the bench pieces not taken apart, and finds the held pieces.
+    void complete_bench(Disassembly& d) const;
 };
 
 }  // namespace aoplan
