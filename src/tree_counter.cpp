@@ -1,7 +1,21 @@
 #include "aoplan/tree_counter.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <type_traits>
+#include <utility>
+
+#include "detail/numbers.hpp"
+
 namespace aoplan {
 namespace {
+
+using detail::GmpNumbers;
+using detail::Overflow;
+using detail::Wide;
+using detail::WideNumbers;
 
 // Orders and task count of the subtree at vertex k.
 std::pair<Count, std::size_t> orders_below(const SolutionTree& t, std::size_t k) {
@@ -13,6 +27,187 @@ std::pair<Count, std::size_t> orders_below(const SolutionTree& t, std::size_t k)
     mpz_bin_uiui(choose.get_mpz_t(), ta + tb, ta);
     return {choose * a * b, ta + tb + 1};
 }
+
+// C(n, k), Pascal's triangle grown row by row as larger task counts appear: one addition per
+// entry instead of a binomial per pair of task counts. With 128-bit numbers an entry that does
+// not fit is 0 (no binomial is) and looking it up throws Overflow. Past max_rows (products
+// whose trees have hundreds of tasks) the triangle would cost quadratic memory, so such
+// entries are computed each time.
+template <class Numbers>
+class Binomials {
+    using Number = typename Numbers::Number;
+    static constexpr bool wide = std::is_same_v<Number, Wide>;
+    static constexpr std::size_t max_rows = 256;
+
+public:
+    // The reference is valid until the next call.
+    const Number& operator()(std::size_t n, std::size_t k) {
+        if (n >= rows_) [[unlikely]] {
+            if (n >= max_rows) return beyond_table(n, k);
+            grow(n + 1);
+        }
+        const Number& c = table_[n * (n + 1) / 2 + k];
+        if constexpr (wide)
+            if (c == 0) throw Overflow{};
+        return c;
+    }
+
+private:
+    void grow(std::size_t rows) {
+        table_.resize(rows * (rows + 1) / 2);
+        for (std::size_t n = rows_; n < rows; ++n) {
+            Number* row = &table_[n * (n + 1) / 2];
+            const Number* above = row - n;  // row n - 1, n entries
+            Numbers::one(row[0]);
+            Numbers::one(row[n]);
+            for (std::size_t k = 1; k < n; ++k) {
+                if constexpr (wide) {
+                    // 0 stays 0: a sum with a term that does not fit does not fit either.
+                    const bool fits = above[k - 1] != 0 && above[k] != 0 && !__builtin_add_overflow(above[k - 1], above[k], &row[k]);
+                    if (!fits) row[k] = 0;
+                } else {
+                    mpz_add(row[k].get_mpz_t(), above[k - 1].get_mpz_t(), above[k].get_mpz_t());
+                }
+            }
+        }
+        rows_ = rows;
+    }
+    const Number& beyond_table(std::size_t n, std::size_t k) {
+        computed_ = Numbers::binomial(n, k);
+        if constexpr (wide)
+            if (computed_ == 0) throw Overflow{};  // or only its multiplicative formula does not fit: GMP will say
+        return computed_;
+    }
+
+    std::vector<Number> table_;  // row n from n * (n + 1) / 2, entries k = 0..n
+    std::size_t rows_ = 0;
+    Number computed_{};
+};
+
+// The tallies of the nodes counted so far, in one kind of numbers. A node's orders by task
+// count are a run in one array shared by all nodes (no allocation per node, nor with 128-bit
+// numbers per entry).
+template <class Numbers>
+class NodeTallies {
+    using Number = typename Numbers::Number;
+    static constexpr std::size_t not_counted = std::numeric_limits<std::size_t>::max();
+
+public:
+    NodeTallies() = default;
+    // The 128-bit tallies in GMP, once one count does not fit: what was counted is kept.
+    template <class Other>
+    explicit NodeTallies(const NodeTallies<Other>& other) {
+        tallies_.reserve(other.tallies_.size());
+        for (const auto& t : other.tallies_)
+            tallies_.push_back({Other::to_count(t.trees), t.first_order, t.min_tasks, t.order_count});
+        orders_.reserve(other.orders_.size());
+        for (const auto& c : other.orders_) orders_.push_back(Other::to_count(c));
+    }
+
+    TreeCounts totals(SearchSpace& space, NodeId n) {
+        const Tally& t = tally(space, n);
+        TreeCounts out{Numbers::to_count(t.trees), 0};
+        const Number* orders = orders_.data() + t.first_order;
+        try {
+            Number sum{};
+            for (std::size_t i = 0; i < t.order_count; ++i) Numbers::add(sum, orders[i]);
+            out.sequences = Numbers::to_count(sum);
+        } catch (const Overflow&) {
+            // Every term fits but not their sum: the sum alone in GMP.
+            for (std::size_t i = 0; i < t.order_count; ++i) out.sequences += Numbers::to_count(orders[i]);
+        }
+        return out;
+    }
+
+private:
+    template <class>
+    friend class NodeTallies;
+
+    struct Tally {
+        Number trees{};
+        std::size_t first_order = not_counted;  // orders_[first_order + i]: the (tree, order) pairs
+        std::uint32_t min_tasks = 0;            // of trees with min_tasks + i tasks,
+        std::uint32_t order_count = 0;          // for i < order_count
+        [[nodiscard]] bool counted() const { return first_order != not_counted; }
+        [[nodiscard]] std::uint32_t max_tasks() const { return min_tasks + order_count - 1; }
+        [[nodiscard]] bool is_goal() const { return order_count == 1 && min_tasks == 0; }  // only a goal has no task
+    };
+
+    const Tally& tally(SearchSpace& space, NodeId n) {
+        if (n < tallies_.size() && tallies_[n].counted()) return tallies_[n];
+        if (tallies_.size() <= n) tallies_.resize(n + 1);
+        if (space.is_goal(n)) {
+            Tally t;
+            Numbers::one(t.trees);
+            t.first_order = orders_.size();
+            t.order_count = 1;
+            orders_.emplace_back();
+            Numbers::one(orders_.back());
+            tallies_[n] = std::move(t);
+            return tallies_[n];
+        }
+        // First the halves, which may grow tallies_ and orders_, and the range of task counts
+        // of this node's trees; then the sums, with no reference moved under them.
+        const ArcRange arcs = space.graph().hyperarcs(n);
+        std::uint32_t lo = std::numeric_limits<std::uint32_t>::max();
+        std::uint32_t hi = 0;
+        for (std::size_t k = arcs.begin; k < arcs.end; ++k) {
+            const Hyperarc h = space.graph().hyperarc(k);
+            if (Numbers::zero(tally(space, h.first).trees)) continue;  // the second half need not be built
+            if (Numbers::zero(tally(space, h.second).trees)) continue;
+            const Tally& a = tallies_[h.first];
+            const Tally& b = tallies_[h.second];
+            lo = std::min(lo, a.min_tasks + b.min_tasks + 1);
+            hi = std::max(hi, a.max_tasks() + b.max_tasks() + 1);
+        }
+        Tally t;
+        t.first_order = orders_.size();
+        if (lo > hi) {  // no tree
+            tallies_[n] = std::move(t);
+            return tallies_[n];
+        }
+        t.min_tasks = lo;
+        t.order_count = hi - lo + 1;
+        // Left in orders_ unowned if a count overflows: the GMP recount ignores it.
+        orders_.resize(orders_.size() + t.order_count);
+        Number* orders = orders_.data() + t.first_order;
+        for (std::size_t k = arcs.begin; k < arcs.end; ++k) {
+            const Hyperarc h = space.graph().hyperarc(k);
+            const Tally& a = tallies_[h.first];
+            if (Numbers::zero(a.trees)) continue;
+            const Tally& b = tallies_[h.second];
+            if (Numbers::zero(b.trees)) continue;
+            Numbers::add_product(t.trees, a.trees, b.trees);
+            const Number* orders_a = orders_.data() + a.first_order;
+            const Number* orders_b = orders_.data() + b.first_order;
+            // A half that is a goal adds no task and one order: the other half's orders as they
+            // are, shifted by this task (the common case of a repair's disassembly).
+            if (b.is_goal() || a.is_goal()) {
+                const Tally& other = b.is_goal() ? a : b;
+                const Number* orders_other = b.is_goal() ? orders_a : orders_b;
+                for (std::size_t i = 0; i < other.order_count; ++i)
+                    Numbers::add(orders[other.min_tasks + i + 1 - lo], orders_other[i]);
+                continue;
+            }
+            for (std::size_t i = 0; i < a.order_count; ++i) {
+                if (Numbers::zero(orders_a[i])) continue;
+                const std::size_t ta = a.min_tasks + i;
+                for (std::size_t j = 0; j < b.order_count; ++j) {
+                    if (Numbers::zero(orders_b[j])) continue;
+                    const std::size_t tb = b.min_tasks + j;
+                    Numbers::add_product(orders[ta + tb + 1 - lo], orders_a[i], orders_b[j], binomials_(ta + tb, ta), scratch_);
+                }
+            }
+        }
+        tallies_[n] = std::move(t);
+        return tallies_[n];
+    }
+
+    std::vector<Tally> tallies_;  // by node id
+    std::vector<Number> orders_;
+    Binomials<Numbers> binomials_;
+    Number scratch_{};
+};
 
 }  // namespace
 
@@ -33,56 +228,30 @@ Count linear_orders(const std::vector<SolutionTree>& forest) {
     return out;
 }
 
-TreeCounts TreeCounter::count(NodeId n) {
-    const Tally& t = tally(n);
-    TreeCounts out{t.trees, 0};
-    for (const Count& c : t.orders_by_tasks) out.sequences += c;
-    return out;
-}
+struct TreeCounter::Tallies {
+    NodeTallies<WideNumbers> wide;
+    std::optional<NodeTallies<GmpNumbers>> gmp;  // from the first count that does not fit in 128 bits on
+};
 
-const TreeCounter::Tally& TreeCounter::tally(NodeId n) {
-    if (tallies_.size() <= n) tallies_.resize(n + 1);
-    if (tallies_[n].done) return tallies_[n];
-    Tally t;
-    t.done = true;
-    if (space_.is_goal(n)) {
-        t.trees = 1;
-        t.orders_by_tasks = {Count(1)};
-    } else {
-        const ArcRange arcs = space_.graph().hyperarcs(n);
-        Count choose;
-        for (std::size_t k = arcs.begin; k < arcs.end; ++k) {
-            const Hyperarc h = space_.graph().hyperarc(k);
-            const Tally& a = tally(h.first);
-            if (a.trees == 0) continue;
-            const Tally& b = tally(h.second);
-            if (b.trees == 0) continue;
-            t.trees += a.trees * b.trees;
-            const std::size_t lo = a.min_tasks + b.min_tasks + 1;
-            const std::size_t hi = lo + (a.orders_by_tasks.size() - 1) + (b.orders_by_tasks.size() - 1);
-            if (t.orders_by_tasks.empty()) {
-                t.min_tasks = lo;
-                t.orders_by_tasks.assign(hi - lo + 1, 0);
-            } else if (lo < t.min_tasks) {
-                t.orders_by_tasks.insert(t.orders_by_tasks.begin(), t.min_tasks - lo, Count(0));
-                t.min_tasks = lo;
-            }
-            if (t.orders_by_tasks.size() < hi - t.min_tasks + 1) t.orders_by_tasks.resize(hi - t.min_tasks + 1, 0);
-            for (std::size_t i = 0; i < a.orders_by_tasks.size(); ++i) {
-                if (a.orders_by_tasks[i] == 0) continue;
-                const std::size_t ta = a.min_tasks + i;
-                for (std::size_t j = 0; j < b.orders_by_tasks.size(); ++j) {
-                    if (b.orders_by_tasks[j] == 0) continue;
-                    const std::size_t tb = b.min_tasks + j;
-                    mpz_bin_uiui(choose.get_mpz_t(), ta + tb, ta);
-                    t.orders_by_tasks[ta + tb + 1 - t.min_tasks] += choose * a.orders_by_tasks[i] * b.orders_by_tasks[j];
-                }
-            }
+TreeCounter::TreeCounter(SearchSpace& space) : space_(space) {}
+TreeCounter::~TreeCounter() = default;
+TreeCounter::TreeCounter(const TreeCounter& other)
+    : space_(other.space_), tallies_(other.tallies_ ? std::make_unique<Tallies>(*other.tallies_) : nullptr) {}
+TreeCounter::TreeCounter(TreeCounter&& other) noexcept = default;
+
+TreeCounts TreeCounter::count(NodeId n) {
+    if (!tallies_) tallies_ = std::make_unique<Tallies>();
+    Tallies& t = *tallies_;
+    if (!t.gmp) {
+        try {
+            return t.wide.totals(space_, n);
+        } catch (const Overflow&) {
+            // The nodes counted before this one are exact: only the rest is counted in GMP.
+            t.gmp.emplace(t.wide);
+            t.wide = {};
         }
     }
-    if (tallies_.size() <= n) tallies_.resize(n + 1);
-    tallies_[n] = std::move(t);
-    return tallies_[n];
+    return t.gmp->totals(space_, n);
 }
 
 }  // namespace aoplan

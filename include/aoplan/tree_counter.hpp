@@ -1,14 +1,14 @@
 #pragma once
 // Exact counts of solution trees and of sequences (linear orders of a tree's tasks), by one
-// pass over the graph with big integers, never by enumerating (DESIGN §4, §7).
+// pass over the graph, never by enumerating (DESIGN §4, §7): in 128-bit integers, and again in
+// big integers from the first count that does not fit.
 //
 // Sequences do not multiply like trees: a tree whose root task splits into halves with a and
 // b tasks has C(a+b, a) interleavings of their orders. So each node keeps, for every task
 // count k, the number of (tree, order) pairs with k tasks; when every tree of a node has the
 // same number of tasks (full plans, reassembly) that is a single term.
 
-#include <cstddef>
-#include <deque>
+#include <memory>
 #include <vector>
 
 #include <gmpxx.h>
@@ -33,21 +33,20 @@ struct TreeCounts {
 
 class TreeCounter {
 public:
-    explicit TreeCounter(SearchSpace& space) : space_(space) {}
+    explicit TreeCounter(SearchSpace& space);
+    ~TreeCounter();
+    TreeCounter(const TreeCounter& other);
+    TreeCounter(TreeCounter&& other) noexcept;
 
     [[nodiscard]] TreeCounts count(NodeId n);
 
 private:
-    struct Tally {
-        bool done = false;
-        Count trees;
-        std::size_t min_tasks = 0;       // orders_by_tasks[i] counts trees of min_tasks + i tasks
-        std::vector<Count> orders_by_tasks;
-    };
-    const Tally& tally(NodeId n);
+    // What has been counted, per node: in 128-bit numbers until one overflows, then in GMP
+    // (src/tree_counter.cpp). Made on the first count, so that a counter costs nothing before.
+    struct Tallies;
 
     SearchSpace& space_;
-    std::deque<Tally> tallies_;  // a deque: growing it keeps references to tallies valid
+    std::unique_ptr<Tallies> tallies_;
 };
 
 }  // namespace aoplan
