@@ -21,6 +21,7 @@ endfunction()
 
 include(GoogleTest)
 aoplan_test(tree_counter_test tree_counter_test.cpp)
+target_link_libraries(tree_counter_test PRIVATE aoplan_reference)
 aoplan_test(replace_part_test replace_part_test.cpp)
 aoplan_test(model_loader_test io/model_loader_test.cpp)
 aoplan_test(cli_test cli_test.cpp)
