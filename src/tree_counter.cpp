@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -84,37 +85,78 @@ private:
     Number computed_{};
 };
 
-// The tallies of the nodes counted so far, in one kind of numbers. A node's orders by task
-// count are a run in one array shared by all nodes (no allocation per node, nor with 128-bit
-// numbers per entry).
+// Where the nodes' runs of orders live: blocks that never move, so a run stays where it was
+// written and the store grows without copying (a vector would move every count at each
+// doubling and touch twice the memory; page faults are a good part of a count's time).
+template <class Number>
+class Runs {
+public:
+    Runs() = default;
+    Runs(Runs&& other) noexcept
+        : block_size_(other.block_size_),
+          blocks_(std::move(other.blocks_)),
+          next_(std::exchange(other.next_, nullptr)),
+          left_(std::exchange(other.left_, 0)) {}
+    Runs& operator=(Runs&& other) noexcept {
+        block_size_ = other.block_size_;
+        blocks_ = std::move(other.blocks_);
+        next_ = std::exchange(other.next_, nullptr);
+        left_ = std::exchange(other.left_, 0);
+        return *this;
+    }
+
+    // `count` zeros.
+    Number* allocate(std::size_t count) {
+        if (count > left_) {
+            const std::size_t size = std::max(count, block_size_);
+            blocks_.push_back(std::make_unique<Number[]>(size));
+            next_ = blocks_.back().get();
+            left_ = size;
+            block_size_ = std::min(2 * block_size_, max_block_size);
+        }
+        Number* run = next_;
+        next_ += count;
+        left_ -= count;
+        return run;
+    }
+
+private:
+    // Small first: most graphs counted (a reassembly's) have a few dozen nodes.
+    static constexpr std::size_t max_block_size = 4096;
+    std::size_t block_size_ = 64;
+    std::vector<std::unique_ptr<Number[]>> blocks_;
+    Number* next_ = nullptr;
+    std::size_t left_ = 0;
+};
+
+// The tallies of the nodes counted so far, in one kind of numbers: per node the trees and a run
+// of orders by task count (no allocation per node, nor with 128-bit numbers per entry).
 template <class Numbers>
 class NodeTallies {
     using Number = typename Numbers::Number;
-    static constexpr std::size_t not_counted = std::numeric_limits<std::size_t>::max();
+    static constexpr std::uint32_t not_counted = std::numeric_limits<std::uint32_t>::max();
 
 public:
     NodeTallies() = default;
+    NodeTallies(const NodeTallies& other) { copy(other); }
+    NodeTallies(NodeTallies&&) noexcept = default;
+    NodeTallies& operator=(NodeTallies&&) noexcept = default;
     // The 128-bit tallies in GMP, once one count does not fit: what was counted is kept.
     template <class Other>
     explicit NodeTallies(const NodeTallies<Other>& other) {
-        tallies_.reserve(other.tallies_.size());
-        for (const auto& t : other.tallies_)
-            tallies_.push_back({Other::to_count(t.trees), t.first_order, t.min_tasks, t.order_count});
-        orders_.reserve(other.orders_.size());
-        for (const auto& c : other.orders_) orders_.push_back(Other::to_count(c));
+        copy(other);
     }
 
     TreeCounts totals(SearchSpace& space, NodeId n) {
         const Tally& t = tally(space, n);
         TreeCounts out{Numbers::to_count(t.trees), 0};
-        const Number* orders = orders_.data() + t.first_order;
         try {
             Number sum{};
-            for (std::size_t i = 0; i < t.order_count; ++i) Numbers::add(sum, orders[i]);
+            for (std::size_t i = 0; i < t.order_count; ++i) Numbers::add(sum, t.orders[i]);
             out.sequences = Numbers::to_count(sum);
         } catch (const Overflow&) {
             // Every term fits but not their sum: the sum alone in GMP.
-            for (std::size_t i = 0; i < t.order_count; ++i) out.sequences += Numbers::to_count(orders[i]);
+            for (std::size_t i = 0; i < t.order_count; ++i) out.sequences += Numbers::to_count(t.orders[i]);
         }
         return out;
     }
@@ -125,29 +167,49 @@ private:
 
     struct Tally {
         Number trees{};
-        std::size_t first_order = not_counted;  // orders_[first_order + i]: the (tree, order) pairs
-        std::uint32_t min_tasks = 0;            // of trees with min_tasks + i tasks,
+        Number* orders = nullptr;               // orders[i]: the (tree, order) pairs of trees with
+        std::uint32_t min_tasks = not_counted;  // min_tasks + i tasks,
         std::uint32_t order_count = 0;          // for i < order_count
-        [[nodiscard]] bool counted() const { return first_order != not_counted; }
+        [[nodiscard]] bool counted() const { return min_tasks != not_counted; }
         [[nodiscard]] std::uint32_t max_tasks() const { return min_tasks + order_count - 1; }
         [[nodiscard]] bool is_goal() const { return order_count == 1 && min_tasks == 0; }  // only a goal has no task
     };
 
+    template <class Other>
+    void copy(const NodeTallies<Other>& other) {
+        tallies_.resize(other.tallies_.size());
+        for (std::size_t n = 0; n < tallies_.size(); ++n) {
+            const auto& from = other.tallies_[n];
+            if (!from.counted()) continue;  // also any node whose count overflowed halfway
+            Tally& t = tallies_[n];
+            t.trees = convert<Other>(from.trees);
+            t.min_tasks = from.min_tasks;
+            t.order_count = from.order_count;
+            t.orders = runs_.allocate(t.order_count);
+            for (std::size_t i = 0; i < t.order_count; ++i) t.orders[i] = convert<Other>(from.orders[i]);
+        }
+    }
+    template <class Other>
+    static Number convert(const typename Other::Number& x) {
+        if constexpr (std::is_same_v<Other, Numbers>) return x;
+        else return Other::to_count(x);  // 128 bits to GMP
+    }
+
     const Tally& tally(SearchSpace& space, NodeId n) {
         if (n < tallies_.size() && tallies_[n].counted()) return tallies_[n];
         if (tallies_.size() <= n) tallies_.resize(n + 1);
+        Tally t;
         if (space.is_goal(n)) {
-            Tally t;
             Numbers::one(t.trees);
-            t.first_order = orders_.size();
+            t.min_tasks = 0;
             t.order_count = 1;
-            orders_.emplace_back();
-            Numbers::one(orders_.back());
+            t.orders = runs_.allocate(1);
+            Numbers::one(t.orders[0]);
             tallies_[n] = std::move(t);
             return tallies_[n];
         }
-        // First the halves, which may grow tallies_ and orders_, and the range of task counts
-        // of this node's trees; then the sums, with no reference moved under them.
+        // First the halves, which may grow tallies_, and the range of task counts of this
+        // node's trees; then the sums, with no reference moved under them.
         const ArcRange arcs = space.graph().hyperarcs(n);
         std::uint32_t lo = std::numeric_limits<std::uint32_t>::max();
         std::uint32_t hi = 0;
@@ -160,17 +222,13 @@ private:
             lo = std::min(lo, a.min_tasks + b.min_tasks + 1);
             hi = std::max(hi, a.max_tasks() + b.max_tasks() + 1);
         }
-        Tally t;
-        t.first_order = orders_.size();
         if (lo > hi) {  // no tree
+            t.min_tasks = 0;
             tallies_[n] = std::move(t);
             return tallies_[n];
         }
-        t.min_tasks = lo;
-        t.order_count = hi - lo + 1;
-        // Left in orders_ unowned if a count overflows: the GMP recount ignores it.
-        orders_.resize(orders_.size() + t.order_count);
-        Number* orders = orders_.data() + t.first_order;
+        // Left unowned if a count overflows (this node stays uncounted).
+        Number* orders = runs_.allocate(hi - lo + 1);
         for (std::size_t k = arcs.begin; k < arcs.end; ++k) {
             const Hyperarc h = space.graph().hyperarc(k);
             const Tally& a = tallies_[h.first];
@@ -178,33 +236,33 @@ private:
             const Tally& b = tallies_[h.second];
             if (Numbers::zero(b.trees)) continue;
             Numbers::add_product(t.trees, a.trees, b.trees);
-            const Number* orders_a = orders_.data() + a.first_order;
-            const Number* orders_b = orders_.data() + b.first_order;
             // A half that is a goal adds no task and one order: the other half's orders as they
             // are, shifted by this task (the common case of a repair's disassembly).
-            if (b.is_goal() || a.is_goal()) {
+            if (a.is_goal() || b.is_goal()) {
                 const Tally& other = b.is_goal() ? a : b;
-                const Number* orders_other = b.is_goal() ? orders_a : orders_b;
                 for (std::size_t i = 0; i < other.order_count; ++i)
-                    Numbers::add(orders[other.min_tasks + i + 1 - lo], orders_other[i]);
+                    Numbers::add(orders[other.min_tasks + i + 1 - lo], other.orders[i]);
                 continue;
             }
             for (std::size_t i = 0; i < a.order_count; ++i) {
-                if (Numbers::zero(orders_a[i])) continue;
+                if (Numbers::zero(a.orders[i])) continue;
                 const std::size_t ta = a.min_tasks + i;
                 for (std::size_t j = 0; j < b.order_count; ++j) {
-                    if (Numbers::zero(orders_b[j])) continue;
+                    if (Numbers::zero(b.orders[j])) continue;
                     const std::size_t tb = b.min_tasks + j;
-                    Numbers::add_product(orders[ta + tb + 1 - lo], orders_a[i], orders_b[j], binomials_(ta + tb, ta), scratch_);
+                    Numbers::add_product(orders[ta + tb + 1 - lo], a.orders[i], b.orders[j], binomials_(ta + tb, ta), scratch_);
                 }
             }
         }
+        t.orders = orders;
+        t.min_tasks = lo;
+        t.order_count = hi - lo + 1;
         tallies_[n] = std::move(t);
         return tallies_[n];
     }
 
     std::vector<Tally> tallies_;  // by node id
-    std::vector<Number> orders_;
+    Runs<Number> runs_;
     Binomials<Numbers> binomials_;
     Number scratch_{};
 };
