@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -153,7 +154,7 @@ void expect_chain(const TreeCounts& c, unsigned long parts) {
 }
 
 // One counter asked for several nodes, before and after the switch to GMP: the nodes counted in
-// 128 bits keep their counts.
+// 128 bits keep their counts, also in copies.
 TEST(TreeCounter, CountsSurviveTheSwitchToBigIntegers) {
     Loaded p(testing::chain_product(60));
     AndOrGraph graph(p.feasibility, Mode::assembly);
@@ -166,6 +167,17 @@ TEST(TreeCounter, CountsSurviveTheSwitchToBigIntegers) {
     expect_chain(counter.count(chain_node(graph, 0, 30)), 30);
     expect_chain(counter.count(chain_node(graph, 5, 50)), 50);
     expect_chain(counter.count(graph.root()), 60);
+    // Copies and moves carry what was counted, in either kind of numbers.
+    TreeCounter before_the_switch(space);
+    expect_chain(before_the_switch.count(chain_node(graph, 10, 30)), 30);
+    for (TreeCounter* original : {&before_the_switch, &counter}) {
+        TreeCounter copy(*original);
+        expect_chain(copy.count(chain_node(graph, 10, 30)), 30);
+        expect_chain(copy.count(graph.root()), 60);
+        TreeCounter moved(std::move(copy));
+        expect_chain(moved.count(chain_node(graph, 3, 40)), 40);
+    }
+    expect_chain(before_the_switch.count(chain_node(graph, 10, 30)), 30);
 }
 
 // A limit stops the count, before or after the switch to GMP; the counter is left consistent and
