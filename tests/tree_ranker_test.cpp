@@ -127,7 +127,7 @@ TEST(TreeRanker, BestFirstRanksTheTreesOfTheWholeGraph) {
                     if (expanded_nodes(best_first.disassembly_graph()) < expanded_nodes(whole.disassembly_graph())) ++pruned;
                 }
     }
-    EXPECT_GT(compared, 1000u);
+    EXPECT_GT(compared, 8 * testing::scaled(60));  // about 32 a product in the release build
     EXPECT_GT(pruned, compared / 10);  // the comparison covers searches that left nodes out
 }
 
