@@ -62,12 +62,17 @@ public:
 
 private:
     // A direction along which `side` moves clear of `other`, D of them.
+    // The first direction alone first: in a loosely blocked product most splits that are free
+    // at all are free along it, and that costs one pass over the side, not one per direction.
     template <std::size_t D>
     [[nodiscard]] bool free_along(const Set& side, const Set& other) const {
-        std::array<Set, D> hit{};
+        Set first{};
+        each(side, [&](PartIndex i) { first |= by_part_[i * D]; });
+        if (none(first & other)) return true;
+        std::array<Set, D - 1> hit{};
         each(side, [&](PartIndex i) {
-            const Set* row = by_part_.data() + i * D;
-            for (std::size_t d = 0; d < D; ++d) hit[d] |= row[d];
+            const Set* row = by_part_.data() + i * D + 1;
+            for (std::size_t d = 0; d + 1 < D; ++d) hit[d] |= row[d];
         });
         for (const Set& h : hit)
             if (none(h & other)) return true;
