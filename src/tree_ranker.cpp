@@ -47,7 +47,6 @@ void TreeRanker::settle() {
         if (b.settled || key > b.path + below) continue;  // stale entry
         b.settled = true;
         if (space_.is_goal(n)) continue;
-        ++searched_;
         const double path = b.path;
         const ArcRange arcs = space_.graph().hyperarcs(n);
         for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
@@ -64,7 +63,11 @@ void TreeRanker::settle() {
                 const double below_c = rest(c);
                 Bound& bc = bound(c);
                 if (path + w < bc.path) {
+                    // Taken in again if it already was: with a bound that is not consistent (a
+                    // task that leaves faulty parts on both sides) a cheaper path can come
+                    // later, and the nodes below must see it.
                     bc.path = path + w;
+                    bc.settled = false;
                     open_.emplace(path + w + below_c, c);
                 }
             }
@@ -131,7 +134,6 @@ void TreeRanker::push(NodeRanks& r, std::size_t arc, std::uint32_t first_rank, s
 // first the lazy queue would give.
 void TreeRanker::solve(NodeId n, NodeRanks& r) {
     r.solved = true;
-    if (!best_first_) ++searched_;
     const ArcRange arcs = space_.graph().hyperarcs(n);
     std::optional<Derivation> best;
     for (std::size_t a = arcs.begin; a < arcs.end; ++a) {

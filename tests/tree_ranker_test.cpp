@@ -160,6 +160,49 @@ TEST(TreeRanker, BestFirstRanksOnlyItsRoots) {
     EXPECT_THROW((void)lazy.cost(other, 0), std::invalid_argument);
 }
 
+// Several faulty parts make the lower bound below a node inconsistent (a task may leave faulty
+// parts on both sides, and the bound of one side alone can drop by more than the task costs), and
+// the search then takes nodes in again when their path improves. Against every plan listed by
+// ReplacePart and costed one by one, on random products of 6 to 8 parts, more than the brute-force
+// reference takes (up to 10,000 plans): the first 8 costs.
+TEST(RepairRankerBestFirst, SeveralFaultyPartsAgainstEveryPlan) {
+    reference::RandomModelOptions options;
+    options.min_parts = 6;
+    options.max_parts = 8;
+    options.costs = true;
+    options.permanent_probability = 0.05;  // most faulty parts can be freed
+    options.resources_probability = 0.1;
+    std::size_t compared = 0;
+    for (std::uint64_t seed = 0; seed < testing::scaled(120); ++seed) {
+        const Loaded l(reference::random_model_json(seed, options));
+        const CostModel costs(l.feasibility);
+        const std::size_t n = l.model.part_count();
+        for (PartIndex second : {n / 2, n - 1})
+        for (Criterion criterion : {Criterion::tasks, Criterion::time}) {
+            SCOPED_TRACE(::testing::Message() << "seed " << seed << " p0 p" << second << " " << to_string(criterion));
+            const PartSet faulty = PartSet::single(0) | PartSet::single(second);
+            ReplacePart counting(l.feasibility, repair_of(faulty));
+            if (counting.count().plans > 10000) continue;
+            std::vector<double> want;
+            ReplacePart listing(l.feasibility, repair_of(faulty));
+            while (auto plan = listing.next_plan()) want.push_back(evaluate(*plan, criterion, costs).total);
+            std::sort(want.begin(), want.end());
+            if (want.size() > 8) want.resize(8);
+            ReplacePart ranked(l.feasibility, repair_of(faulty));
+            RepairRanker ranker(ranked, costs, criterion);
+            std::vector<double> got;
+            while (got.size() < 8) {
+                const auto p = ranker.next();
+                if (!p) break;
+                got.push_back(p->cost.total);
+            }
+            EXPECT_EQ(got, want);
+            compared += want.empty() ? 0 : 1;
+        }
+    }
+    EXPECT_GT(compared, testing::scaled(120) / 4);
+}
+
 // The best repair plan of `part` under the tasks criterion: its cost, its disassembly tasks,
 // and how many disassembly nodes the search expanded to find it.
 void expect_best_repair(const std::string& text, PartIndex part, double cost, std::size_t disassembly_tasks,

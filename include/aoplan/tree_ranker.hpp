@@ -16,7 +16,8 @@
 // Dijkstra search from the roots (an A* search, with the caller's lower bound below each node)
 // gives each node the cost of the cheapest path of tasks down to it plus that bound: a lower
 // bound on every tree through it (weights are never negative, and under both combinations a
-// tree costs at least the weights along any of its paths plus its subtree at the end). With every node whose bound exceeds the budget left out, the trees of a root that
+// tree costs at least the weights along any of its paths plus its subtree at the end). The
+// bound need not be consistent: a node whose path gets cheaper is taken in again. With every node whose bound exceeds the budget left out, the trees of a root that
 // cost no more than the budget are exactly those of the whole graph, in the same order; an
 // answer above the budget raises the budget and ranks again. A repair's disassembly, whose
 // goals end most paths early, then never pays for the far side of the graph.
@@ -54,9 +55,6 @@ public:
     [[nodiscard]] std::optional<double> cost(NodeId n, std::size_t k);
     // That tree (std::out_of_range when n has no k-th tree).
     [[nodiscard]] SolutionTree tree(NodeId n, std::size_t k);
-
-    // Nodes whose hyperarcs the search has used (best-first: those within the budget).
-    [[nodiscard]] std::size_t nodes_searched() const { return searched_; }
 
 private:
     struct Derivation {
@@ -102,7 +100,6 @@ private:
     Combine combine_;
     std::deque<NodeRanks> ranks_;  // a deque: growing it keeps references valid
     std::vector<double> arc_weights_;  // NaN until first asked for
-    std::size_t searched_ = 0;
 
     // Best-first only.
     bool best_first_ = false;
