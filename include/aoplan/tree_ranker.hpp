@@ -17,9 +17,10 @@
 // gives each node the cost of the cheapest path of tasks down to it plus that bound: a lower
 // bound on every tree through it (weights are never negative, and under both combinations a
 // tree costs at least the weights along any of its paths plus its subtree at the end). The
-// bound need not be consistent: a node whose path gets cheaper is taken in again. With every node whose bound exceeds the budget left out, the trees of a root that
-// cost no more than the budget are exactly those of the whole graph, in the same order; an
-// answer above the budget raises the budget and ranks again. A repair's disassembly, whose
+// bound need not be consistent: a node whose path gets cheaper is taken in again. With every
+// node whose bound exceeds the budget left out, the trees of a root that cost no more than the
+// budget are exactly those of the whole graph, in the same order; an answer above the budget
+// raises the budget and ranks again. A repair's disassembly, whose
 // goals end most paths early, then never pays for the far side of the graph.
 
 #include <cstdint>
