@@ -220,17 +220,22 @@ void threaded(benchmark::State& state, std::string text, std::size_t threads) {
     count_on(state, text, SplitGenerator::fast, threads);
 }
 
+// Full plans from a fresh lazy graph, up to `limit` of them (TreeEnumerator): how many.
+std::size_t enumerate_trees(const Loaded& l, std::size_t limit) {
+    AndOrGraph graph(l.feasibility, Mode::assembly);
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    TreeEnumerator trees(space, graph.root());
+    std::size_t listed = 0;
+    while (listed < limit && trees.next()) ++listed;
+    return listed;
+}
+
 // Full plans streamed: plans per second (the first 20000).
 void stream(benchmark::State& state, std::string text) {
     Loaded l(text, SplitGenerator::fast);
     std::size_t listed = 0;
-    for (auto _ : state) {
-        AndOrGraph graph(l.feasibility, Mode::assembly);
-        SinglePartGoals goals;
-        SearchSpace space(graph, goals);
-        TreeEnumerator trees(space, graph.root());
-        for (std::size_t k = 0; k < 20000 && trees.next(); ++k) ++listed;
-    }
+    for (auto _ : state) listed += enumerate_trees(l, 20000);
     state.counters["plans_per_s"] = benchmark::Counter(static_cast<double>(listed), benchmark::Counter::kIsRate);
 }
 
@@ -337,14 +342,7 @@ void paper_solve(benchmark::State& state, std::string text) {
 void engine_enumerate(benchmark::State& state, std::string text) {
     Loaded l(text, SplitGenerator::fast);
     std::size_t trees = 0;
-    for (auto _ : state) {
-        AndOrGraph graph(l.feasibility, Mode::assembly);
-        SinglePartGoals goals;
-        SearchSpace space(graph, goals);
-        TreeEnumerator e(space, graph.root());
-        trees = 0;
-        while (e.next()) ++trees;
-    }
+    for (auto _ : state) trees = enumerate_trees(l, static_cast<std::size_t>(-1));
     check_trees(l, trees, "TreeEnumerator");
     state.counters["trees"] = static_cast<double>(trees);
 }

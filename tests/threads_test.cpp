@@ -20,6 +20,7 @@
 #include "reference/random_model.hpp"
 #include "support/closed_forms.hpp"
 #include "support/loaded.hpp"
+#include "support/materialised.hpp"
 #include "support/products.hpp"
 #include "support/scale.hpp"
 
@@ -51,12 +52,8 @@ void expect_counts(const GraphCounts& c, const ref::GraphCounts& expected) {
 // code with the counting passes.
 ref::GraphCounts materialised_counts(Feasibility& f, Mode mode) {
     f.set_graph_settings({});
-    AndOrGraph graph(f, mode);
-    graph.expand_all();
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    const TreeCounts c = TreeCounter(space).count(graph.root());
-    return {graph.node_count(), graph.hyperarc_count(), c.trees, c.sequences};
+    const testing::MaterialisedCounts c = testing::materialised_counts(f, mode);
+    return {c.nodes, c.hyperarcs, c.trees, c.sequences};
 }
 
 TEST(Threads, CountsOfRandomProductsAgreeWithTheReference) {

@@ -22,6 +22,7 @@
 #include "reference/random_model.hpp"
 #include "support/closed_forms.hpp"
 #include "support/loaded.hpp"
+#include "support/materialised.hpp"
 #include "support/products.hpp"
 #include "support/scale.hpp"
 
@@ -35,19 +36,11 @@ using testing::power;
 
 using testing::Loaded;
 
-struct FullCounts {
-    std::size_t nodes = 0, hyperarcs = 0;
-    Count trees, sequences;
-};
+using FullCounts = testing::MaterialisedCounts;
 
 FullCounts full_counts(const std::string& text, Mode mode = Mode::assembly) {
-    Loaded p(text);
-    AndOrGraph graph(p.feasibility, mode);
-    graph.expand_all();
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    const TreeCounts c = TreeCounter(space).count(graph.root());
-    return {graph.node_count(), graph.hyperarc_count(), c.trees, c.sequences};
+    const Loaded p(text);
+    return testing::materialised_counts(p.feasibility, mode);
 }
 
 
