@@ -1,8 +1,6 @@
 #include "aoplan/feasibility.hpp"
 
-#include <bit>
 #include <cstdint>
-#include <utility>
 
 #include <fmt/format.h>
 
@@ -50,41 +48,9 @@ Feasibility::Feasibility(const Model& model, std::optional<Resources> resources)
     unstable_.insert(model.unstable.begin(), model.unstable.end());
     for (std::size_t k = 0; k < model.tasks.size(); ++k)
         annotations_[model.tasks[k].first | model.tasks[k].second].push_back(k);
-    if (n <= 64) {
-        auto word = [](const PartSet& s) {
-            std::uint64_t w = 0;
-            s.for_each([&](PartIndex i) { w |= std::uint64_t{1} << i; });
-            return w;
-        };
-        Words w;
-        for (DirectionIndex d = 0; d < blockers_.size(); ++d)
-            for (PartIndex i = 0; i < n; ++i) w.blockers.push_back(word(blockers_[d][i]));
-        for (Mode m : {Mode::assembly, Mode::disassembly})
-            for (std::size_t k = 0; k < attachment_parts_.size(); ++k)
-                if (attachment_stops(k, m)) w.stopping[index(m)].push_back(word(attachment_parts_[k]));
-        words_ = std::move(w);
-    }
 }
 
-bool Feasibility::is_task(const PartSet& a, const PartSet& b, Mode mode) const {
-    if (!words_ || has_split_notes()) return judge(a, b, mode).is_task();
-    // judge's rules, in words: the sets fit in the low word (PartSet keeps no empty high words).
-    std::uint64_t wa = a.low_word(), wb = b.low_word();
-    for (std::uint64_t s : words_->stopping[index(mode)])
-        if ((s & wa) != 0 && (s & wb) != 0) return false;
-    // The blocking relation is symmetric (a part that hits another along d is hit by it along
-    // -d, and the directions are closed under negation), so one half has a free direction
-    // exactly when the other has: the smaller half is the cheaper to test.
-    if (std::popcount(wb) < std::popcount(wa)) std::swap(wa, wb);
-    const std::size_t n = part_count();
-    for (std::size_t d = 0; d < blockers_.size(); ++d) {
-        const std::uint64_t* row = words_->blockers.data() + d * n;
-        std::uint64_t hit = 0;
-        for (std::uint64_t w = wa; w != 0; w &= w - 1) hit |= row[std::countr_zero(w)];
-        if ((hit & wb) == 0) return true;
-    }
-    return false;
-}
+bool Feasibility::is_task(const PartSet& a, const PartSet& b, Mode mode) const { return judge(a, b, mode).is_task(); }
 
 void Feasibility::forbid(const PartSet& a, const PartSet& b, Mode mode) { forbidden_[a | b].emplace_back(a, mode); }
 

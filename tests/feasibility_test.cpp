@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "aoplan/feasibility.hpp"
-#include "reference/random_model.hpp"
 #include "support/loaded.hpp"
 #include "support/products.hpp"
 
@@ -106,35 +105,6 @@ TEST(Feasibility, AttachmentsConnectAllTheirParts) {
         "attachments": [{"id": "rod", "parts": ["a", "b", "c"]}]})");
     EXPECT_TRUE(p.feasibility.connected(parts(p.model, {"a", "c"})));
     EXPECT_EQ(p.feasibility.crossing_attachments(parts(p.model, {"a"}), parts(p.model, {"c"})).size(), 1u);
-}
-
-TEST(Feasibility, WordTestAgreesWithTheJudgement) {
-    // is_task takes a word shortcut on products of up to 64 parts without annotations or
-    // forbidden tasks; judge always walks the rules. Every split of every subset must agree.
-    std::size_t tasks = 0, checked = 0;
-    for (std::uint64_t seed = 0; seed < 150; ++seed) {
-        reference::RandomModelOptions options;
-        options.max_task_annotations = 0;
-        options.max_parts = 8;
-        testing::Loaded p(reference::random_model_json(seed, options));
-        const std::size_t n = p.model.part_count();
-        for (std::uint64_t node = 1; node < (std::uint64_t{1} << n); ++node)
-            for (std::uint64_t a = (node - 1) & node; a != 0; a = (a - 1) & node) {
-                PartSet sa, sb;
-                for (PartIndex i = 0; i < n; ++i) {
-                    if ((a >> i) & 1) sa.insert(i);
-                    else if ((node >> i) & 1) sb.insert(i);
-                }
-                for (Mode mode : {Mode::assembly, Mode::disassembly}) {
-                    const bool fast = p.feasibility.is_task(sa, sb, mode);
-                    ASSERT_EQ(fast, p.feasibility.judge(sa, sb, mode).is_task()) << "seed " << seed;
-                    tasks += fast ? 1 : 0;
-                    ++checked;
-                }
-            }
-    }
-    EXPECT_GT(tasks, checked / 10);  // both answers occur often
-    EXPECT_LT(tasks, checked);
 }
 
 }  // namespace

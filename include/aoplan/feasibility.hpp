@@ -65,8 +65,8 @@ public:
     [[nodiscard]] bool admissible(const PartSet& s) const;
 
     // Rules 2 to 5 of DESIGN §3 for the split of a ∪ b into a and b, both already known to be
-    // admissible. Cheap: no allocation unless an annotation applies; word operations only for
-    // products of up to 64 parts without annotations or forbidden tasks (judge says the same).
+    // admissible: judge's verdict. Graphs and counts test their splits on words instead
+    // (SplitEnumerator::for_each_task, src/detail/task_test.hpp), which must say the same.
     [[nodiscard]] bool is_task(const PartSet& a, const PartSet& b, Mode mode) const;
     [[nodiscard]] Verdict judge(const PartSet& a, const PartSet& b, Mode mode) const;
 
@@ -112,13 +112,6 @@ private:
     std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
     std::unordered_map<PartSet, std::vector<std::pair<PartSet, Mode>>> forbidden_;  // by the split node
     GraphSettings graph_settings_;
-    // Products of up to 64 parts, for is_task: blockers_ and the attachments that stop every
-    // crossing task (attachment_stops), as machine words.
-    struct Words {
-        std::vector<std::uint64_t> blockers;  // [direction * parts + part]
-        std::vector<std::uint64_t> stopping[2];  // [mode]
-    };
-    std::optional<Words> words_;
 };
 
 }  // namespace aoplan
