@@ -16,6 +16,15 @@ std::optional<DirectionIndex> Model::find_direction(const std::string& direction
     return std::nullopt;
 }
 
+std::optional<std::size_t> Model::stock_of(PartIndex p) const {
+    std::optional<std::size_t> by_type;
+    for (std::size_t k = 0; k < stock.size(); ++k) {
+        if (!stock[k].is_type && stock[k].kind == parts[p].id) return k;
+        if (stock[k].is_type && !parts[p].type.empty() && stock[k].kind == parts[p].type) by_type = k;
+    }
+    return by_type;
+}
+
 std::string Model::label(const PartSet& s, const char* separator) const {
     std::string out;
     s.for_each([&](PartIndex i) {

@@ -28,6 +28,8 @@ struct Part {
     std::string id;
     std::string name;
     std::string mesh;  // optional: the part's mesh file (written by import-meshes)
+    std::string type;  // optional: parts of one type are interchangeable (DESIGN §12)
+    bool consumable = false;  // destroyed when a disassembly separates it from a part it touches
 };
 
 // Per-mode requirements of an attachment or a task annotation.
@@ -70,6 +72,10 @@ struct Attachment {
     std::string type;
     std::vector<PartIndex> parts;
     bool permanent = false;
+    // Releasing it is allowed, but making it again takes a new one from stock (DESIGN §12).
+    bool single_use = false;
+    // Parts that must be off the node before it can be released or made (DESIGN §11).
+    PartSet covered_by;
     // Replanning: found seized during the work, so it cannot be released now (never read from a
     // model file).
     bool seized = false;
@@ -86,6 +92,13 @@ struct TaskAnnotation {
     std::string place;  // JSON pointer, for warnings
 };
 
+// Spares on hand of one part id or one part type.
+struct StockItem {
+    std::string kind;  // a part id, or a part type
+    bool is_type = false;
+    std::size_t count = 0;
+};
+
 struct Model {
     std::string file;  // where it was read from, for messages
     std::string name;
@@ -97,7 +110,14 @@ struct Model {
     std::vector<Attachment> attachments;
     std::vector<TaskAnnotation> tasks;
     std::vector<PartSet> unstable;
+    // The physical set-up (DESIGN §11): the direction parts fall along, and the clamped part.
+    std::optional<DirectionIndex> gravity;
+    std::optional<PartIndex> fixture;
+    // Parts with a replacement on hand: listed in `spares` by id or by type, or with stock.
     PartSet spares;
+    // How many replacements of each kind are on hand (DESIGN §12): from `stock`, else one per
+    // entry of `spares`. A part draws from the entry of its id, else from that of its type.
+    std::vector<StockItem> stock;
     std::vector<PartSet> spare_modules;
     std::optional<Resources> resources;
     Costs costs;
@@ -107,6 +127,8 @@ struct Model {
     [[nodiscard]] std::optional<PartIndex> find_part(const std::string& id) const;
     [[nodiscard]] std::optional<DirectionIndex> find_direction(const std::string& name) const;
     // Part ids in index order, e.g. "F M B"; used wherever a subassembly is shown.
+    // The stock entry a replacement of part p draws from (its id's, else its type's), or none.
+    [[nodiscard]] std::optional<std::size_t> stock_of(PartIndex p) const;
     [[nodiscard]] std::string label(const PartSet& s, const char* separator = " ") const;
     [[nodiscard]] std::vector<std::string> ids(const PartSet& s) const;
 };

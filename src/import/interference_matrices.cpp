@@ -80,7 +80,11 @@ Model model_from_matrices(const MatrixSources& s) {
         if (a) check_labels(*a, ids);
 
     Model m;
-    for (const std::string& id : ids) m.parts.push_back({id, "", ""});
+    for (const std::string& id : ids) {
+        Part p;
+        p.id = id;
+        m.parts.push_back(std::move(p));
+    }
     // One direction pair per axis given, +axis then -axis.
     const std::vector<Direction> all = axis_directions();
     std::vector<std::size_t> axes;  // which axes, in x y z order

@@ -90,7 +90,11 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
         if (p.mesh.triangles.empty())
             throw InputError(p.file.empty() ? p.id : p.file, "", "the mesh has no triangles with area (all are degenerate)");
         report.triangles += p.mesh.triangle_count();
-        model.parts.push_back({p.id, p.id, p.file});
+        Part part;
+        part.id = p.id;
+        part.name = p.id;
+        part.mesh = p.file;
+        model.parts.push_back(std::move(part));
         meshes.push_back(std::move(p.mesh));
     }
     report.tolerance_chosen = !options.tolerance;

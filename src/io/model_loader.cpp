@@ -26,7 +26,8 @@ public:
 
     Model parse() {
         in_.require_object(doc_, "", {"name", "directions", "parts", "contacts", "blocking", "attachments", "tasks",
-                                      "unstable", "spares", "spare_modules", "resources", "costs"});
+                                      "unstable", "gravity", "fixture", "spares", "stock", "spare_modules", "resources",
+                                      "costs"});
         if (doc_.contains("name")) model_.name = in_.require_string(doc_["name"], "/name");
         directions();
         parts();
@@ -35,6 +36,7 @@ public:
         attachments();
         tasks();
         unstable();
+        setup();
         spares();
         if (doc_.contains("resources")) model_.resources = in_.requirement(doc_["resources"], "/resources");
         costs();
@@ -100,13 +102,18 @@ private:
         if (ps.empty()) in_.fail("/parts", "a product needs at least one part");
         for (std::size_t k = 0; k < ps.size(); ++k) {
             const std::string at = "/parts/" + std::to_string(k);
-            in_.require_object(ps[k], at, {"id", "name", "mesh"});
+            in_.require_object(ps[k], at, {"id", "name", "mesh", "type", "consumable"});
             if (!ps[k].contains("id")) in_.fail(at, "missing \"id\"");
             Part p;
             p.id = in_.require_string(ps[k]["id"], at + "/id");
             if (p.id.empty()) in_.fail(at + "/id", "empty part id");
             if (ps[k].contains("name")) p.name = in_.require_string(ps[k]["name"], at + "/name");
             if (ps[k].contains("mesh")) p.mesh = in_.require_string(ps[k]["mesh"], at + "/mesh");
+            if (ps[k].contains("type")) {
+                p.type = in_.require_string(ps[k]["type"], at + "/type");
+                if (p.type.empty()) in_.fail(at + "/type", "empty part type");
+            }
+            if (ps[k].contains("consumable")) p.consumable = in_.require_bool(ps[k]["consumable"], at + "/consumable");
             if (!index_.emplace(p.id, model_.parts.size()).second) in_.fail(at + "/id", "duplicate part id \"" + p.id + "\"");
             model_.parts.push_back(std::move(p));
         }
@@ -202,7 +209,8 @@ private:
         std::unordered_set<std::string> ids;
         for (std::size_t k = 0; k < as.size(); ++k) {
             const std::string at = "/attachments/" + std::to_string(k);
-            in_.require_object(as[k], at, {"id", "type", "parts", "permanent", "requires", "time"});
+            in_.require_object(as[k], at,
+                               {"id", "type", "parts", "permanent", "single_use", "covered_by", "requires", "time"});
             Attachment a;
             a.id = as[k].contains("id") ? in_.require_string(as[k]["id"], at + "/id") : fmt::format("attachment-{}", k);
             if (a.id.empty()) in_.fail(at + "/id", "empty attachment id");
@@ -211,6 +219,15 @@ private:
             if (!as[k].contains("parts")) in_.fail(at, "missing \"parts\"");
             a.parts = part_list(as[k]["parts"], at + "/parts", 2).indices();
             if (as[k].contains("permanent")) a.permanent = in_.require_bool(as[k]["permanent"], at + "/permanent");
+            if (as[k].contains("single_use")) a.single_use = in_.require_bool(as[k]["single_use"], at + "/single_use");
+            if (as[k].contains("covered_by")) {
+                a.covered_by = part_list(as[k]["covered_by"], at + "/covered_by", 1);
+                PartSet own;
+                for (auto p : a.parts) own.insert(p);
+                if (a.covered_by.intersects(own))
+                    in_.fail(at + "/covered_by", "an attachment cannot be covered by its own part " +
+                                                     model_.label(a.covered_by & own, ", "));
+            }
             if (as[k].contains("requires")) a.requirements = in_.mode_requirements(as[k]["requires"], at + "/requires");
             if (as[k].contains("time")) a.time = in_.mode_times(as[k]["time"], at + "/time");
             model_.attachments.push_back(std::move(a));
@@ -255,8 +272,63 @@ private:
         }
     }
 
+    void setup() {
+        if (doc_.contains("gravity")) model_.gravity = direction(doc_["gravity"], "/gravity");
+        if (doc_.contains("fixture")) model_.fixture = part(doc_["fixture"], "/fixture");
+    }
+
+    // A name in `spares` or `stock`: a part id or a part type, never both.
+    StockItem stock_kind(const json& j, const std::string& at) const {
+        const std::string name = in_.require_string(j, at);
+        const bool is_part = index_.count(name) != 0;
+        bool is_type = false;
+        for (const Part& p : model_.parts) is_type = is_type || p.type == name;
+        if (is_part && is_type)
+            in_.fail(at, "\"" + name + "\" is both a part id and a part type: rename one of them");
+        if (!is_part && !is_type) in_.fail(at, "unknown part or part type \"" + name + "\"");
+        return {name, is_type, 1};
+    }
+
+    void spared(const StockItem& item) {
+        for (PartIndex p = 0; p < model_.parts.size(); ++p)
+            if (item.is_type ? model_.parts[p].type == item.kind : model_.parts[p].id == item.kind) model_.spares.insert(p);
+    }
+
     void spares() {
-        if (doc_.contains("spares")) model_.spares = part_list(doc_["spares"], "/spares", 0);
+        std::set<std::string> listed;
+        if (doc_.contains("spares")) {
+            const json& ss = in_.require_array(doc_["spares"], "/spares");
+            for (std::size_t k = 0; k < ss.size(); ++k) {
+                const std::string at = "/spares/" + std::to_string(k);
+                StockItem item = stock_kind(ss[k], at);
+                if (!listed.insert(item.kind).second) in_.fail(at, "\"" + item.kind + "\" listed twice");
+                spared(item);
+                model_.stock.push_back(std::move(item));
+            }
+        }
+        if (doc_.contains("stock")) {
+            // The stock says how many there are; a kind it names is spared even if `spares` does
+            // not list it, and a kind with none on hand is not spared at all.
+            const json& st = doc_["stock"];
+            if (!st.is_object()) in_.fail("/stock", "expected an object of part ids or types to counts");
+            model_.stock.clear();
+            model_.spares = PartSet{};
+            for (auto it = st.begin(); it != st.end(); ++it) {
+                const std::string at = "/stock/" + escape_pointer_token(it.key());
+                StockItem item = stock_kind(json(it.key()), at);
+                if (!it->is_number_integer() && !it->is_number_unsigned()) in_.fail(at, "expected a whole number of spares");
+                if (it->is_number_integer() && it->get<long long>() < 0) in_.fail(at, "a negative stock");
+                item.count = it->get<std::size_t>();
+                if (item.count > 0) spared(item);
+                model_.stock.push_back(std::move(item));
+            }
+            for (const std::string& name : listed) {
+                bool stocked = false;
+                for (const StockItem& item : model_.stock) stocked = stocked || item.kind == name;
+                if (!stocked)
+                    in_.fail("/stock", "\"" + name + "\" is in \"spares\" but not in \"stock\": say how many are on hand");
+            }
+        }
         if (!doc_.contains("spare_modules")) return;
         const json& ms = in_.require_array(doc_["spare_modules"], "/spare_modules");
         for (std::size_t k = 0; k < ms.size(); ++k) {

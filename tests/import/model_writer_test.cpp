@@ -31,7 +31,11 @@ TEST(ModelWriter, MeshKeyAndCubeDirections) {
     Model m;
     m.directions = cube_directions();
     m.opposite = opposites(m.directions);
-    m.parts = {{"a", "frame", "meshes/a.obj"}, {"b", "", ""}};
+    m.parts.resize(2);
+    m.parts[0].id = "a";
+    m.parts[0].name = "frame";
+    m.parts[0].mesh = "meshes/a.obj";
+    m.parts[1].id = "b";
     m.contacts.push_back({0, 1, std::vector<DirectionIndex>{0, 6}});
     const std::string text = model_text(m);
     EXPECT_NE(text.find(R"("+x+y": [1,1,0])"), std::string::npos) << text;
