@@ -212,6 +212,16 @@ int run_check(const Options& o) {
     std::cout << fmt::format("  task annotations: {}, unstable subassemblies: {}\n", m.tasks.size(), m.unstable.size());
     std::cout << fmt::format("  spares: {}; spare modules: {}\n", m.spares.empty() ? "none" : m.label(m.spares, ", "),
                              m.spare_modules.size());
+    bool plain_stock = true;
+    std::string stock;
+    for (const StockItem& item : m.stock) {
+        plain_stock = plain_stock && !item.is_type && item.count == 1;
+        stock += fmt::format("{}{} {}", stock.empty() ? "" : ", ", item.kind, item.count);
+    }
+    if (!plain_stock) std::cout << fmt::format("  stock: {}\n", stock);
+    if (m.gravity || m.fixture)
+        std::cout << fmt::format("  set-up: gravity {}, fixture {}\n", m.gravity ? m.directions[*m.gravity].name : "none",
+                                 m.fixture ? m.parts[*m.fixture].id : "none");
     std::cout << fmt::format("  resources: {}\n", m.resources ? describe(*m.resources) : std::string("none"));
     for (const Warning& w : model_warnings(l.feasibility)) std::cerr << fmt::format("warning: {}: {}: {}\n", o.model, w.place, w.message);
     return 0;

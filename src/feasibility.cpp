@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "detail/stability.hpp"
+
 namespace aoplan {
 namespace {
 
@@ -46,6 +48,16 @@ Feasibility::Feasibility(const Model& model, std::optional<Resources> resources)
             attachment_fits_[index(m)].push_back(!resources_ || fits(a.requirements[m], *resources_));
     }
     unstable_.insert(model.unstable.begin(), model.unstable.end());
+    for (const Attachment& a : model.attachments) has_covers_ = has_covers_ || !a.covered_by.empty();
+    if (model.gravity) {
+        held_by_ = blockers_[*model.gravity];
+        holds_ = blockers_[model.opposite[*model.gravity]];
+        for (const PartSet& a : attachment_parts_)
+            a.for_each([&](PartIndex p) {
+                held_by_[p] |= a - PartSet::single(p);
+                holds_[p] |= a - PartSet::single(p);
+            });
+    }
     for (std::size_t k = 0; k < model.tasks.size(); ++k)
         annotations_[model.tasks[k].first | model.tasks[k].second].push_back(k);
 }
@@ -78,7 +90,20 @@ std::size_t Feasibility::components(const PartSet& s) const {
 
 bool Feasibility::admissible(const PartSet& s) const {
     if (s.size() == 1) return true;
-    return connected(s) && !unstable(s);
+    return connected(s) && !unstable(s) && (s == model_.all_parts() || stable(s));
+}
+
+PartSet Feasibility::falling(const PartSet& s) const {
+    if (!has_gravity()) return {};
+    return detail::falling(held_by_, holds_, model_.fixture, s);
+}
+
+bool Feasibility::first_moves(const PartSet& a, const PartSet& b) const {
+    if (model_.fixture) {
+        if (b.contains(*model_.fixture)) return true;
+        if (a.contains(*model_.fixture)) return false;
+    }
+    return a.size() != b.size() ? a.size() < b.size() : !a.contains((a | b).lowest());
 }
 
 const TaskAnnotation* Feasibility::annotation(const PartSet& a, const PartSet& b) const {
@@ -127,6 +152,7 @@ bool Feasibility::attachment_stops(std::size_t k, Mode mode) const {
 }
 
 Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const {
+    if (has_gravity() && (!stable(a) || !stable(b))) return {VerdictKind::unstable};
     const TaskAnnotation* note = annotation(a, b);
     if (note && note->feasible == false) return {VerdictKind::annotated_infeasible};
     if (!forbidden_.empty()) {
@@ -149,6 +175,7 @@ Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const 
         if (!attachment_parts_[k].intersects(a) || !attachment_parts_[k].intersects(b)) continue;
         const Attachment& at = model_.attachments[k];
         if (mode == Mode::disassembly && (at.permanent || at.seized)) return {VerdictKind::permanent, k};
+        if (at.covered_by.intersects(a | b)) return {VerdictKind::covered, k};
         if (!fit[k]) return {VerdictKind::resources, k};
     }
     // Each requirement of the union fits iff every part of it fits, so checking the annotation
@@ -158,13 +185,12 @@ Verdict Feasibility::judge(const PartSet& a, const PartSet& b, Mode mode) const 
 }
 
 TaskDetails Feasibility::details(const PartSet& a, const PartSet& b, Mode mode) const {
-    // The smaller side moves (a robot lifts the lighter piece); on a tie, the side without the
-    // lowest-numbered part, which is usually the base listed first.
-    const bool a_moves = a.size() != b.size() ? a.size() < b.size() : !a.contains((a | b).lowest());
+    const bool a_moves = first_moves(a, b);
     TaskDetails t;
     t.mode = mode;
     t.moving = a_moves ? a : b;
     t.fixed = a_moves ? b : a;
+    t.on_fixture = model_.fixture && t.fixed.contains(*model_.fixture);
     t.directions = free_directions(t.moving, t.fixed);
     if (mode == Mode::assembly)
         for (auto& d : t.directions) d = model_.opposite[d];
@@ -182,11 +208,20 @@ std::string Feasibility::explain(const PartSet& a, const PartSet& b, Mode mode) 
     switch (v.kind) {
         case VerdictKind::task: return {};
         case VerdictKind::not_admissible: return "not two subassemblies";
+        case VerdictKind::unstable: {
+            const PartSet& side = stable(a) ? b : a;
+            return fmt::format("{{{}}} would fall out of {{{}}}", model_.label(falling(side)), model_.label(side));
+        }
+        case VerdictKind::covered: {
+            const Attachment& at = model_.attachments[v.attachment];
+            return fmt::format("it must {} {}, which is covered by {}", assembling ? "fasten" : "release", at.id,
+                               model_.label(at.covered_by & (a | b), ", "));
+        }
         case VerdictKind::annotated_infeasible:
             return fmt::format("the model declares it infeasible ({})", annotation(a, b)->place);
         case VerdictKind::forbidden: return "it failed before and is not retried";
         case VerdictKind::blocked: {
-            const bool a_moves = a.size() <= b.size();
+            const bool a_moves = first_moves(a, b);
             const PartSet& moving = a_moves ? a : b;
             const PartSet& fixed = a_moves ? b : a;
             std::string why;

@@ -50,17 +50,27 @@ void expect_costs(const std::vector<double>& got, const std::vector<double>& wan
 
 constexpr Criterion kCriteria[] = {Criterion::tasks, Criterion::time, Criterion::makespan, Criterion::changes};
 
-ref::RandomModelOptions with_costs() {
+// With `physical`, DESIGN §11 too: gravity, a fixture (which decides the moving side, and so
+// the `changes` costs) and covers.
+ref::RandomModelOptions with_costs(bool physical) {
     ref::RandomModelOptions o;
     o.max_parts = 6;
     o.costs = true;
+    if (physical) {
+        o.gravity_probability = 0.85;
+        o.fixture_probability = 0.8;
+        o.cover_probability = 0.3;
+        o.free_probability = 0.75;
+    }
     return o;
 }
 
-TEST(BestPlansVsReference, FullPlans) {
+class BestPlansVsReference : public ::testing::TestWithParam<bool> {};
+
+TEST_P(BestPlansVsReference, FullPlans) {
     std::size_t compared = 0;
     for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
-        const std::string text = ref::random_model_json(seed, with_costs());
+        const std::string text = ref::random_model_json(seed, with_costs(GetParam()));
         const Model model = parse_model(text, "random.json");
         const Feasibility f(model, model.resources);
         const CostModel costs(f);
@@ -98,10 +108,10 @@ TEST(BestPlansVsReference, FullPlans) {
     EXPECT_GT(compared, kProducts);
 }
 
-TEST(BestPlansVsReference, RepairPlans) {
+TEST_P(BestPlansVsReference, RepairPlans) {
     std::size_t compared = 0;
     for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
-        const std::string text = ref::random_model_json(seed, with_costs());
+        const std::string text = ref::random_model_json(seed, with_costs(GetParam()));
         const Model model = parse_model(text, "random.json");
         const Feasibility f(model, model.resources);
         const CostModel costs(f);
@@ -140,10 +150,10 @@ TEST(BestPlansVsReference, RepairPlans) {
     EXPECT_GT(compared, kProducts);
 }
 
-TEST(BestPlansVsReference, SeveralFaultyParts) {
+TEST_P(BestPlansVsReference, SeveralFaultyParts) {
     std::size_t compared = 0;
     for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
-        const std::string text = ref::random_model_json(seed, with_costs());
+        const std::string text = ref::random_model_json(seed, with_costs(GetParam()));
         const Model model = parse_model(text, "random.json");
         if (model.part_count() < 3) continue;
         const Feasibility f(model, model.resources);
@@ -172,6 +182,9 @@ TEST(BestPlansVsReference, SeveralFaultyParts) {
     }
     EXPECT_GT(compared, kProducts / 3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Setups, BestPlansVsReference, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "UnderGravity" : "Plain"; });
 
 }  // namespace
 }  // namespace aoplan

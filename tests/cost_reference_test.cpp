@@ -99,12 +99,20 @@ TEST(CostReferenceTask, TimeToolsAndMovingSide) {
     EXPECT_EQ(task_tools(m, Mode::assembly, top), (std::set<std::string>{"hex-5"}));
     EXPECT_TRUE(task_tools(m, Mode::assembly, low).empty());
     // The smaller side moves; on a tie, the side without the node's lowest part.
-    EXPECT_EQ(moving_side(top), 0b001U);
-    EXPECT_EQ(moving_side(other), 0b100U);
-    EXPECT_EQ(moving_side(low), 0b100U);                      // tie in {p1 p2}: p1 is the lowest
-    EXPECT_EQ(moving_side(arc(0b1111, 0b0011, 0b1100)), 0b1100U);  // tie: p0 stays
-    EXPECT_EQ(moving_side(arc(0b1111, 0b0101, 0b1010)), 0b1010U);
-    EXPECT_EQ(moving_side(arc(0b1100, 0b0100, 0b1000)), 0b1000U);
+    EXPECT_EQ(moving_side(m, top), 0b001U);
+    EXPECT_EQ(moving_side(m, other), 0b100U);
+    EXPECT_EQ(moving_side(m, low), 0b100U);                      // tie in {p1 p2}: p1 is the lowest
+    EXPECT_EQ(moving_side(m, arc(0b1111, 0b0011, 0b1100)), 0b1100U);  // tie: p0 stays
+    EXPECT_EQ(moving_side(m, arc(0b1111, 0b0101, 0b1010)), 0b1010U);
+    EXPECT_EQ(moving_side(m, arc(0b1100, 0b0100, 0b1000)), 0b1000U);
+    // With p2 on the fixture, the other side moves, whatever its size.
+    Model fixed = m;
+    fixed.fixture = 2;
+    EXPECT_EQ(moving_side(fixed, top), 0b001U);
+    EXPECT_EQ(moving_side(fixed, arc(0b111, 0b100, 0b011)), 0b011U);
+    EXPECT_EQ(moving_side(fixed, arc(0b1111, 0b0101, 0b1010)), 0b1010U);
+    EXPECT_EQ(moving_side(fixed, arc(0b1111, 0b0011, 0b1100)), 0b0011U);
+    EXPECT_EQ(moving_side(fixed, arc(0b0011, 0b0001, 0b0010)), 0b0010U);  // no fixture in the node: the rule
 }
 
 TEST(CostReferenceTask, MovingDirections) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "aoplan/and_or_graph.hpp"
+#include "aoplan/graph_counter.hpp"
 #include "aoplan/io/model_loader.hpp"
 #include "aoplan/replace_part.hpp"
 #include "aoplan/search_space.hpp"
@@ -91,10 +92,26 @@ struct Engine {
     Feasibility feasibility;
 };
 
-TEST(EngineVsReference, FullGraphCountsAndTrees) {
+// DESIGN §11 on: gravity on most products (a fixture on most of those), covers on some
+// attachments; more contacts with `free` lists, so that parts rest on each other.
+ref::RandomModelOptions physical() {
+    ref::RandomModelOptions o;
+    o.gravity_probability = 0.85;
+    o.cover_probability = 0.3;
+    o.free_probability = 0.75;
+    return o;
+}
+
+// Full-graph counts and trees over `products` random products made with `options`; returns how
+// many had plans in either mode (a count of two per product at most). `changed_by_setup`
+// counts the products and modes whose graph DESIGN §11 changes (gravity and covers dropped,
+// the reference counts other nodes or hyperarcs), so a test can check that the comparison
+// exercised them.
+std::size_t compare_full_graphs(const ref::RandomModelOptions& options, std::uint64_t products,
+                                std::size_t* changed_by_setup = nullptr) {
     std::size_t with_plans = 0;
-    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
-        const std::string text = ref::random_model_json(seed);
+    for (std::uint64_t seed = 0; seed < products; ++seed) {
+        const std::string text = ref::random_model_json(seed, options);
         const Engine e(text);
         for (Mode mode : {Mode::assembly, Mode::disassembly}) {
             SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << to_string(mode) << "\n" << text);
@@ -104,10 +121,23 @@ TEST(EngineVsReference, FullGraphCountsAndTrees) {
             SearchSpace space(graph, goals);
             const TreeCounts counts = TreeCounter(space).count(graph.root());
             const ref::GraphCounts expected = ref::full_counts(e.model, mode, e.model.resources);
-            ASSERT_EQ(graph.node_count(), expected.nodes);
-            ASSERT_EQ(graph.hyperarc_count(), expected.hyperarcs);
-            ASSERT_EQ(counts.trees, expected.trees);
-            ASSERT_EQ(counts.sequences, expected.sequences);
+            if (changed_by_setup) {
+                Model plain = e.model;
+                plain.gravity.reset();
+                for (Attachment& a : plain.attachments) a.covered_by = PartSet{};
+                const ref::GraphCounts before = ref::full_counts(plain, mode, plain.resources);
+                *changed_by_setup += before.nodes != expected.nodes || before.hyperarcs != expected.hyperarcs ? 1 : 0;
+            }
+            EXPECT_EQ(graph.node_count(), expected.nodes);
+            EXPECT_EQ(graph.hyperarc_count(), expected.hyperarcs);
+            EXPECT_EQ(counts.trees, expected.trees);
+            EXPECT_EQ(counts.sequences, expected.sequences);
+            // The counting pass (words, no graph stored) must agree too.
+            const GraphCounts pass = count_full_graph(e.feasibility, mode);
+            EXPECT_EQ(pass.nodes, expected.nodes);
+            EXPECT_EQ(pass.hyperarcs, expected.hyperarcs);
+            EXPECT_EQ(pass.trees, expected.trees);
+            if (::testing::Test::HasFailure()) return with_plans;
             with_plans += counts.trees > 0 ? 1 : 0;
 
             if (expected.trees > kMaxListed) continue;
@@ -121,17 +151,33 @@ TEST(EngineVsReference, FullGraphCountsAndTrees) {
                 listed.push_back(tree_of(steps));
             }
             std::sort(listed.begin(), listed.end());
-            ASSERT_EQ(listed, ref::full_trees(e.model, mode, e.model.resources));
+            EXPECT_EQ(listed, ref::full_trees(e.model, mode, e.model.resources));
+            if (::testing::Test::HasFailure()) return with_plans;
         }
     }
-    // The comparison means something only if many products have plans.
-    EXPECT_GT(with_plans, kProducts / 2);
+    return with_plans;
 }
 
-TEST(EngineVsReference, RepairCountsAndPlans) {
+TEST(EngineVsReference, FullGraphCountsAndTrees) {
+    // The comparison means something only if many products have plans.
+    EXPECT_GT(compare_full_graphs({}, kProducts), kProducts / 2);
+}
+
+TEST(EngineVsReference, FullGraphCountsAndTreesUnderGravity) {
+    std::size_t changed = 0;
+    EXPECT_GT(compare_full_graphs(physical(), kProducts, &changed), kProducts / 2);
+    EXPECT_GT(changed, kProducts / 2);  // of 2 × kProducts graphs
+}
+
+struct RepairComparison {
     std::size_t with_plans = 0, compared_lists = 0, cases = 0, compared_counts = 0;
-    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
-        const std::string text = ref::random_model_json(seed);
+};
+
+RepairComparison compare_repairs(const ref::RandomModelOptions& options, std::uint64_t products) {
+    RepairComparison r;
+    auto& [with_plans, compared_lists, cases, compared_counts] = r;
+    for (std::uint64_t seed = 0; seed < products; ++seed) {
+        const std::string text = ref::random_model_json(seed, options);
         const Engine e(text);
         const std::size_t n = e.model.part_count();
         for (PartIndex part = 0; part < n; ++part) {
@@ -152,9 +198,10 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
                 ReplacePart engine(e.feasibility, request);
                 const RepairCounts got = engine.count();
                 const ref::RepairCounts expected = ref::repair_counts(e.model, part, extra, modules, e.model.resources);
-                ASSERT_EQ(got.disassembly_trees, expected.disassembly_trees);
-                ASSERT_EQ(got.plans, expected.plans);
-                ASSERT_EQ(got.sequences, expected.sequences);
+                EXPECT_EQ(got.disassembly_trees, expected.disassembly_trees);
+                EXPECT_EQ(got.plans, expected.plans);
+                EXPECT_EQ(got.sequences, expected.sequences);
+                if (::testing::Test::HasFailure()) return r;
                 with_plans += got.plans > 0 ? 1 : 0;
 
                 if (expected.plans > kMaxListed) continue;
@@ -166,24 +213,37 @@ TEST(EngineVsReference, RepairCountsAndPlans) {
                     listed.push_back(reference_form(*plan));
                 }
                 std::sort(listed.begin(), listed.end());
-                ASSERT_EQ(listed, ref::repair_plans(e.model, part, extra, modules, e.model.resources));
+                EXPECT_EQ(listed, ref::repair_plans(e.model, part, extra, modules, e.model.resources));
                 if (got.plans == 0) {
                     EXPECT_FALSE(engine.why_no_plan().empty());
                 }
+                if (::testing::Test::HasFailure()) return r;
             }
         }
     }
-    EXPECT_GT(with_plans, kProducts);
-    EXPECT_GT(compared_lists, kProducts);
-    EXPECT_GT(compared_counts, cases * 8 / 10);
+    return r;
+}
+
+TEST(EngineVsReference, RepairCountsAndPlans) {
+    const RepairComparison r = compare_repairs({}, kProducts);
+    EXPECT_GT(r.with_plans, kProducts);
+    EXPECT_GT(r.compared_lists, kProducts);
+    EXPECT_GT(r.compared_counts, r.cases * 8 / 10);
+}
+
+TEST(EngineVsReference, RepairCountsAndPlansUnderGravity) {
+    const RepairComparison r = compare_repairs(physical(), kProducts);
+    EXPECT_GT(r.with_plans, kProducts);
+    EXPECT_GT(r.compared_lists, kProducts);
+    EXPECT_GT(r.compared_counts, r.cases * 8 / 10);
 }
 
 // Several faulty parts (the generalisation in docs/REPAIR.md): counts and plans, in the
 // reference's general form (disassembly tree, replaced pieces, reassembly tree).
-TEST(EngineVsReference, SeveralFaultyParts) {
+std::size_t compare_several_faulty(const ref::RandomModelOptions& options, std::uint64_t products) {
     std::size_t compared = 0;
-    for (std::uint64_t seed = 0; seed < kProducts / 2; ++seed) {
-        const std::string text = ref::random_model_json(seed);
+    for (std::uint64_t seed = 0; seed < products; ++seed) {
+        const std::string text = ref::random_model_json(seed, options);
         const Engine e(text);
         const std::size_t n = e.model.part_count();
         if (n < 3) continue;
@@ -199,9 +259,10 @@ TEST(EngineVsReference, SeveralFaultyParts) {
                 ReplacePart engine(e.feasibility, repair_of(faulty, modules));
                 const RepairCounts got = engine.count();
                 const ref::RepairCounts expected = ref::repair_counts(e.model, mask, 0, modules, e.model.resources);
-                ASSERT_EQ(got.disassembly_trees, expected.disassembly_trees);
-                ASSERT_EQ(got.plans, expected.plans);
-                ASSERT_EQ(got.sequences, expected.sequences);
+                EXPECT_EQ(got.disassembly_trees, expected.disassembly_trees);
+                EXPECT_EQ(got.plans, expected.plans);
+                EXPECT_EQ(got.sequences, expected.sequences);
+                if (::testing::Test::HasFailure()) return compared;
                 if (expected.plans > kMaxListed) continue;
                 std::vector<ref::ReferenceRepairPlan> listed;
                 while (auto plan = engine.next_plan()) {
@@ -220,12 +281,19 @@ TEST(EngineVsReference, SeveralFaultyParts) {
                     listed.push_back(std::move(r));
                 }
                 std::sort(listed.begin(), listed.end());
-                ASSERT_EQ(listed, ref::repair_plans(e.model, mask, 0, modules, e.model.resources));
+                EXPECT_EQ(listed, ref::repair_plans(e.model, mask, 0, modules, e.model.resources));
+                if (::testing::Test::HasFailure()) return compared;
                 ++compared;
             }
         }
     }
-    EXPECT_GT(compared, kProducts / 2);
+    return compared;
+}
+
+TEST(EngineVsReference, SeveralFaultyParts) { EXPECT_GT(compare_several_faulty({}, kProducts / 2), kProducts / 2); }
+
+TEST(EngineVsReference, SeveralFaultyPartsUnderGravity) {
+    EXPECT_GT(compare_several_faulty(physical(), kProducts / 2), kProducts / 2);
 }
 
 }  // namespace

@@ -18,11 +18,21 @@
 namespace aoplan {
 
 // Why a split is, or is not, a task.
-enum class VerdictKind { task, not_admissible, annotated_infeasible, forbidden, blocked, permanent, resources };
+enum class VerdictKind {
+    task,
+    not_admissible,
+    unstable,  // a side would drop parts under gravity (DESIGN §11)
+    annotated_infeasible,
+    forbidden,
+    blocked,
+    permanent,
+    covered,  // an attachment to release or make is covered by a part of the node
+    resources
+};
 
 struct Verdict {
     VerdictKind kind = VerdictKind::task;
-    // For `permanent` and `resources`: the attachment that stops the task, or npos when the
+    // For `permanent`, `covered` and `resources`: the attachment that stops the task, or npos when the
     // task annotation's own requirement does not fit.
     std::size_t attachment = npos;
     [[nodiscard]] bool is_task() const { return kind == VerdictKind::task; }
@@ -35,6 +45,7 @@ struct TaskDetails {
     Mode mode = Mode::disassembly;
     PartSet moving;
     PartSet fixed;
+    bool on_fixture = false;  // `fixed` holds the fixture part, which never moves
     // Disassembly: the directions along which `moving` can leave `fixed`.
     // Assembly: the directions along which `moving` approaches `fixed` (the opposites).
     std::vector<DirectionIndex> directions;
@@ -61,11 +72,29 @@ public:
     // The connected pieces of s (0 when s is empty).
     [[nodiscard]] std::size_t components(const PartSet& s) const;
     [[nodiscard]] bool unstable(const PartSet& s) const { return unstable_.count(s) != 0; }
-    // Connected and not listed unstable; single parts always are.
+    // Connected, not listed unstable, and (the whole product apart) stable; single parts
+    // always are.
     [[nodiscard]] bool admissible(const PartSet& s) const;
 
-    // Rules 2 to 5 of DESIGN §3 for the split of a ∪ b into a and b, both already known to be
-    // admissible: judge's verdict. Graphs and counts test their splits on words instead
+    // Gravity and the fixture (DESIGN §11). Without gravity every subassembly is stable.
+    [[nodiscard]] bool has_gravity() const { return model_.gravity.has_value(); }
+    [[nodiscard]] bool stable(const PartSet& s) const { return falling(s).empty(); }
+    // A set of parts that falls out of s (empty when s is stable).
+    [[nodiscard]] PartSet falling(const PartSet& s) const;
+    // Along gravity: the parts that hold part i (it hits them, or shares an attachment), and
+    // the parts that i holds; empty without gravity.
+    [[nodiscard]] const std::vector<PartSet>& held_by() const { return held_by_; }
+    [[nodiscard]] const std::vector<PartSet>& holds() const { return holds_; }
+    // The parts covering attachment k (DESIGN §11 covered_by).
+    [[nodiscard]] const PartSet& covers(std::size_t k) const { return model_.attachments[k].covered_by; }
+    [[nodiscard]] bool has_covers() const { return has_covers_; }
+    // Which side of the split of a ∪ b moves: the side without the fixture part; elsewhere the
+    // smaller side (a robot lifts the lighter piece), on a tie the side without the lowest part.
+    [[nodiscard]] bool first_moves(const PartSet& a, const PartSet& b) const;
+
+    // Stability of both sides (DESIGN §11) and rules 2 to 5 of DESIGN §3, with §11's covers,
+    // for the split of a ∪ b into a and b, both already known to be connected and not listed
+    // unstable: judge's verdict. Graphs and counts test their splits on words instead
     // (SplitEnumerator::for_each_task, src/detail/task_test.hpp), which must say the same.
     [[nodiscard]] bool is_task(const PartSet& a, const PartSet& b, Mode mode) const;
     [[nodiscard]] Verdict judge(const PartSet& a, const PartSet& b, Mode mode) const;
@@ -108,6 +137,9 @@ private:
     std::vector<std::vector<PartSet>> blockers_;  // [direction][part]: what the part hits along it
     std::vector<PartSet> attachment_parts_;
     std::vector<bool> attachment_fits_[2];  // [mode][attachment]
+    std::vector<PartSet> held_by_;
+    std::vector<PartSet> holds_;
+    bool has_covers_ = false;
     std::unordered_set<PartSet> unstable_;
     std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
     std::unordered_map<PartSet, std::vector<std::pair<PartSet, Mode>>> forbidden_;  // by the split node

@@ -17,6 +17,7 @@
 
 #include "aoplan/feasibility.hpp"
 #include "detail/split_algorithms.hpp"
+#include "detail/stability.hpp"
 
 namespace aoplan::detail {
 
@@ -44,6 +45,14 @@ public:
         for (std::size_t k = 0; k < f.attachment_parts().size(); ++k)
             if (f.attachment_stops(k, mode)) stopping_.push_back(WordSet<Set>::from(f.attachment_parts()[k]));
         for (const PartSet& u : f.model().unstable) unstable_.insert(WordSet<Set>::from(u));
+        for (std::size_t k = 0; k < f.attachment_parts().size(); ++k)
+            if (!f.covers(k).empty() && !f.attachment_stops(k, mode))
+                covered_.push_back({WordSet<Set>::from(f.attachment_parts()[k]), WordSet<Set>::from(f.covers(k))});
+        if (f.has_gravity()) {
+            for (const PartSet& s : f.held_by()) held_by_.push_back(WordSet<Set>::from(s));
+            for (const PartSet& s : f.holds()) holds_.push_back(WordSet<Set>::from(s));
+            fixture_ = f.model().fixture;
+        }
     }
     [[nodiscard]] bool operator()(const Set& a, const Set& b) const {
         if (!unstable_.empty() && ((count(a) > 1 && unstable_.count(a)) || (count(b) > 1 && unstable_.count(b))))
@@ -51,16 +60,20 @@ public:
         if (f_.has_split_notes()) return f_.is_task(to_part_set(a), to_part_set(b), mode_);
         for (const Set& s : stopping_)
             if (!none(s & a) && !none(s & b)) return false;
+        for (const auto& [parts, cover] : covered_)
+            if (!none(parts & a) && !none(parts & b) && (!none(cover & a) || !none(cover & b))) return false;
         const bool a_smaller = count(a) <= count(b);
         const Set& side = a_smaller ? a : b;
         const Set& other = a_smaller ? b : a;
-        switch (directions_) {
-            case 6: return free_along<6>(side, other);  // the six axes: the common case
-            default: return free_along(side, other);
-        }
+        const bool free = directions_ == 6 ? free_along<6>(side, other)  // the six axes: the common case
+                                           : free_along(side, other);
+        // Stability last: it is the dearest test, and most splits fail an earlier one.
+        return free && (held_by_.empty() || (stable(a) && stable(b)));
     }
 
 private:
+    [[nodiscard]] bool stable(const Set& s) const { return count(s) == 1 || none(falling(held_by_, holds_, fixture_, s)); }
+
     // A direction along which `side` moves clear of `other`, D of them.
     // The first direction alone first: in a loosely blocked product most splits that are free
     // at all are free along it, and that costs one pass over the side, not one per direction.
@@ -94,6 +107,10 @@ private:
     std::vector<Set> by_part_;  // [part * directions + direction]: what the part hits along it
     std::vector<Set> stopping_;
     std::unordered_set<Set, typename WordSet<Set>::Hash> unstable_;
+    std::vector<std::pair<Set, Set>> covered_;  // attachments with covers: (parts, cover)
+    std::vector<Set> held_by_;                  // with gravity (DESIGN §11), else empty
+    std::vector<Set> holds_;
+    std::optional<PartIndex> fixture_;
 };
 
 // Larger products: the feasibility's own judgement.

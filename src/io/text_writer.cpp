@@ -17,7 +17,11 @@ std::string braces(const Model& model, const PartSet& s) {
 void write_task(std::ostream& out, const Model& model, const TaskStep& step, std::size_t number) {
     const TaskDetails& t = step.details;
     const bool assembling = t.mode == Mode::assembly;
-    std::string line = fmt::format("  {:>3}. {} {} {} {}", number, assembling ? "Join" : "Separate",
+    // On the fixture the fixed side is clamped: the moving side is lifted off or brought on.
+    std::string line =
+        t.on_fixture ? fmt::format("  {:>3}. {} {} {} {}", number, assembling ? "Bring" : "Lift", braces(model, t.moving),
+                                   assembling ? "onto" : "off", braces(model, t.fixed))
+                     : fmt::format("  {:>3}. {} {} {} {}", number, assembling ? "Join" : "Separate",
                                    braces(model, t.moving), assembling ? "to" : "from", braces(model, t.fixed));
     if (!t.directions.empty()) {
         line += fmt::format(": move {} along {}", braces(model, t.moving), model.directions[t.directions[0]].name);

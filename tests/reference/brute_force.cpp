@@ -139,7 +139,7 @@ bool admissible(const Model& m, Mask s) {
     if (!connected(m, s)) return false;
     for (const PartSet& u : m.unstable)
         if (to_mask(u) == s) return false;
-    return true;
+    return s == whole_product(m) || stable(m, s);
 }
 
 bool blocked(const Model& m, PartIndex i, PartIndex j, DirectionIndex d) {
@@ -200,6 +200,27 @@ bool moves_away(const Model& m, Mask s1, Mask s2, DirectionIndex d) {
 
 }  // namespace
 
+// DESIGN §11 word for word: some base b (the fixture when s holds it) such that no non-empty
+// X ⊆ s∖{b} falls, X falling when no attachment has parts in both X and s∖X and X can be
+// translated along gravity away from s∖X. Every X is tried, for every base.
+bool stable(const Model& m, Mask s) {
+    if (!m.gravity || std::popcount(s) <= 1) return true;
+    const DirectionIndex g = *m.gravity;
+    for (PartIndex b = 0; b < m.parts.size(); ++b) {
+        if (!has(s, b)) continue;
+        if (m.fixture && has(s, *m.fixture) && b != *m.fixture) continue;
+        const Mask others = s & ~part_bit(b);
+        bool something_falls = false;
+        for (Mask x = others; x != 0 && !something_falls; x = (x - 1) & others) {
+            bool held = false;
+            for (const Attachment& a : m.attachments) held = held || both_sides(a.parts, x, s & ~x);
+            something_falls = !held && moves_away(m, x, s & ~x, g);
+        }
+        if (!something_falls) return true;
+    }
+    return false;
+}
+
 bool is_task(const Model& m, Mode mode, Mask s1, Mask s2, const std::optional<Resources>& resources) {
     // 1. disjoint, non-empty, both admissible.
     if (s1 == 0 || s2 == 0 || (s1 & s2) != 0) return false;
@@ -223,6 +244,9 @@ bool is_task(const Model& m, Mode mode, Mask s1, Mask s2, const std::optional<Re
         for (const Attachment& a : m.attachments)
             if (a.permanent && both_sides(a.parts, s1, s2)) return false;
     }
+    // DESIGN §11: an attachment to release or make must not be covered by a part of the node.
+    for (const Attachment& a : m.attachments)
+        if (both_sides(a.parts, s1, s2) && (to_mask(a.covered_by) & (s1 | s2)) != 0) return false;
     // 5. resources.
     if (resources.has_value() && !requirement_fits(task_requirement(m, mode, s1, s2), *resources)) return false;
     return true;

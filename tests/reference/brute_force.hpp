@@ -69,7 +69,10 @@ inline constexpr std::size_t kMaxParts = 16;
 
 // Connected in the connection graph induced on s (contacts and attachments connect their parts).
 [[nodiscard]] bool connected(const Model& m, Mask s);
-// Non-empty, connected and not listed unstable; single parts always.
+// DESIGN §11 stability, trying every base and every subset; true without gravity.
+[[nodiscard]] bool stable(const Model& m, Mask s);
+// Non-empty, connected, not listed unstable and (the whole product apart) stable; single
+// parts always.
 [[nodiscard]] bool admissible(const Model& m, Mask s);
 // Translating part i along direction d collides with part j.
 [[nodiscard]] bool blocked(const Model& m, PartIndex i, PartIndex j, DirectionIndex d);
@@ -78,7 +81,8 @@ inline constexpr std::size_t kMaxParts = 16;
 [[nodiscard]] Requirement task_requirement(const Model& m, Mode mode, Mask s1, Mask s2);
 // Every required tool among the resources' tools; every quantity named there and <= it.
 [[nodiscard]] bool requirement_fits(const Requirement& need, const Resources& have);
-// Rules 1 to 5 for the split of s1 | s2 into {s1, s2}.
+// Rules 1 to 5 for the split of s1 | s2 into {s1, s2}, with DESIGN §11's stability (in rule 1)
+// and covers.
 [[nodiscard]] bool is_task(const Model& m, Mode mode, Mask s1, Mask s2, const std::optional<Resources>& resources);
 // Every task of node s as (a, b), a < b, in increasing order of a.
 [[nodiscard]] std::vector<std::pair<Mask, Mask>> tasks_of(const Model& m, Mode mode, Mask s,

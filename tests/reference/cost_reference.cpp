@@ -59,8 +59,14 @@ std::set<std::string> task_tools(const Model& m, Mode mode, const Hyperarc& task
     return task_requirement(m, mode, task.second.first, task.second.second).tools;
 }
 
-Mask moving_side(const Hyperarc& task) {
+// DESIGN §11: the side without the fixture part moves; elsewhere the project's rule (the
+// smaller side, on a tie the side without the node's lowest part).
+Mask moving_side(const Model& m, const Hyperarc& task) {
     const auto [a, b] = task.second;
+    if (m.fixture) {
+        if ((a >> *m.fixture & 1) != 0) return b;
+        if ((b >> *m.fixture & 1) != 0) return a;
+    }
     const int na = std::popcount(a);
     const int nb = std::popcount(b);
     if (na != nb) return na < nb ? a : b;
@@ -69,7 +75,7 @@ Mask moving_side(const Hyperarc& task) {
 }
 
 std::vector<DirectionIndex> moving_directions(const Model& m, Mode mode, const Hyperarc& task) {
-    const Mask moving = moving_side(task);
+    const Mask moving = moving_side(m, task);
     const Mask fixed = task.first & ~moving;
     std::vector<DirectionIndex> out;
     for (DirectionIndex d = 0; d < m.directions.size(); ++d) {

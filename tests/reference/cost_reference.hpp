@@ -62,7 +62,9 @@ inline constexpr std::size_t kMaxOrderPairs = 2'000'000;
 
 [[nodiscard]] double task_time(const Model& m, Mode mode, const Hyperarc& task);
 [[nodiscard]] std::set<std::string> task_tools(const Model& m, Mode mode, const Hyperarc& task);
-[[nodiscard]] Mask moving_side(const Hyperarc& task);
+// The side that moves: the one without the fixture part (DESIGN §11), else the smaller one, on
+// a tie the one without the node's lowest part.
+[[nodiscard]] Mask moving_side(const Model& m, const Hyperarc& task);
 // The moving side's direction choices in `mode`, by increasing index; empty: no direction.
 [[nodiscard]] std::vector<DirectionIndex> moving_directions(const Model& m, Mode mode, const Hyperarc& task);
 

@@ -147,6 +147,7 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
     Random r(seed);
     // Costs come from a generator of their own, so that a model with them is otherwise the same.
     Random times(seed ^ 0x9e3779b97f4a7c15ULL);
+    Random physics(seed ^ 0xd1b54a32d192ed03ULL);  // DESIGN §11 keys: their own stream, as times
     const std::size_t lo = std::max<std::size_t>(o.min_parts, 2);
     const std::size_t n = r.between(lo, std::max(lo, o.max_parts));
     std::vector<std::pair<std::string, std::string>> keys;  // in output order
@@ -214,6 +215,16 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
         if (o.costs && times.coin(0.7)) {
             const std::string time = mode_seconds(times, 4);
             if (!time.empty()) a += ", \"time\": " + time;
+        }
+        if (n > size && physics.coin(o.cover_probability)) {
+            std::uint64_t own = 0;
+            for (std::size_t p : ps) own |= std::uint64_t{1} << p;
+            const std::uint64_t all = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+            std::uint64_t cover = 0;
+            while (cover == 0)
+                for (std::size_t i = 0; i < n; ++i)
+                    if ((own >> i & 1) == 0 && physics.coin(0.4)) cover |= std::uint64_t{1} << i;
+            a += ", \"covered_by\": " + id_list(members(cover & all, n));
         }
         attachments.push_back(a + "}");
     }
@@ -286,6 +297,11 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
             if (r.coin(0.6)) tools.push_back(t);
         res += ", \"tools\": " + string_list(tools) + "}";
         keys.emplace_back("resources", res);
+    }
+
+    if (physics.coin(o.gravity_probability)) {
+        keys.emplace_back("gravity", quoted(physics.pick(std::vector<std::string>{"+x", "-x", "+y", "-y", "+z", "-z"})));
+        if (physics.coin(o.fixture_probability)) keys.emplace_back("fixture", quoted(part_id(physics.between(0, n - 1))));
     }
 
     if (o.costs && times.coin(0.9)) {

@@ -40,6 +40,12 @@ struct RandomModelOptions {
     std::size_t max_spare_modules = 2;
     double resources_probability = 0.4;
     bool costs = false;  // DESIGN §9 times and the costs object (see above)
+    // DESIGN §11, from a third generator (off by default, so existing seeds keep their models):
+    // `gravity` along a random axis direction, then a `fixture` part, and `covered_by` (parts
+    // outside the attachment) on attachments.
+    double gravity_probability = 0;
+    double fixture_probability = 0.6;
+    double cover_probability = 0;
 };
 
 [[nodiscard]] std::string random_model_json(std::uint64_t seed, const RandomModelOptions& options = {});
