@@ -124,14 +124,61 @@ std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly
             o.push_back(ReplacementKind::spare_part);
         } else {
             if (std::find(modules.begin(), modules.end(), held) != modules.end()) o.push_back(ReplacementKind::spare_module);
-            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::rebuilt_from_spares);
+            if (held.is_subset_of(spared_) && within_stock(drawn({held})))
+                o.push_back(ReplacementKind::rebuilt_from_spares);
         }
         out.push_back(std::move(o));
     }
     return out;
 }
 
+std::vector<std::size_t> ReplacePart::drawn(const std::vector<PartSet>& rebuilt) const {
+    const Model& model = feasibility_.model();
+    std::vector<std::size_t> draws(model.stock.size(), 0);
+    for (const PartSet& piece : rebuilt)
+        (piece - request_.faulty - request_.extra_spares).for_each([&](PartIndex p) {
+            if (auto k = model.stock_of(p)) ++draws[*k];
+        });
+    return draws;
+}
+
+bool ReplacePart::within_stock(const std::vector<std::size_t>& draws) const {
+    const auto& stock = feasibility_.model().stock;
+    for (std::size_t k = 0; k < draws.size(); ++k)
+        if (draws[k] > stock[k].count) return false;
+    return true;
+}
+
 std::vector<std::vector<ReplacementKind>> ReplacePart::choices(const Disassembly& d) const {
+    std::vector<std::vector<ReplacementKind>> out = all_choices(d);
+    if (d.held.size() < 2) return out;  // one piece: options() already kept to the stock
+    std::erase_if(out, [&](const std::vector<ReplacementKind>& choice) {
+        std::vector<PartSet> rebuilt;
+        for (std::size_t i = 0; i < choice.size(); ++i)
+            if (choice[i] == ReplacementKind::rebuilt_from_spares) rebuilt.push_back(d.held[i]);
+        return !within_stock(drawn(rebuilt));
+    });
+    return out;
+}
+
+std::string ReplacePart::stock_shortage(const Disassembly& d) const {
+    if (!choices(d).empty()) return {};
+    // Rebuilding every piece that could be rebuilt from spares: the first stock entry it overdraws.
+    std::vector<PartSet> rebuilt;
+    for (const PartSet& held : d.held)
+        if (held.size() > 1 && held.is_subset_of(spared_)) rebuilt.push_back(held);
+    std::string pieces;
+    for (const PartSet& r : rebuilt) pieces += fmt::format("{}{{{}}}", pieces.empty() ? "" : ", ", feasibility_.model().label(r));
+    const auto draws = drawn(rebuilt);
+    const auto& stock = feasibility_.model().stock;
+    for (std::size_t k = 0; k < draws.size(); ++k)
+        if (draws[k] > stock[k].count)
+            return fmt::format("rebuilding {} from spares needs {} of {}, and the stock holds {}", pieces, draws[k],
+                               stock[k].kind, stock[k].count);
+    return "no replacement fits the stock";
+}
+
+std::vector<std::vector<ReplacementKind>> ReplacePart::all_choices(const Disassembly& d) const {
     const auto opts = options(d);
     std::vector<std::vector<ReplacementKind>> out{{}};
     for (const auto& piece_options : opts) {
@@ -389,7 +436,9 @@ std::string ReplacePart::why_no_plan() {
     auto trees = forests.next();
     if (!trees) return "no disassembly exists\n";
     const Disassembly d = disassembly_of(std::move(*trees));
-    Reassembly r(feasibility_, reassembly_pieces(d, choices(d).front()));
+    const auto possible = choices(d);
+    if (possible.empty()) return fmt::format("{} can be freed, but {}\n", parts, stock_shortage(d));
+    Reassembly r(feasibility_, reassembly_pieces(d, possible.front()));
     std::string pieces;
     for (const PartSet& p : r.graph.pieces().all()) pieces += fmt::format(" {{{}}}", model.label(p));
     return fmt::format(

@@ -44,6 +44,7 @@ aoplan_test(jsonl_writer_test io/jsonl_writer_test.cpp)
 target_link_libraries(jsonl_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
 aoplan_test(part_set_test part_set_test.cpp)
 aoplan_test(feasibility_test feasibility_test.cpp)
+aoplan_test(physical_setup_test physical_setup_test.cpp)
 aoplan_test(tree_enumerator_test tree_enumerator_test.cpp)
 
 # Importing models from matrices and meshes (aoplan_import).

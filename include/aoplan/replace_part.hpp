@@ -102,8 +102,18 @@ public:
     [[nodiscard]] Disassembly disassembly_of(std::vector<SolutionTree> trees) const;
     // Each held piece's replacement options.
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> options(const Disassembly& d) const;
-    // Every choice of one option per held piece, the last piece's varying fastest.
+    // Every choice of one option per held piece, the last piece's varying fastest; choices
+    // whose rebuilt pieces together need more spares than the stock holds (DESIGN §12) are
+    // left out.
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> choices(const Disassembly& d) const;
+    // Why a disassembly's held pieces have no choice within the stock ("2 of AA-cell needed,
+    // 1 on hand"); empty when choices(d) is not empty.
+    [[nodiscard]] std::string stock_shortage(const Disassembly& d) const;
+    // Spares drawn from each stock entry (Model::stock) by rebuilding these pieces: the faulty
+    // parts and the command line's extra spares draw none.
+    [[nodiscard]] std::vector<std::size_t> drawn(const std::vector<PartSet>& rebuilt) const;
+    [[nodiscard]] bool within_stock(const std::vector<std::size_t>& draws) const;
+    [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;
     // The replacements a choice makes: one per held piece.
     [[nodiscard]] std::vector<Replacement> replacements(const Disassembly& d,
                                                         const std::vector<ReplacementKind>& choice) const;

@@ -1,0 +1,176 @@
+// DESIGN §11 and §12 on hand-worked products: which splits stability, the fixture and covers
+// allow, the reasons given when they do not, and spares drawn from a limited stock.
+
+#include <gtest/gtest.h>
+
+#include "aoplan/graph_counter.hpp"
+#include "aoplan/replace_part.hpp"
+#include "support/loaded.hpp"
+
+namespace aoplan {
+namespace {
+
+PartSet parts(const Model& m, std::initializer_list<const char*> ids) {
+    PartSet s;
+    for (const char* id : ids) s.insert(*m.find_part(id));
+    return s;
+}
+
+// Three blocks stacked in the corner of an L-shaped bracket on the fixture, gravity -z: b1 on
+// the bracket's floor, b2 on b1, b3 on b2, all three against its wall (on their -x side). A
+// block can leave the one below it upwards or sideways, and the wall only along +x or up; the
+// wall connects every block to the bracket but holds none of them up.
+const char* const stack = R"({
+  "gravity": "-z", "fixture": "W",
+  "parts": [{"id": "W", "name": "bracket"}, {"id": "b1"}, {"id": "b2"}, {"id": "b3"}],
+  "contacts": [{"parts": ["b1", "W"], "free": ["+z", "+x", "+y", "-y"]},
+               {"parts": ["b2", "W"], "free": ["+z", "-z", "+x", "+y", "-y"]},
+               {"parts": ["b3", "W"], "free": ["+z", "-z", "+x", "+y", "-y"]},
+               {"parts": ["b2", "b1"], "free": ["+z", "+x", "-x", "+y", "-y"]},
+               {"parts": ["b3", "b2"], "free": ["+z", "+x", "-x", "+y", "-y"]}]
+})";
+
+TEST(PhysicalSetup, AStackOfBlocksComesOffFromTheTop) {
+    const testing::Loaded l(stack);
+    const Model& m = l.model;
+    const Feasibility& f = l.feasibility;
+    const auto W = parts(m, {"W"}), b1 = parts(m, {"b1"}), b2 = parts(m, {"b2"}), b3 = parts(m, {"b3"});
+    // From the top: b3 alone, b2 with b3, or the whole stack.
+    EXPECT_TRUE(f.is_task(b3, W | b1 | b2, Mode::disassembly));
+    EXPECT_TRUE(f.is_task(b2 | b3, W | b1, Mode::disassembly));
+    EXPECT_TRUE(f.is_task(b1 | b2 | b3, W, Mode::disassembly));
+    // Sliding a lower block out sideways is free geometrically, but drops what stood on it.
+    EXPECT_EQ(f.judge(b2, W | b1 | b3, Mode::disassembly).kind, VerdictKind::unstable);
+    EXPECT_EQ(f.explain(b2, W | b1 | b3, Mode::disassembly), "{b3} would fall out of {W b1 b3}");
+    EXPECT_EQ(f.explain(b1, W | b2 | b3, Mode::disassembly), "{b2 b3} would fall out of {W b2 b3}");
+    EXPECT_EQ(f.explain(b1 | b2, W | b3, Mode::assembly), "{b3} would fall out of {W b3}");
+    // The bracket is clamped: the stack is lifted off it, though it is the larger side.
+    const TaskDetails lifted = f.details(W, b1 | b2 | b3, Mode::disassembly);
+    EXPECT_EQ(lifted.moving, b1 | b2 | b3);
+    EXPECT_TRUE(lifted.on_fixture);
+    EXPECT_TRUE(f.stable(b1 | b2 | b3));  // off the fixture it stands on b1
+    EXPECT_FALSE(f.stable(W | b2));
+    // Without gravity, each of those is a task.
+    Model plain = m;
+    plain.gravity.reset();
+    const Feasibility g(plain, std::nullopt);
+    EXPECT_TRUE(g.is_task(b2, W | b1 | b3, Mode::disassembly));
+    EXPECT_TRUE(g.is_task(b1, W | b2 | b3, Mode::disassembly));
+    EXPECT_TRUE(g.stable(W | b2));
+}
+
+TEST(PhysicalSetup, StackCountsAgainstAHandCount) {
+    // Disassembly: root -> {W b1 b2}+{b3}, {W b1}+{b2 b3}, {W}+{b1 b2 b3}; {W b1 b2} ->
+    // {W b1}+{b2}, {W}+{b1 b2}; {W b1} -> {W}+{b1}; {b1 b2 b3} -> {b1}+{b2 b3}, {b1 b2}+{b3};
+    // {b2 b3} and {b1 b2} split once. Nodes: those 6 and the 4 parts; hyperarcs 3+2+1+2+1+1;
+    // trees t(root) = t(W b1 b2) + t(W b1) t(b2 b3) + t(b1 b2 b3) = 2 + 1 + 2.
+    const testing::Loaded l(stack);
+    const GraphCounts c = count_full_graph(l.feasibility, Mode::disassembly);
+    EXPECT_EQ(c.nodes, 10u);
+    EXPECT_EQ(c.hyperarcs, 10u);
+    EXPECT_EQ(c.trees, 5);
+}
+
+// A cover plate on top of a frame on the fixture, and a tray hanging under the frame, held
+// only by its screws; gravity -z.
+const char* const hanging = R"({
+  "gravity": "-z", "fixture": "frame",
+  "parts": [{"id": "frame"}, {"id": "tray"}, {"id": "plate"}],
+  "contacts": [{"parts": ["tray", "frame"], "free": ["-z"]},
+               {"parts": ["plate", "frame"], "free": ["+z"]}],
+  "attachments": [{"id": "screws-tray", "type": "screw", "parts": ["tray", "frame"]}]
+})";
+
+TEST(PhysicalSetup, APartHangsOnItsAttachment) {
+    const testing::Loaded l(hanging);
+    const Model& m = l.model;
+    const auto frame = parts(m, {"frame"}), tray = parts(m, {"tray"}), plate = parts(m, {"plate"});
+    // The screws hold the tray up: {frame tray} is stable, so the plate may come off first.
+    EXPECT_TRUE(l.feasibility.stable(frame | tray));
+    EXPECT_TRUE(l.feasibility.is_task(plate, frame | tray, Mode::disassembly));
+    EXPECT_TRUE(l.feasibility.is_task(tray, frame | plate, Mode::disassembly));
+    // Without the screws the tray would drop out of the frame.
+    Model loose = m;
+    loose.attachments.clear();
+    const Feasibility f(loose, std::nullopt);
+    EXPECT_FALSE(f.stable(frame | tray));
+    EXPECT_EQ(f.explain(plate, frame | tray, Mode::disassembly), "{tray} would fall out of {frame tray}");
+    // ...and the product itself is not stable: `check` warns.
+    EXPECT_EQ(f.falling(loose.all_parts()), tray);
+}
+
+// A laptop fan screwed to the base, under a keyboard deck screwed to the base.
+const char* const covered = R"({
+  "gravity": "-z", "fixture": "base",
+  "parts": [{"id": "base"}, {"id": "fan"}, {"id": "keyboard"}],
+  "contacts": [{"parts": ["fan", "base"], "free": ["+z"]},
+               {"parts": ["keyboard", "base"], "free": ["+z"]},
+               {"parts": ["keyboard", "fan"], "free": ["+z", "+x", "-x", "+y", "-y"]}],
+  "attachments": [{"id": "screws-fan", "type": "screw", "parts": ["fan", "base"], "covered_by": ["keyboard"]},
+                  {"id": "screws-keyboard", "type": "screw", "parts": ["keyboard", "base"]}]
+})";
+
+TEST(PhysicalSetup, ACoveredFastenerWaitsForItsCover) {
+    const testing::Loaded l(covered);
+    const Model& m = l.model;
+    const Feasibility& f = l.feasibility;
+    const auto base = parts(m, {"base"}), fan = parts(m, {"fan"}), keyboard = parts(m, {"keyboard"});
+    // Lifting fan and keyboard together must undo screws-fan through the keyboard.
+    EXPECT_EQ(f.judge(fan | keyboard, base, Mode::disassembly).kind, VerdictKind::covered);
+    EXPECT_EQ(f.explain(fan | keyboard, base, Mode::disassembly), "it must release screws-fan, which is covered by keyboard");
+    EXPECT_EQ(f.explain(fan | keyboard, base, Mode::assembly), "it must fasten screws-fan, which is covered by keyboard");
+    // The keyboard first, then the fan; and back in the opposite order.
+    EXPECT_TRUE(f.is_task(keyboard, base | fan, Mode::disassembly));
+    EXPECT_TRUE(f.is_task(fan, base, Mode::disassembly));
+    EXPECT_TRUE(f.is_task(fan, base, Mode::assembly));
+    // The only disassembly: keyboard, then fan (one tree); without the cover, also both at once.
+    EXPECT_EQ(count_full_graph(f, Mode::disassembly).trees, 1);
+    Model open = m;
+    open.attachments[0].covered_by = PartSet{};
+    EXPECT_EQ(count_full_graph(Feasibility(open, std::nullopt), Mode::disassembly).trees, 2);
+}
+
+// A lamp and two cells of one type, every pair touching and nothing blocked (the complete
+// product of three parts), with spares of the cell type.
+std::string lamp(const std::string& stock) {
+    return R"({"parts": [{"id": "lamp"}, {"id": "c1", "type": "AA-cell"}, {"id": "c2", "type": "AA-cell"}],
+               "contacts": [{"parts": ["lamp", "c1"]}, {"parts": ["lamp", "c2"]}, {"parts": ["c1", "c2"]}],
+               "spares": ["AA-cell"])" +
+           stock + "}";
+}
+
+TEST(PhysicalSetup, TwoCellsOfOneTypeWithOneSpare) {
+    // Every part is spared (the faulty lamp, and the cells by type), so with modules the whole
+    // product is a goal: it is rebuilt from spares, from its three single parts (3 trees, each
+    // a chain of two joins). That takes two cells from stock.
+    const testing::Loaded two(lamp(R"(, "stock": {"AA-cell": 2})"));
+    const PartSet lamp_part = PartSet::single(*two.model.find_part("lamp"));
+    ReplacePart with_two(two.feasibility, repair_of(lamp_part, true));
+    const RepairCounts c = with_two.count();
+    EXPECT_EQ(c.disassembly_trees, 1);
+    EXPECT_EQ(c.plans, 3);
+    EXPECT_EQ(c.sequences, 3);
+    // One spare cell (no stock: one per entry of spares) cannot rebuild it.
+    const testing::Loaded one(lamp(""));
+    ReplacePart with_one(one.feasibility, repair_of(lamp_part, true));
+    EXPECT_EQ(with_one.count().plans, 0);
+    EXPECT_EQ(with_one.why_no_plan(),
+              "lamp can be freed, but rebuilding {lamp c1 c2} from spares needs 2 of AA-cell, and the stock holds 1\n");
+    // A faulty cell never draws from stock: replacing c1 rebuilds... nothing but c1 itself
+    // without modules: DESIGN §8's repair of the complete three-part product, 3 trees, 7 plans.
+    ReplacePart cell(one.feasibility, repair_of(PartSet::single(*one.model.find_part("c1"))));
+    EXPECT_EQ(cell.count().disassembly_trees, 3);
+    EXPECT_EQ(cell.count().plans, 7);
+}
+
+TEST(PhysicalSetup, StockNamesKindsAndCounts) {
+    const testing::Loaded l(lamp(R"(, "stock": {"AA-cell": 2, "lamp": 0})"));
+    ASSERT_EQ(l.model.stock.size(), 2u);
+    EXPECT_EQ(l.model.stock_of(*l.model.find_part("c2")), 0u);
+    EXPECT_EQ(l.model.stock_of(*l.model.find_part("lamp")), 1u);
+    // None on hand: the lamp is not spared, the cells are.
+    EXPECT_EQ(l.model.spares, parts(l.model, {"c1", "c2"}));
+}
+
+}  // namespace
+}  // namespace aoplan
