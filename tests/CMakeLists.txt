@@ -39,6 +39,8 @@ aoplan_test(cost_reference_test cost_reference_test.cpp)
 target_link_libraries(cost_reference_test PRIVATE aoplan_reference)
 aoplan_test(engine_vs_reference_test engine_vs_reference_test.cpp)
 target_link_libraries(engine_vs_reference_test PRIVATE aoplan_reference)
+aoplan_test(physical_examples_test physical_examples_test.cpp)
+target_link_libraries(physical_examples_test PRIVATE aoplan_reference)
 # The direct JSON-lines writer against the nlohmann-based one, on random products too.
 aoplan_test(jsonl_writer_test io/jsonl_writer_test.cpp)
 target_link_libraries(jsonl_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
