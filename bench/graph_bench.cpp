@@ -37,6 +37,7 @@
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "aoplan/and_or_graph.hpp"
 #include "aoplan/cost_model.hpp"
@@ -436,7 +437,42 @@ void add_threaded(const std::string& name, const std::string& text) {
             ->UseRealTime();
 }
 
+// The same product clamped by p0 with gravity -z (DESIGN §11): what stability costs.
+std::string with_gravity(const std::string& text) { return R"({"gravity": "-z", "fixture": "p0", )" + text.substr(1); }
+
+// The product with every contact also an attachment (none permanent): every connected set then
+// stands under gravity, so the graph is the plain one and the ratio is the stability test's own
+// cost, with nothing pruned to pay for it.
+std::string glued(const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    nlohmann::json& attachments = j["attachments"];
+    std::size_t k = 0;
+    for (const auto& c : j["contacts"]) attachments.push_back({{"id", fmt::format("glue{}", k++)}, {"parts", c["parts"]}});
+    return j.dump();
+}
+
+void add_setup(const std::string& name, const std::string& text, bool build_too) {
+    for (bool gravity : {false, true}) {
+        const std::string label = gravity ? "gravity" : "plain";
+        const std::string t = gravity ? with_gravity(text) : text;
+        add("Setup", name, t, SplitGenerator::fast, count, "count-" + label);
+        if (build_too) add("Setup", name, t, SplitGenerator::fast, build, "build-" + label);
+    }
+}
+
 void register_all() {
+    add_setup("layered4x4", layered(4, 4), true);
+    add_setup("layered5x4", layered(5, 4), true);
+    add_setup("random30", random_sparse(30, 30), true);
+    add_setup("random40", random_sparse(40, 40), true);
+    add_setup("grid4x4", grid(4, 4), true);
+    add_setup("chain100", chain(100), true);
+    add_setup("complete14", complete(14), true);
+    add_setup("layered5x4-glued", glued(layered(5, 4)), true);
+    add_setup("random40-glued", glued(random_sparse(40, 40)), true);
+    add_setup("grid4x4-glued", glued(grid(4, 4)), true);
+    add_setup("chain100-glued", glued(chain(100)), true);
+    add_setup("complete14-glued", glued(complete(14)), true);
     for (std::size_t n : {14, 16, 18}) add_threaded(fmt::format("complete{}", n), complete(n));
     add_threaded("grid5x5", grid(5, 5));
     add_threaded("random60", random_sparse(60, 60));

@@ -285,6 +285,32 @@ def threads_section(runs, get):
     return out
 
 
+def setup_section(runs, get):
+    products = OrderedDict()
+    for n in runs:
+        parts = n.split("/")
+        if parts[0] == "Setup":
+            products.setdefault(parts[1], None)
+    if not products:
+        return []
+    out = ["### Gravity and a fixture (DESIGN §11: what stability costs)", ""]
+    out.append("Each product as it is and with `\"gravity\": \"-z\", \"fixture\": \"p0\"` added, measured in the "
+               "same process (`Setup/...`). Stability is tested on words for every split that passes the other "
+               "rules, so the ratio is the extra cost per split plus the effect of the graph it prunes "
+               "(the nodes columns). Below 1× the pruned graph is cheaper than the test.")
+    out.append("")
+    out.append("| product | nodes | nodes with gravity | count | with gravity | ratio | build | with gravity | ratio |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for product in products:
+        c0, c1 = "Setup/{}/count-plain".format(product), "Setup/{}/count-gravity".format(product)
+        b0, b1 = "Setup/{}/build-plain".format(product), "Setup/{}/build-gravity".format(product)
+        out.append("| " + " | ".join([product, fmt_int(get(c0, "nodes")), fmt_int(get(c1, "nodes")), fmt_ms(get(c0)),
+                                       fmt_ms(get(c1)), ratio(get(c1), get(c0)), fmt_ms(get(b0)), fmt_ms(get(b1)),
+                                       ratio(get(b1), get(b0))]) + " |")
+    out.append("")
+    return out
+
+
 def main():
     data = json.load(open(sys.argv[1]))
     cli = [line.split() for line in open(sys.argv[2]) if line.strip()]
@@ -394,6 +420,7 @@ def main():
                 fmt_int(get("Repair/{}/stream".format(p), "plans_per_s"))))
         out.append("")
     out += threads_section(runs, get)
+    out += setup_section(runs, get)
     out += repair_part_section(runs, get, products, ikea)
     out += ikea_section(runs, get, ikea)
     out += paper_section(runs, get)
