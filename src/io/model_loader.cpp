@@ -114,6 +114,8 @@ private:
                 if (p.type.empty()) in_.fail(at + "/type", "empty part type");
             }
             if (ps[k].contains("consumable")) p.consumable = in_.require_bool(ps[k]["consumable"], at + "/consumable");
+            // Refused rather than ignored until plans replace them (docs/DECISIONS.md).
+            if (p.consumable) in_.fail(at + "/consumable", "consumable parts are not planned yet (DESIGN §12)");
             if (!index_.emplace(p.id, model_.parts.size()).second) in_.fail(at + "/id", "duplicate part id \"" + p.id + "\"");
             model_.parts.push_back(std::move(p));
         }
@@ -220,6 +222,7 @@ private:
             a.parts = part_list(as[k]["parts"], at + "/parts", 2).indices();
             if (as[k].contains("permanent")) a.permanent = in_.require_bool(as[k]["permanent"], at + "/permanent");
             if (as[k].contains("single_use")) a.single_use = in_.require_bool(as[k]["single_use"], at + "/single_use");
+            if (a.single_use) in_.fail(at + "/single_use", "single-use attachments are not planned yet (DESIGN §12)");
             if (as[k].contains("covered_by")) {
                 a.covered_by = part_list(as[k]["covered_by"], at + "/covered_by", 1);
                 PartSet own;

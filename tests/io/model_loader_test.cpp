@@ -126,6 +126,33 @@ TEST(ModelLoader, RefusesEachKindOfBadInput) {
     expect_error(model(R"("resources": {"torque": 1, "torque": 2})"), {"/resources/torque", "duplicate key"});
 }
 
+TEST(ModelLoader, PhysicalSetupAndStock) {
+    expect_error(model(R"("gravity": "down")"), {"/gravity", "unknown direction \"down\""});
+    expect_error(model(R"("fixture": "Q")"), {"/fixture", "unknown part \"Q\""});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "covered_by": ["A"]}])"),
+                 {"/attachments/0/covered_by", "its own part A"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "covered_by": []}])"),
+                 {"/attachments/0/covered_by", "at least 1"});
+    expect_error(R"({"parts": [{"id": "A", "type": "A"}, {"id": "B"}], "spares": ["A"]})", {"/spares/0", "both a part id and a part type"});
+    expect_error(model(R"("spares": ["cell"])"), {"/spares/0", "unknown part or part type \"cell\""});
+    expect_error(model(R"("spares": ["A"], "stock": {"B": 1})"), {"/stock", "\"A\" is in \"spares\" but not in \"stock\""});
+    expect_error(model(R"("stock": {"A": -1})"), {"/stock/A", "negative"});
+    expect_error(model(R"("stock": {"A": 1.5})"), {"/stock/A", "whole number"});
+    expect_error(R"({"parts": [{"id": "A", "consumable": true}]})", {"/parts/0/consumable", "not planned yet"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "single_use": true}])"),
+                 {"/attachments/0/single_use", "not planned yet"});
+    // Types expand in spares; stock counts replace the one-per-entry default.
+    const Model m = parse_model(R"({"parts": [{"id": "A", "type": "cell"}, {"id": "B", "type": "cell"}, {"id": "C"}],
+                                    "gravity": "-y", "fixture": "C", "spares": ["cell", "C"], "stock": {"cell": 3, "C": 0}})",
+                                "m.json");
+    EXPECT_EQ(m.spares, PartSet::first(2));
+    EXPECT_EQ(*m.gravity, *m.find_direction("-y"));
+    EXPECT_EQ(*m.fixture, 2u);
+    ASSERT_EQ(m.stock.size(), 2u);
+    EXPECT_EQ(m.stock[*m.stock_of(1)].count, 3u);
+    EXPECT_EQ(m.stock[*m.stock_of(2)].count, 0u);
+}
+
 TEST(ModelLoader, CostsAndTimes) {
     const Model d = parse_model(model(""), "m.json");
     EXPECT_EQ(d.costs.task[Mode::assembly], 1.0);  // defaults of DESIGN §9
