@@ -47,6 +47,7 @@ target_link_libraries(jsonl_writer_test PRIVATE aoplan_reference nlohmann_json::
 aoplan_test(part_set_test part_set_test.cpp)
 aoplan_test(feasibility_test feasibility_test.cpp)
 aoplan_test(physical_setup_test physical_setup_test.cpp)
+aoplan_test(docs_test docs_test.cpp)
 aoplan_test(tree_enumerator_test tree_enumerator_test.cpp)
 
 # Importing models from matrices and meshes (aoplan_import).
