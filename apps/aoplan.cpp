@@ -215,8 +215,8 @@ int run_check(const Options& o) {
     bool plain_stock = true;
     std::string stock;
     for (const StockItem& item : m.stock) {
-        plain_stock = plain_stock && !item.is_type && item.count == 1;
-        stock += fmt::format("{}{} {}", stock.empty() ? "" : ", ", item.kind, item.count);
+        plain_stock = plain_stock && item.kind == StockKind::part && item.count == 1;
+        stock += fmt::format("{}{} {}", stock.empty() ? "" : ", ", item.name, item.count);
     }
     if (!plain_stock) std::cout << fmt::format("  stock: {}\n", stock);
     if (m.gravity || m.fixture)

@@ -19,10 +19,17 @@ std::optional<DirectionIndex> Model::find_direction(const std::string& direction
 std::optional<std::size_t> Model::stock_of(PartIndex p) const {
     std::optional<std::size_t> by_type;
     for (std::size_t k = 0; k < stock.size(); ++k) {
-        if (!stock[k].is_type && stock[k].kind == parts[p].id) return k;
-        if (stock[k].is_type && !parts[p].type.empty() && stock[k].kind == parts[p].type) by_type = k;
+        if (stock[k].kind == StockKind::part && stock[k].name == parts[p].id) return k;
+        if (stock[k].kind == StockKind::part_type && !parts[p].type.empty() && stock[k].name == parts[p].type) by_type = k;
     }
     return by_type;
+}
+
+std::optional<std::size_t> Model::stock_of_attachment(std::size_t a) const {
+    if (!attachments[a].single_use || attachments[a].type.empty()) return std::nullopt;
+    for (std::size_t k = 0; k < stock.size(); ++k)
+        if (stock[k].kind == StockKind::attachment_type && stock[k].name == attachments[a].type) return k;
+    return std::nullopt;
 }
 
 std::string Model::label(const PartSet& s, const char* separator) const {

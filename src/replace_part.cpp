@@ -73,7 +73,8 @@ ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request)
     : feasibility_(feasibility),
       request_(std::move(request)),
       spared_(feasibility.model().spares | request_.extra_spares | request_.faulty),
-      disassembly_goals_(request_.faulty, spared_, feasibility.model().spare_modules, request_.use_modules),
+      disassembly_goals_(request_.faulty, spared_, feasibility.model().spare_modules, request_.use_modules,
+                         consumables_of(feasibility.model())),
       disassembly_graph_(feasibility, Mode::disassembly),
       disassembly_space_(disassembly_graph_, disassembly_goals_) {
     if (request_.bench.empty()) request_.bench.push_back(feasibility.model().all_parts());
@@ -87,6 +88,24 @@ ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request)
 
 ReplacePart::~ReplacePart() = default;
 
+std::vector<Consumable> consumables_of(const Model& model) {
+    std::vector<Consumable> out;
+    for (PartIndex p = 0; p < model.part_count(); ++p) {
+        if (!model.parts[p].consumable) continue;
+        Consumable c{p, {}};
+        for (const Contact& k : model.contacts) {
+            if (k.first == p) c.touching.insert(k.second);
+            if (k.second == p) c.touching.insert(k.first);
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+PartSet ReplacePart::removed_side(const PartSet& a, const PartSet& b) const {
+    return damaged(a).empty() ? a : damaged(b).empty() ? b : PartSet{};
+}
+
 Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
     Disassembly d;
     d.roots = roots_;
@@ -94,7 +113,7 @@ Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
         for (TaskStep& step : task_steps(tree, disassembly_graph_)) {
             const PartSet& a = step.details.moving;
             const PartSet& b = step.details.fixed;
-            d.removed.push_back(!a.intersects(request_.faulty) ? a : !b.intersects(request_.faulty) ? b : PartSet{});
+            d.removed.push_back(removed_side(a, b));
             d.steps.push_back(std::move(step));
         }
         for (NodeId tip : tree.tips()) d.pieces.push_back(disassembly_graph_.parts(tip));
@@ -112,7 +131,7 @@ void ReplacePart::complete_bench(Disassembly& d) const {
     }
     if (!request_.replaced)
         for (const PartSet& p : d.pieces)
-            if (p.intersects(request_.faulty)) d.held.push_back(p);
+            if (!damaged(p).empty()) d.held.push_back(p);
 }
 
 std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly& d) const {
@@ -121,24 +140,32 @@ std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly
     for (const PartSet& held : d.held) {
         std::vector<ReplacementKind> o;
         if (held.size() == 1) {
-            o.push_back(ReplacementKind::spare_part);
+            // A faulty part always has its spare; a destroyed consumable needs one on hand.
+            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::spare_part);
         } else {
             if (std::find(modules.begin(), modules.end(), held) != modules.end()) o.push_back(ReplacementKind::spare_module);
-            if (held.is_subset_of(spared_) && within_stock(drawn({held})))
-                o.push_back(ReplacementKind::rebuilt_from_spares);
+            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::rebuilt_from_spares);
         }
         out.push_back(std::move(o));
     }
     return out;
 }
 
-std::vector<std::size_t> ReplacePart::drawn(const std::vector<PartSet>& rebuilt) const {
+bool ReplacePart::released(const Disassembly& d, std::size_t attachment) const {
+    const PartSet& parts = feasibility_.attachment_parts()[attachment];
+    return std::none_of(d.pieces.begin(), d.pieces.end(), [&](const PartSet& p) { return parts.is_subset_of(p); });
+}
+
+std::vector<std::size_t> ReplacePart::drawn(const Disassembly& d, const std::vector<ReplacementKind>& choice) const {
     const Model& model = feasibility_.model();
     std::vector<std::size_t> draws(model.stock.size(), 0);
-    for (const PartSet& piece : rebuilt)
-        (piece - request_.faulty - request_.extra_spares).for_each([&](PartIndex p) {
-            if (auto k = model.stock_of(p)) ++draws[*k];
-        });
+    for (std::size_t i = 0; i < choice.size(); ++i)
+        if (choice[i] != ReplacementKind::spare_module)
+            (d.held[i] - request_.faulty - request_.extra_spares).for_each([&](PartIndex p) {
+                if (auto k = model.stock_of(p)) ++draws[*k];
+            });
+    for (std::size_t a = 0; a < model.attachments.size(); ++a)
+        if (auto k = model.stock_of_attachment(a); k && released(d, a)) ++draws[*k];
     return draws;
 }
 
@@ -151,30 +178,38 @@ bool ReplacePart::within_stock(const std::vector<std::size_t>& draws) const {
 
 std::vector<std::vector<ReplacementKind>> ReplacePart::choices(const Disassembly& d) const {
     std::vector<std::vector<ReplacementKind>> out = all_choices(d);
-    if (d.held.size() < 2) return out;  // one piece: options() already kept to the stock
-    std::erase_if(out, [&](const std::vector<ReplacementKind>& choice) {
-        std::vector<PartSet> rebuilt;
-        for (std::size_t i = 0; i < choice.size(); ++i)
-            if (choice[i] == ReplacementKind::rebuilt_from_spares) rebuilt.push_back(d.held[i]);
-        return !within_stock(drawn(rebuilt));
-    });
+    if (feasibility_.model().stock.empty()) return out;
+    std::erase_if(out, [&](const std::vector<ReplacementKind>& choice) { return !within_stock(drawn(d, choice)); });
     return out;
 }
 
 std::string ReplacePart::stock_shortage(const Disassembly& d) const {
     if (!choices(d).empty()) return {};
-    // Rebuilding every piece that could be rebuilt from spares: the first stock entry it overdraws.
-    std::vector<PartSet> rebuilt;
-    for (const PartSet& held : d.held)
-        if (held.size() > 1 && held.is_subset_of(spared_)) rebuilt.push_back(held);
-    std::string pieces;
-    for (const PartSet& r : rebuilt) pieces += fmt::format("{}{{{}}}", pieces.empty() ? "" : ", ", feasibility_.model().label(r));
-    const auto draws = drawn(rebuilt);
-    const auto& stock = feasibility_.model().stock;
-    for (std::size_t k = 0; k < draws.size(); ++k)
-        if (draws[k] > stock[k].count)
-            return fmt::format("rebuilding {} from spares needs {} of {}, and the stock holds {}", pieces, draws[k],
-                               stock[k].kind, stock[k].count);
+    const Model& model = feasibility_.model();
+    const auto opts = options(d);
+    for (std::size_t i = 0; i < d.held.size(); ++i)
+        if (opts[i].empty())
+            return fmt::format("{{{}}} must be replaced{} and there is no spare for it", model.label(d.held[i]),
+                               (d.held[i] & request_.faulty).empty() ? " (the disassembly destroys it)" : "");
+    // Every choice overdraws some entry: name what the first one takes from it.
+    const std::vector<ReplacementKind> choice = all_choices(d).front();
+    const auto draws = drawn(d, choice);
+    for (std::size_t k = 0; k < draws.size(); ++k) {
+        if (draws[k] <= model.stock[k].count) continue;
+        std::string what;
+        auto add = [&](const std::string& w) { what += (what.empty() ? "" : ", ") + w; };
+        for (std::size_t i = 0; i < choice.size(); ++i) {
+            if (choice[i] == ReplacementKind::spare_module) continue;
+            bool uses = false;
+            (d.held[i] - request_.faulty - request_.extra_spares).for_each([&](PartIndex p) { uses = uses || model.stock_of(p) == k; });
+            if (!uses) continue;
+            add(choice[i] == ReplacementKind::rebuilt_from_spares ? fmt::format("rebuilding {{{}}} from spares", model.label(d.held[i]))
+                                                                 : "replacing " + model.label(d.held[i]));
+        }
+        for (std::size_t a = 0; a < model.attachments.size(); ++a)
+            if (model.stock_of_attachment(a) == k && released(d, a)) add("making " + model.attachments[a].id + " again");
+        return fmt::format("{} needs {} of {}, and the stock holds {}", what, draws[k], model.stock[k].name, model.stock[k].count);
+    }
     return "no replacement fits the stock";
 }
 

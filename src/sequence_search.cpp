@@ -368,8 +368,7 @@ SequenceSearchResult best_repair_sequences(ReplacePart& repair, const CostModel&
         for (const TaskStep& t : steps.first) {
             const PartSet& a = t.details.moving;
             const PartSet& b = t.details.fixed;
-            const PartSet& faulty = repair.request().faulty;
-            d.removed.push_back(!a.intersects(faulty) ? a : !b.intersects(faulty) ? b : PartSet{});
+            d.removed.push_back(repair.removed_side(a, b));
         }
         d.steps = std::move(steps.first);
         RankedPlan p{repair.plan_of(d, r.choice, std::move(steps.second)), {}};

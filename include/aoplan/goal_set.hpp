@@ -32,15 +32,29 @@ private:
     const Pieces& pieces_;
 };
 
-// Disassembly for repair: each faulty part alone and every subassembly without a faulty part;
-// with modules also every subassembly holding one whose parts are all spared, and every spare
-// module holding one.
+// A consumable part (DESIGN §12) and the parts it touches: separating it from any of them
+// destroys it.
+struct Consumable {
+    PartIndex part = 0;
+    PartSet touching;
+};
+
+// Disassembly for repair: each single part and every subassembly without a damaged part; with
+// modules also every subassembly holding one whose parts are all spared, and every spare module
+// holding one. Damaged: the faulty parts, and the consumables a disassembly has separated from a
+// part they touch. Which consumables of a piece are destroyed depends on the piece alone (one
+// that touches a part outside the piece was separated from it on the way), so this stays a set
+// of goal nodes.
 class RepairGoals final : public GoalSet {
 public:
-    RepairGoals(PartSet faulty, PartSet spared, std::vector<PartSet> modules, bool use_modules);
+    RepairGoals(PartSet faulty, PartSet spared, std::vector<PartSet> modules, bool use_modules,
+                std::vector<Consumable> consumables = {});
     [[nodiscard]] bool is_goal(const PartSet& s) const override;
+    // The parts of piece s that must be replaced.
+    [[nodiscard]] PartSet damaged(const PartSet& s) const;
 
 private:
+    std::vector<Consumable> consumables_;
     PartSet faulty_;
     PartSet spared_;
     std::unordered_set<PartSet> modules_;

@@ -92,10 +92,12 @@ struct TaskAnnotation {
     std::string place;  // JSON pointer, for warnings
 };
 
-// Spares on hand of one part id or one part type.
+// Spares on hand of one part id, one part type, or one type of single-use attachment.
+enum class StockKind { part, part_type, attachment_type };
+
 struct StockItem {
-    std::string kind;  // a part id, or a part type
-    bool is_type = false;
+    std::string name;
+    StockKind kind = StockKind::part;
     std::size_t count = 0;
 };
 
@@ -129,6 +131,8 @@ struct Model {
     // Part ids in index order, e.g. "F M B"; used wherever a subassembly is shown.
     // The stock entry a replacement of part p draws from (its id's, else its type's), or none.
     [[nodiscard]] std::optional<std::size_t> stock_of(PartIndex p) const;
+    // The stock entry a single-use attachment made again draws from (its type's), or none.
+    [[nodiscard]] std::optional<std::size_t> stock_of_attachment(std::size_t k) const;
     [[nodiscard]] std::string label(const PartSet& s, const char* separator = " ") const;
     [[nodiscard]] std::vector<std::string> ids(const PartSet& s) const;
 };

@@ -72,6 +72,9 @@ struct RepairPlanParts {
     std::size_t reassembly_search;
 };
 
+// The model's consumable parts with the parts each touches (DESIGN §12).
+[[nodiscard]] std::vector<Consumable> consumables_of(const Model& model);
+
 class ReplacePart {
 public:
     ReplacePart(const Feasibility& feasibility, RepairRequest request);
@@ -106,13 +109,20 @@ public:
     // whose rebuilt pieces together need more spares than the stock holds (DESIGN §12) are
     // left out.
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> choices(const Disassembly& d) const;
-    // Why a disassembly's held pieces have no choice within the stock ("2 of AA-cell needed,
-    // 1 on hand"); empty when choices(d) is not empty.
+    // Why a disassembly's held pieces have no choice within the stock ("rebuilding {lamp c1 c2}
+    // from spares needs 2 of AA-cell, and the stock holds 1"); empty when choices(d) is not empty.
     [[nodiscard]] std::string stock_shortage(const Disassembly& d) const;
-    // Spares drawn from each stock entry (Model::stock) by rebuilding these pieces: the faulty
-    // parts and the command line's extra spares draw none.
-    [[nodiscard]] std::vector<std::size_t> drawn(const std::vector<PartSet>& rebuilt) const;
+    // What a choice takes from each stock entry (Model::stock): a spare for each replaced part
+    // that is not faulty nor spared by the command line, and a new single-use attachment for
+    // each one the bench has released.
+    [[nodiscard]] std::vector<std::size_t> drawn(const Disassembly& d, const std::vector<ReplacementKind>& choice) const;
     [[nodiscard]] bool within_stock(const std::vector<std::size_t>& draws) const;
+    // Whether the bench of d has the attachment's parts in different pieces.
+    [[nodiscard]] bool released(const Disassembly& d, std::size_t attachment) const;
+    // The parts of a piece that must be replaced: its faulty parts and its destroyed consumables.
+    [[nodiscard]] PartSet damaged(const PartSet& piece) const { return disassembly_goals_.damaged(piece); }
+    // The side a disassembly task sets aside (no damaged part), or empty when both sides hold one.
+    [[nodiscard]] PartSet removed_side(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;
     // The replacements a choice makes: one per held piece.
     [[nodiscard]] std::vector<Replacement> replacements(const Disassembly& d,

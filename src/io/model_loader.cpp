@@ -114,8 +114,6 @@ private:
                 if (p.type.empty()) in_.fail(at + "/type", "empty part type");
             }
             if (ps[k].contains("consumable")) p.consumable = in_.require_bool(ps[k]["consumable"], at + "/consumable");
-            // Refused rather than ignored until plans replace them (docs/DECISIONS.md).
-            if (p.consumable) in_.fail(at + "/consumable", "consumable parts are not planned yet (DESIGN §12)");
             if (!index_.emplace(p.id, model_.parts.size()).second) in_.fail(at + "/id", "duplicate part id \"" + p.id + "\"");
             model_.parts.push_back(std::move(p));
         }
@@ -222,7 +220,6 @@ private:
             a.parts = part_list(as[k]["parts"], at + "/parts", 2).indices();
             if (as[k].contains("permanent")) a.permanent = in_.require_bool(as[k]["permanent"], at + "/permanent");
             if (as[k].contains("single_use")) a.single_use = in_.require_bool(as[k]["single_use"], at + "/single_use");
-            if (a.single_use) in_.fail(at + "/single_use", "single-use attachments are not planned yet (DESIGN §12)");
             if (as[k].contains("covered_by")) {
                 a.covered_by = part_list(as[k]["covered_by"], at + "/covered_by", 1);
                 PartSet own;
@@ -280,21 +277,28 @@ private:
         if (doc_.contains("fixture")) model_.fixture = part(doc_["fixture"], "/fixture");
     }
 
-    // A name in `spares` or `stock`: a part id or a part type, never both.
-    StockItem stock_kind(const json& j, const std::string& at) const {
+    // A name in `spares` or `stock`: a part id, a part type, or (in `stock`) the type of a
+    // single-use attachment; never two of these.
+    StockItem stock_kind(const json& j, const std::string& at, bool attachment_types) const {
         const std::string name = in_.require_string(j, at);
         const bool is_part = index_.count(name) != 0;
-        bool is_type = false;
+        bool is_type = false, is_attachment_type = false;
         for (const Part& p : model_.parts) is_type = is_type || p.type == name;
-        if (is_part && is_type)
-            in_.fail(at, "\"" + name + "\" is both a part id and a part type: rename one of them");
-        if (!is_part && !is_type) in_.fail(at, "unknown part or part type \"" + name + "\"");
-        return {name, is_type, 1};
+        if (attachment_types)
+            for (const Attachment& a : model_.attachments) is_attachment_type = is_attachment_type || (a.single_use && a.type == name);
+        if (int(is_part) + int(is_type) + int(is_attachment_type) > 1)
+            in_.fail(at, "\"" + name + "\" names more than one of a part id, a part type and a single-use attachment type: rename one of them");
+        if (!is_part && !is_type && !is_attachment_type)
+            in_.fail(at, "unknown " + std::string(attachment_types ? "part, part type or single-use attachment type" : "part or part type") +
+                             " \"" + name + "\"");
+        return {name, is_part ? StockKind::part : is_type ? StockKind::part_type : StockKind::attachment_type, 1};
     }
 
     void spared(const StockItem& item) {
         for (PartIndex p = 0; p < model_.parts.size(); ++p)
-            if (item.is_type ? model_.parts[p].type == item.kind : model_.parts[p].id == item.kind) model_.spares.insert(p);
+            if (item.kind == StockKind::part_type ? model_.parts[p].type == item.name
+                                                  : item.kind == StockKind::part && model_.parts[p].id == item.name)
+                model_.spares.insert(p);
     }
 
     void spares() {
@@ -303,8 +307,8 @@ private:
             const json& ss = in_.require_array(doc_["spares"], "/spares");
             for (std::size_t k = 0; k < ss.size(); ++k) {
                 const std::string at = "/spares/" + std::to_string(k);
-                StockItem item = stock_kind(ss[k], at);
-                if (!listed.insert(item.kind).second) in_.fail(at, "\"" + item.kind + "\" listed twice");
+                StockItem item = stock_kind(ss[k], at, false);
+                if (!listed.insert(item.name).second) in_.fail(at, "\"" + item.name + "\" listed twice");
                 spared(item);
                 model_.stock.push_back(std::move(item));
             }
@@ -318,7 +322,7 @@ private:
             model_.spares = PartSet{};
             for (auto it = st.begin(); it != st.end(); ++it) {
                 const std::string at = "/stock/" + escape_pointer_token(it.key());
-                StockItem item = stock_kind(json(it.key()), at);
+                StockItem item = stock_kind(json(it.key()), at, true);
                 if (!it->is_number_integer() && !it->is_number_unsigned()) in_.fail(at, "expected a whole number of spares");
                 if (it->is_number_integer() && it->get<long long>() < 0) in_.fail(at, "a negative stock");
                 item.count = it->get<std::size_t>();
@@ -327,7 +331,7 @@ private:
             }
             for (const std::string& name : listed) {
                 bool stocked = false;
-                for (const StockItem& item : model_.stock) stocked = stocked || item.kind == name;
+                for (const StockItem& item : model_.stock) stocked = stocked || item.name == name;
                 if (!stocked)
                     in_.fail("/stock", "\"" + name + "\" is in \"spares\" but not in \"stock\": say how many are on hand");
             }
