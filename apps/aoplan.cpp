@@ -1,5 +1,6 @@
 // The aoplan command line (DESIGN §5): a thin layer that reads files, runs the library and
-// writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage.
+// writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage, 3 stopped
+// at a limit before the answer was known, 130 interrupted (Ctrl-C).
 
 #include <cstdio>
 #include <fstream>
@@ -41,8 +42,14 @@ namespace {
 
 using namespace aoplan;
 
+// Exit statuses (DESIGN §5). A script must be able to tell "no plan exists" from "ran out of
+// budget": `no_plan` only when it is known that no feasible plan exists.
 constexpr int no_plan = 1;
 constexpr int bad_input = 2;
+constexpr int stopped_at_limit = 3;  // --max-nodes, --time-limit, --max-memory (or its estimate), out of memory
+constexpr int interrupted = 130;     // Ctrl-C: 128 + SIGINT, what a shell reports for a job killed by it
+
+int status_of(const LimitExceeded& e) { return e.kind() == LimitExceeded::Kind::interrupted ? interrupted : stopped_at_limit; }
 
 enum class Format { text, json, jsonl };
 
@@ -493,20 +500,20 @@ int main(int argc, char** argv) {
             ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
         auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
         c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
-        c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 1")
+        c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 3")
             ->check(CLI::NonNegativeNumber);
     };
     // Graph building: generator and limits (--time-limit comes with ranking_opts where those are).
     auto limit_opts = [&](CLI::App* c, bool time) {
         c->add_option("--generator", o.generator, "split generator: fast (default), connected or naive (references)")
             ->check(CLI::IsMember({"fast", "connected", "naive"}));
-        c->add_option("--max-nodes", o.max_nodes, "stop with status 1 past N nodes of a graph (0: no limit)");
+        c->add_option("--max-nodes", o.max_nodes, "stop with status 3 past N nodes of a graph (0: no limit)");
         c->add_option("--max-memory", o.max_memory_mb, "megabytes a graph may take (default: 4/5 of the machine's)")
             ->check(CLI::NonNegativeNumber);
         c->add_option("--threads", o.threads, "threads that count the whole graph (default: every core); the output is the same")
             ->check(CLI::NonNegativeNumber);
         if (time)
-            c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 1; 0: no limit)")
+            c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 3; 0: no limit)")
                 ->check(CLI::NonNegativeNumber);
     };
     auto output_format = [&](CLI::App* c, bool lines) {
@@ -596,10 +603,12 @@ int main(int argc, char** argv) {
     } catch (const LimitExceeded& e) {
         cli::end_progress();
         std::cerr << "error: " << cli::describe(e);
-        return no_plan;
+        return status_of(e);
     } catch (const std::bad_alloc&) {
-        std::cerr << "error: out of memory: the graph is too large for this machine\n";
-        return no_plan;
+        cli::end_progress();
+        std::cerr << "error: out of memory: the graph is too large for this machine (a lower --max-memory stops the "
+                     "command sooner, saying how far it got)\n";
+        return stopped_at_limit;
     }
     return bad_input;
 }

@@ -1,5 +1,5 @@
-// The command line contract of DESIGN §5: output shapes, and exit statuses 0, 1 and 2 with
-// messages that say what is wrong.
+// The command line contract of DESIGN §5: output shapes, and exit statuses 0, 1, 2 and 130
+// with messages that say what is wrong (status 3, a limit, in limits_test.cpp).
 
 #include <algorithm>
 #include <cstdio>
@@ -124,10 +124,10 @@ TEST_F(Cli, ReplaceJsonlLinesArePlansOfTheJsonDocument) {
     }
 }
 
-TEST_F(Cli, InterruptedJsonlStreamEndsWithWholeLinesAndStatusOne) {
+TEST_F(Cli, InterruptedJsonlStreamEndsWithWholeLinesAndStatus130) {
     // Ctrl-C once the first line has arrived (so the handler is in place), while the reader
     // holds the pipe without reading, so the stream waits on a full pipe; then every line listed
-    // must arrive, whole, and the command stop with status 1.
+    // must arrive, whole, and the command stop with status 130.
     const std::string model = write("complete.json", aoplan::testing::complete_product(9));
     const std::string fifo = path("fifo"), out = path("out");
     ASSERT_EQ(std::system(("mkfifo " + fifo).c_str()), 0);
@@ -136,7 +136,7 @@ TEST_F(Cli, InterruptedJsonlStreamEndsWithWholeLinesAndStatusOne) {
                                out + "; kill -INT $pid; sleep 0.3; cat <&3 >>" + out + "; wait $pid; echo $? >" +
                                path("status");
     ASSERT_EQ(std::system(("sh -c '" + script + "'").c_str()), 0);
-    EXPECT_EQ(slurp(path("status")), "1\n");
+    EXPECT_EQ(slurp(path("status")), "130\n");
     const std::string err = slurp(path("err"));
     EXPECT_EQ(err.rfind("error: interrupted after ", 0), 0u) << err;
     EXPECT_NE(err.find("stopped at your request"), std::string::npos) << err;

@@ -1,6 +1,7 @@
 // Limits on graph building at the command line: --max-nodes, --time-limit, the memory estimate
-// (--max-memory) and Ctrl-C each stop the command with status 1 and a message saying how far it
-// got and what would help; --generator and --threads give the same answers whatever their value.
+// (--max-memory) each stop the command with status 3, and Ctrl-C with status 130, and a message
+// saying how far it got and what would help (never the status 1 of "no plan exists");
+// --generator and --threads give the same answers whatever their value.
 
 #include <cstdlib>
 #include <filesystem>
@@ -53,7 +54,7 @@ TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
     for (const std::string command : {"count", "graph", "plan"}) {
         SCOPED_TRACE(command);
         const Result r = run(command + " " + model + " --max-nodes 50" + (command == "plan" ? " --limit 100000" : ""));
-        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("the node limit (50) was reached after 50 nodes and"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("hyperarcs in"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("raise --max-nodes"), std::string::npos) << r.err;
@@ -67,7 +68,7 @@ TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
 TEST_F(Limits, MaxNodesStopsReplace) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(8));
     const Result r = run("replace " + model + " --part p3 --count --max-nodes 5");
-    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("the node limit (5) was reached"), std::string::npos) << r.err;
 }
 
@@ -84,7 +85,7 @@ TEST_F(Limits, TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot) {
     for (const Case& c : {Case{"--time-limit 0.3", "the time limit was reached", "raise --time-limit"},
                           Case{"--max-memory 50", "the memory limit (50 MB) was reached", "raise --max-memory"}}) {
         const Result r = run("replace " + model + " --part p15 --count " + c.option);
-        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find(c.reached + " while counting repair plans, after "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(c.help), std::string::npos) << r.err;
@@ -94,7 +95,7 @@ TEST_F(Limits, TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot) {
 TEST_F(Limits, TimeLimitStopsCount) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(20));
     const Result r = run("count " + model + " --time-limit 0.3");
-    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("the time limit was reached after"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
 }
@@ -103,7 +104,7 @@ TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(30));
     for (const std::string command : {"count", "graph"}) {
         const Result r = run(command + " " + model + " --max-memory 2");
-        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("refused before building: the whole product alone has more than"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("GB allowed"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
@@ -118,7 +119,7 @@ TEST_F(Limits, InterruptStopsCleanly) {
                                " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid";
     const int raw = std::system(("sh -c '" + script + "'").c_str());
     ASSERT_TRUE(WIFEXITED(raw));
-    EXPECT_EQ(WEXITSTATUS(raw), 1);
+    EXPECT_EQ(WEXITSTATUS(raw), 130);
     const std::string message = text_of("e");
     EXPECT_NE(message.find("interrupted after"), std::string::npos) << message;
     EXPECT_NE(message.find("nodes and"), std::string::npos) << message;

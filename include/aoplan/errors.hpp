@@ -29,7 +29,8 @@ private:
 };
 
 // A limit of the run was reached before the work was done: the node limit, the time limit, a
-// memory estimate, or an interruption. Says how far it got; the command line exits with 1.
+// memory estimate, or an interruption. Says how far it got; the command line exits with 3, or
+// with 130 for an interruption (DESIGN §5), never with the 1 of "no plan exists".
 class LimitExceeded : public std::runtime_error {
 public:
     enum class Kind { nodes, time, memory, interrupted };
