@@ -190,7 +190,8 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
         write_text(std::cout, plans[k].cost, model.costs, proven_optimal);
     }
     if (!o.best && plans.size() < o.wanted())
-        std::cout << fmt::format("\n({} plan{} in all)\n", plans.size(), plans.size() == 1 ? "" : "s");
+        std::cout << fmt::format("\n({} plan{} {})\n", plans.size(), plans.size() == 1 ? "" : "s",
+                                 proven_optimal ? "in all" : "found before the time limit");
     return 0;
 }
 
@@ -250,6 +251,14 @@ int run_count(const Options& o) {
     return 0;
 }
 
+// A ranking that found no plan: no plan exists, unless the time limit stopped the search first
+// (the changes search, which keeps its own deadline; other rankings stop in their graphs).
+void stop_if_cut_short(bool proven, const Options& o) {
+    if (!proven)
+        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached before the search found a plan", 0, 0,
+                            o.time_limit);
+}
+
 int rank_full_plans(const Options& o, const Loaded& l) {
     const Criterion c = *parse_criterion(o.criterion);
     const Mode mode = o.parsed_mode();
@@ -273,6 +282,7 @@ int rank_full_plans(const Options& o, const Loaded& l) {
         }
     }
     if (plans.empty()) {
+        stop_if_cut_short(proven, o);
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
                                  explain_no_solution(space, graph.root()));
         return no_plan;
@@ -280,20 +290,27 @@ int rank_full_plans(const Options& o, const Loaded& l) {
     return write_ranked(o, l.model, nullptr, plans, proven);
 }
 
-// --jsonl streams (DESIGN §5): each plan written straight into large buffered chunks of
-// standard output (see line_stream.hpp); the first Ctrl-C stops the stream with what was listed.
-void stop_if_interrupted(const Feasibility& feasibility, std::size_t listed) {
-    if (feasibility.graph_settings().stop.interrupted())
-        throw LimitExceeded(LimitExceeded::Kind::interrupted, fmt::format("interrupted after {} plan{}", listed, listed == 1 ? "" : "s"), 0, 0, 0);
+// Listing plans: the first Ctrl-C, or the time limit, stops the list with what was listed (the
+// graph's own polls stop it only while nodes are still being expanded). `--limit N` is no
+// limit of this kind: it is what was asked for, and ends the list with success.
+void stop_at_limits(const Feasibility& feasibility, std::size_t listed) {
+    const GraphSettings& settings = feasibility.graph_settings();
+    auto plans = [&] { return fmt::format("{} plan{}", listed, listed == 1 ? "" : "s"); };
+    if (settings.stop.interrupted())
+        throw LimitExceeded(LimitExceeded::Kind::interrupted, "interrupted after " + plans(), 0, 0, 0);
+    if (settings.stop.out_of_time())
+        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached after " + plans(), 0, 0, settings.time_limit);
 }
 
+// --jsonl streams (DESIGN §5): each plan written straight into large buffered chunks of
+// standard output (see line_stream.hpp).
 std::size_t stream_full_plans(const Options& o, const Model& model, const AndOrGraph& graph, TreeEnumerator& trees) {
     const JsonlWriter writer(model);
     TreeJsonlWriter lines(writer, graph);
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_if_interrupted(graph.feasibility(), listed);
+        stop_at_limits(graph.feasibility(), listed);
         auto tree = trees.next();
         if (!tree) break;
         out.add([&](std::string& buffer) { lines.append_line(buffer, *tree); });
@@ -315,6 +332,7 @@ int run_plan(const Options& o) {
     std::size_t listed = 0;
     if (format == Format::jsonl) listed = stream_full_plans(o, l.model, graph, trees);
     while (format != Format::jsonl && o.within_limit(listed)) {
+        stop_at_limits(l.feasibility, listed);
         auto tree = trees.next();
         if (!tree) break;
         const AssemblyPlan plan{graph.mode(), task_steps(*tree, graph)};
@@ -372,7 +390,7 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_if_interrupted(l.feasibility, listed);
+        stop_at_limits(l.feasibility, listed);
         if (!o.draw.empty()) {  // the first plan is kept whole, for the drawing
             auto plan = repair.next_plan();
             if (!plan) break;
@@ -428,6 +446,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
             }
         }
         if (plans.empty()) {
+            stop_if_cut_short(proven, o);
             std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
             return no_plan;
         }
@@ -443,6 +462,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     std::optional<RepairPlan> first;
     if (format == Format::jsonl) listed = stream_repair_plans(o, l, repair, first);
     while (format != Format::jsonl && o.within_limit(listed)) {
+        stop_at_limits(l.feasibility, listed);
         auto plan = repair.next_plan();
         if (!plan) break;
         ++listed;
