@@ -3,71 +3,45 @@
 // saying how far it got and what would help (never the status 1 of "no plan exists");
 // --generator and --threads give the same answers whatever their value.
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <algorithm>
+#include <chrono>
+#include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
 #include "support/products.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using aoplan::testing::Outcome;
+using namespace std::chrono_literals;
 
-// The command's status and standard error (standard output too, for the counts).
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
-
-class Limits : public ::testing::Test {
-protected:
-    fs::path dir_ = fs::path(::testing::TempDir()) / ("aoplan-limits-" + std::to_string(::getpid()));
-
-    void SetUp() override { fs::create_directories(dir_); }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    [[nodiscard]] std::string text_of(const std::string& name) const {
-        std::ifstream in(dir_ / name);
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    }
-    Result run(const std::string& args) {
-        const int raw = std::system((std::string(AOPLAN_CLI) + " " + args + " >" + (dir_ / "o").string() + " 2>" +
-                                     (dir_ / "e").string())
-                                        .c_str());
-        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text_of("o"), text_of("e")};
-    }
-    std::string write(const std::string& name, const std::string& text) {
-        std::ofstream(dir_ / name) << text;
-        return (dir_ / name).string();
-    }
-};
+class Limits : public aoplan::testing::CliFixture {};
 
 TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(10));
     for (const std::string command : {"count", "graph", "plan"}) {
         SCOPED_TRACE(command);
-        const Result r = run(command + " " + model + " --max-nodes 50" + (command == "plan" ? " --limit 100000" : ""));
+        const Outcome r = run(command + " " + model + " --max-nodes 50" + (command == "plan" ? " --limit 100000" : ""));
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("the node limit (50) was reached after 50 nodes and"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("hyperarcs in"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("raise --max-nodes"), std::string::npos) << r.err;
     }
     // Within the limit the answer is as before.
-    const Result ok = run("count " + model + " --max-nodes 1023 --json");
+    const Outcome ok = run("count " + model + " --max-nodes 1023 --json");
     EXPECT_EQ(ok.status, 0) << ok.err;
     EXPECT_NE(ok.out.find("\"nodes\": 1023"), std::string::npos) << ok.out;
 }
 
 TEST_F(Limits, MaxNodesStopsReplace) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(8));
-    const Result r = run("replace " + model + " --part p3 --count --max-nodes 5");
+    const Outcome r = run("replace " + model + " --part p3 --count --max-nodes 5");
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("the node limit (5) was reached"), std::string::npos) << r.err;
 }
@@ -84,7 +58,7 @@ TEST_F(Limits, TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot) {
     };
     for (const Case& c : {Case{"--time-limit 0.3", "the time limit was reached", "raise --time-limit"},
                           Case{"--max-memory 50", "the memory limit (50 MB) was reached", "raise --max-memory"}}) {
-        const Result r = run("replace " + model + " --part p15 --count " + c.option);
+        const Outcome r = run("replace " + model + " --part p15 --count " + c.option);
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find(c.reached + " while counting repair plans, after "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(" of the 4703712233037 disassembly trees"), std::string::npos) << r.err;
@@ -94,7 +68,7 @@ TEST_F(Limits, TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot) {
 
 TEST_F(Limits, TimeLimitStopsCount) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(20));
-    const Result r = run("count " + model + " --time-limit 0.3");
+    const Outcome r = run("count " + model + " --time-limit 0.3");
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("the time limit was reached after"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
@@ -103,7 +77,7 @@ TEST_F(Limits, TimeLimitStopsCount) {
 TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(30));
     for (const std::string command : {"count", "graph"}) {
-        const Result r = run(command + " " + model + " --max-memory 2");
+        const Outcome r = run(command + " " + model + " --max-memory 2");
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("refused before building: the whole product alone has more than"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("GB allowed"), std::string::npos) << r.err;
@@ -111,30 +85,150 @@ TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
     }
 }
 
-TEST_F(Limits, InterruptStopsCleanly) {
-    const std::string model = write("complete.json", aoplan::testing::complete_product(22));
-    // A background job of a non-interactive shell starts with SIGINT ignored; aoplan installs its
-    // own handler, so the signal still reaches it.
-    const std::string script = std::string(AOPLAN_CLI) + " count " + model + " 2>" + (dir_ / "e").string() +
-                               " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid";
-    const int raw = std::system(("sh -c '" + script + "'").c_str());
-    ASSERT_TRUE(WIFEXITED(raw));
-    EXPECT_EQ(WEXITSTATUS(raw), 130);
-    const std::string message = text_of("e");
-    EXPECT_NE(message.find("interrupted after"), std::string::npos) << message;
-    EXPECT_NE(message.find("nodes and"), std::string::npos) << message;
+TEST_F(Limits, EveryLimitGivesStatusThreeOnCountPlanAndReplace) {
+    // Each limit on each command, set so that it is met before the answer is known: status 3
+    // (not the 1 of "no plan exists": every one of these products has plans), the limit named
+    // and what would help. The complete 20-part product has 2^20 - 1 nodes; its root alone has
+    // 2^19 - 1 tasks, more than 0.2 s or 20 MB allow.
+    const std::string small = write("complete8.json", aoplan::testing::complete_product(8));
+    const std::string large = write("complete20.json", aoplan::testing::complete_product(20));
+    struct Case {
+        std::string args, reached, help;
+    };
+    const std::string nodes = "the node limit (40) was reached after ", time = "the time limit was reached after ",
+                      memory = "the memory limit (20 MB) was reached after ";
+    const Case cases[] = {
+        {"count " + small + " --max-nodes 40", nodes, "raise --max-nodes"},
+        {"plan " + small + " --max-nodes 40", nodes, "raise --max-nodes"},
+        {"replace " + small + " --part p3 --max-nodes 40", nodes, "raise --max-nodes"},
+        {"replace " + small + " --part p3 --count --max-nodes 40", nodes, "raise --max-nodes"},
+        {"replace " + small + " --part p3 --best --max-nodes 40", nodes, "raise --max-nodes"},
+        {"count " + large + " --time-limit 0.2", time, "raise --time-limit"},
+        {"plan " + large + " --time-limit 0.2", time, "raise --time-limit"},
+        {"replace " + large + " --part p3 --time-limit 0.2", time, "raise --time-limit"},
+        {"count " + large + " --max-memory 20", "refused before building", "raise --max-memory"},
+        {"plan " + large + " --max-memory 20 --limit 1", memory, "raise --max-memory"},
+        {"replace " + large + " --part p3 --max-memory 20 --limit 1", memory, "raise --max-memory"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        const Outcome r = run(c.args);
+        EXPECT_EQ(r.status, 3) << r.err;
+        EXPECT_EQ(r.err.rfind("error: " + c.reached, 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(c.help), std::string::npos) << r.err;
+    }
+}
+
+// The lines of a stream, through a reader that keeps only their number and the last one (a
+// stream cut by a time limit can be long).
+struct Tail {
+    long long lines = -1;
+    std::string last;
+};
+Tail tail_of(const std::string& out) {
+    std::istringstream in(out);
+    Tail t;
+    in >> t.lines;
+    in.ignore(1);
+    std::getline(in, t.last);
+    return t;
+}
+const std::string count_and_last = R"(awk '{ n++; last = $0 } END { print n + 0; print last }')";
+
+TEST_F(Limits, TimeLimitAfterPlansWereStreamedStillGivesStatusThree) {
+    // The 16-part chain has Catalan(15) = 9,694,845 assembly trees over a graph of 136 nodes
+    // (its repairs more plans still): far more than 0.2 s lists, and the first come at once. The
+    // list is cut at the time limit, by the list's own check between plans or by a graph
+    // expansion; what was streamed comes whole, and the status is 3, not 0.
+    const std::string chain = write("chain.json", aoplan::testing::chain_product(16));
+    struct Case {
+        std::string args;
+        std::size_t tasks;  // in each plan
+    };
+    for (const Case& c : {Case{"plan " + chain + " --jsonl --time-limit 0.2", 15},
+                          Case{"replace " + chain + " --part p8 --jsonl --time-limit 0.2", 0}}) {
+        SCOPED_TRACE(c.args);
+        const Outcome r = run_piped(c.args, count_and_last);
+        EXPECT_EQ(r.status, 3) << r.err;
+        EXPECT_EQ(r.err.rfind("error: the time limit was reached after ", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find("raise --time-limit"), std::string::npos) << r.err;
+        const Tail t = tail_of(r.out);
+        ASSERT_GT(t.lines, 0) << r.out;
+        const auto plan = nlohmann::json::parse(t.last);  // the last line is whole
+        if (c.tasks) {
+            EXPECT_EQ(plan["tasks"].size(), c.tasks);
+        } else {
+            EXPECT_EQ(plan["part"], "p8");
+        }
+        // Stopped between plans (rather than in a graph expansion): the message counts the lines.
+        if (r.err.find(" nodes and ") == std::string::npos) {
+            EXPECT_EQ(r.err.rfind("error: the time limit was reached after " + std::to_string(t.lines) + " plan", 0), 0u)
+                << r.err;
+        }
+    }
+    // Plans as text: the same.
+    const Outcome text = run_piped("plan " + chain + " --time-limit 0.2", "grep -c '^Plan '");
+    EXPECT_EQ(text.status, 3) << text.err;
+    EXPECT_GT(std::stoll(text.out), 0);
+    EXPECT_NE(text.err.find("raise --time-limit"), std::string::npos) << text.err;
+}
+
+TEST_F(Limits, LimitOnPlansIsARequestNotALimitError) {
+    // --limit N stops the list where the user asked: success, with exactly N plans, whatever
+    // other limits are set (and not reached).
+    const std::string chain = write("chain.json", aoplan::testing::chain_product(16));
+    const std::string limits = " --time-limit 60 --max-nodes 100000 --max-memory 1000";
+    Outcome r = run("plan " + chain + " --jsonl --limit 5" + limits);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 5);
+    EXPECT_EQ(r.err, "");
+    r = run("replace " + chain + " --part p8 --limit 3" + limits);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Plan 3: replace p8"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("Plan 4:"), std::string::npos) << r.out;
+    r = run("plan " + chain + " --limit 0" + limits);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+}
+
+TEST_F(Limits, InterruptGivesStatus130) {
+    // Ctrl-C while the graph of the complete 22-part product is counted, while plans of the
+    // 16-part chain are listed, and while the repair plans of the 30-part chain are counted
+    // over benches (see TimeAndMemoryLimitsStopARepairCountSayingHowFarItGot): each stops with
+    // status 130 (an exit, not death by the signal) and says how far it got.
+    const std::string complete = write("complete.json", aoplan::testing::complete_product(22));
+    const std::string chain16 = write("chain16.json", aoplan::testing::chain_product(16));
+    const std::string chain30 = write("chain30.json", aoplan::testing::chain_product(30));
+    struct Case {
+        std::vector<std::string> args;
+        std::string said, how_far;
+    };
+    const Case cases[] = {
+        {{"count", complete}, "error: interrupted after ", " nodes and "},
+        {{"plan", chain16}, "error: interrupted after ", ""},  // N plans, or nodes and hyperarcs
+        {{"replace", chain30, "--part", "p15", "--count"}, "error: interrupted while counting repair plans, after ",
+         " of the 4703712233037 disassembly trees"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args.front());
+        const Outcome r = run_interrupted(c.args, 200ms);
+        EXPECT_EQ(r.status, 130) << r.err;
+        EXPECT_EQ(r.err.rfind(c.said, 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(c.how_far), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("stopped at your request"), std::string::npos) << r.err;
+    }
 }
 
 TEST_F(Limits, GeneratorsGiveTheSameCounts) {
     const std::string model = write("chain.json", aoplan::testing::chain_product(12));
     std::string first;
     for (const std::string g : {"fast", "connected", "naive"}) {
-        const Result r = run("count " + model + " --json --generator " + g);
+        const Outcome r = run("count " + model + " --json --generator " + g);
         EXPECT_EQ(r.status, 0) << r.err;
         if (first.empty()) first = r.out;
         EXPECT_EQ(r.out, first);
     }
-    const Result bad = run("count " + model + " --generator quick");
+    const Outcome bad = run("count " + model + " --generator quick");
     EXPECT_EQ(bad.status, 2);
 }
 
@@ -150,7 +244,7 @@ TEST_F(Limits, ThreadCountsGiveTheSameOutput) {
         SCOPED_TRACE(command);
         std::string first;
         for (const std::string threads : {"1", "2", "3"}) {
-            const Result r = run(command + " --threads " + threads);
+            const Outcome r = run(command + " --threads " + threads);
             EXPECT_EQ(r.status, 0) << r.err;
             EXPECT_NE(r.out.find(counts), std::string::npos) << threads << " threads: " << r.out;
             if (first.empty()) first = r.out;
