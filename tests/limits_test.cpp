@@ -191,6 +191,40 @@ TEST_F(Limits, LimitOnPlansIsARequestNotALimitError) {
     EXPECT_EQ(r.out, "");
 }
 
+TEST_F(Limits, ChangesRankingCutShortBeforeAPlanIsALimitNotNoPlan) {
+    // An 8-part chain whose attachments need three tools in turn, a tool change costing 100 times
+    // a task: the bound (times only) is loose, so the changes search for --top 2 (no incumbent)
+    // takes hundreds of states before its first plan, past a time limit of a microsecond. The
+    // plans exist (without the limit: status 0), so the status is 3, not 1.
+    auto name = [](char letter, int i) {  // p3, t1, a7
+        std::string out(1, letter);
+        out += std::to_string(i);
+        return out;
+    };
+    nlohmann::json m = {{"parts", nlohmann::json::array()}, {"contacts", nlohmann::json::array()},
+                        {"attachments", nlohmann::json::array()}, {"resources", {{"tools", {"t0", "t1", "t2"}}}},
+                        {"costs", {{"tool_change", 100}}}};
+    for (int i = 0; i < 8; ++i) m["parts"].push_back({{"id", name('p', i)}});
+    for (int i = 0; i + 1 < 8; ++i) {
+        const nlohmann::json pair = {name('p', i), name('p', i + 1)};
+        const nlohmann::json tool = {{"tools", {name('t', i % 3)}}};
+        m["contacts"].push_back({{"parts", pair}});
+        m["attachments"].push_back({{"id", name('a', i)}, {"type", "screw"}, {"parts", pair},
+                                    {"requires", {{"disassembly", tool}, {"assembly", tool}}}});
+    }
+    const std::string model = write("tools.json", m.dump());
+    for (const std::string& command : {"plan " + model, "replace " + model + " --part p5"}) {
+        SCOPED_TRACE(command);
+        const Outcome found = run(command + " --top 2 --criterion changes --json");
+        ASSERT_EQ(found.status, 0) << found.err;
+        EXPECT_EQ(nlohmann::json::parse(found.out)["plans"].size(), 2u);
+        const Outcome cut = run(command + " --top 2 --criterion changes --time-limit 0.000001");
+        EXPECT_EQ(cut.status, 3) << cut.err;
+        EXPECT_EQ(cut.err, "error: the time limit was reached before the search found a plan: raise --time-limit (0 for no limit)\n");
+        EXPECT_EQ(cut.out, "");
+    }
+}
+
 TEST_F(Limits, InterruptGivesStatus130) {
     // Ctrl-C while the graph of the complete 22-part product is counted, while plans of the
     // 16-part chain are listed, and while the repair plans of the 30-part chain are counted
