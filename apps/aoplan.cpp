@@ -1,5 +1,6 @@
 // The aoplan command line (DESIGN §5): a thin layer that reads files, runs the library and
-// writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage.
+// writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage, 3 stopped
+// at a limit before the answer was known, 130 interrupted (Ctrl-C).
 
 #include <cstdio>
 #include <fstream>
@@ -41,8 +42,14 @@ namespace {
 
 using namespace aoplan;
 
+// Exit statuses (DESIGN §5). A script must be able to tell "no plan exists" from "ran out of
+// budget": `no_plan` only when it is known that no feasible plan exists.
 constexpr int no_plan = 1;
 constexpr int bad_input = 2;
+constexpr int stopped_at_limit = 3;  // --max-nodes, --time-limit, --max-memory (or its estimate), out of memory
+constexpr int interrupted = 130;     // Ctrl-C: 128 + SIGINT, what a shell reports for a job killed by it
+
+int status_of(const LimitExceeded& e) { return e.kind() == LimitExceeded::Kind::interrupted ? interrupted : stopped_at_limit; }
 
 enum class Format { text, json, jsonl };
 
@@ -183,7 +190,8 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
         write_text(std::cout, plans[k].cost, model.costs, proven_optimal);
     }
     if (!o.best && plans.size() < o.wanted())
-        std::cout << fmt::format("\n({} plan{} in all)\n", plans.size(), plans.size() == 1 ? "" : "s");
+        std::cout << fmt::format("\n({} plan{} {})\n", plans.size(), plans.size() == 1 ? "" : "s",
+                                 proven_optimal ? "in all" : "found before the time limit");
     return 0;
 }
 
@@ -253,6 +261,14 @@ int run_count(const Options& o) {
     return 0;
 }
 
+// A ranking that found no plan: no plan exists, unless the time limit stopped the search first
+// (the changes search, which keeps its own deadline; other rankings stop in their graphs).
+void stop_if_cut_short(bool proven, const Options& o) {
+    if (!proven)
+        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached before the search found a plan", 0, 0,
+                            o.time_limit);
+}
+
 int rank_full_plans(const Options& o, const Loaded& l) {
     const Criterion c = *parse_criterion(o.criterion);
     const Mode mode = o.parsed_mode();
@@ -276,6 +292,7 @@ int rank_full_plans(const Options& o, const Loaded& l) {
         }
     }
     if (plans.empty()) {
+        stop_if_cut_short(proven, o);
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
                                  explain_no_solution(space, graph.root()));
         return no_plan;
@@ -283,20 +300,27 @@ int rank_full_plans(const Options& o, const Loaded& l) {
     return write_ranked(o, l.model, nullptr, plans, proven);
 }
 
-// --jsonl streams (DESIGN §5): each plan written straight into large buffered chunks of
-// standard output (see line_stream.hpp); the first Ctrl-C stops the stream with what was listed.
-void stop_if_interrupted(const Feasibility& feasibility, std::size_t listed) {
-    if (feasibility.graph_settings().stop.interrupted())
-        throw LimitExceeded(LimitExceeded::Kind::interrupted, fmt::format("interrupted after {} plan{}", listed, listed == 1 ? "" : "s"), 0, 0, 0);
+// Listing plans: the first Ctrl-C, or the time limit, stops the list with what was listed (the
+// graph's own polls stop it only while nodes are still being expanded). `--limit N` is no
+// limit of this kind: it is what was asked for, and ends the list with success.
+void stop_at_limits(const Feasibility& feasibility, std::size_t listed) {
+    const GraphSettings& settings = feasibility.graph_settings();
+    auto plans = [&] { return fmt::format("{} plan{}", listed, listed == 1 ? "" : "s"); };
+    if (settings.stop.interrupted())
+        throw LimitExceeded(LimitExceeded::Kind::interrupted, "interrupted after " + plans(), 0, 0, 0);
+    if (settings.stop.out_of_time())
+        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached after " + plans(), 0, 0, settings.time_limit);
 }
 
+// --jsonl streams (DESIGN §5): each plan written straight into large buffered chunks of
+// standard output (see line_stream.hpp).
 std::size_t stream_full_plans(const Options& o, const Model& model, const AndOrGraph& graph, TreeEnumerator& trees) {
     const JsonlWriter writer(model);
     TreeJsonlWriter lines(writer, graph);
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_if_interrupted(graph.feasibility(), listed);
+        stop_at_limits(graph.feasibility(), listed);
         auto tree = trees.next();
         if (!tree) break;
         out.add([&](std::string& buffer) { lines.append_line(buffer, *tree); });
@@ -318,6 +342,7 @@ int run_plan(const Options& o) {
     std::size_t listed = 0;
     if (format == Format::jsonl) listed = stream_full_plans(o, l.model, graph, trees);
     while (format != Format::jsonl && o.within_limit(listed)) {
+        stop_at_limits(l.feasibility, listed);
         auto tree = trees.next();
         if (!tree) break;
         const AssemblyPlan plan{graph.mode(), task_steps(*tree, graph)};
@@ -375,7 +400,7 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_if_interrupted(l.feasibility, listed);
+        stop_at_limits(l.feasibility, listed);
         if (!o.draw.empty()) {  // the first plan is kept whole, for the drawing
             auto plan = repair.next_plan();
             if (!plan) break;
@@ -431,6 +456,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
             }
         }
         if (plans.empty()) {
+            stop_if_cut_short(proven, o);
             std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
             return no_plan;
         }
@@ -446,6 +472,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     std::optional<RepairPlan> first;
     if (format == Format::jsonl) listed = stream_repair_plans(o, l, repair, first);
     while (format != Format::jsonl && o.within_limit(listed)) {
+        stop_at_limits(l.feasibility, listed);
         auto plan = repair.next_plan();
         if (!plan) break;
         ++listed;
@@ -503,20 +530,20 @@ int main(int argc, char** argv) {
             ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
         auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
         c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
-        c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 1")
+        c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 3")
             ->check(CLI::NonNegativeNumber);
     };
     // Graph building: generator and limits (--time-limit comes with ranking_opts where those are).
     auto limit_opts = [&](CLI::App* c, bool time) {
         c->add_option("--generator", o.generator, "split generator: fast (default), connected or naive (references)")
             ->check(CLI::IsMember({"fast", "connected", "naive"}));
-        c->add_option("--max-nodes", o.max_nodes, "stop with status 1 past N nodes of a graph (0: no limit)");
+        c->add_option("--max-nodes", o.max_nodes, "stop with status 3 past N nodes of a graph (0: no limit)");
         c->add_option("--max-memory", o.max_memory_mb, "megabytes a graph may take (default: 4/5 of the machine's)")
             ->check(CLI::NonNegativeNumber);
         c->add_option("--threads", o.threads, "threads that count the whole graph (default: every core); the output is the same")
             ->check(CLI::NonNegativeNumber);
         if (time)
-            c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 1; 0: no limit)")
+            c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 3; 0: no limit)")
                 ->check(CLI::NonNegativeNumber);
     };
     auto output_format = [&](CLI::App* c, bool lines) {
@@ -606,10 +633,12 @@ int main(int argc, char** argv) {
     } catch (const LimitExceeded& e) {
         cli::end_progress();
         std::cerr << "error: " << cli::describe(e);
-        return no_plan;
+        return status_of(e);
     } catch (const std::bad_alloc&) {
-        std::cerr << "error: out of memory: the graph is too large for this machine\n";
-        return no_plan;
+        cli::end_progress();
+        std::cerr << "error: out of memory: the graph is too large for this machine (a lower --max-memory stops the "
+                     "command sooner, saying how far it got)\n";
+        return stopped_at_limit;
     }
     return bad_input;
 }
