@@ -1,6 +1,8 @@
 // DESIGN §11 and §12 on hand-worked products: which splits stability, the fixture and covers
 // allow, the reasons given when they do not, and spares drawn from a limited stock.
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "aoplan/graph_counter.hpp"
@@ -161,6 +163,68 @@ TEST(PhysicalSetup, TwoCellsOfOneTypeWithOneSpare) {
     ReplacePart cell(one.feasibility, repair_of(PartSet::single(*one.model.find_part("c1"))));
     EXPECT_EQ(cell.count().disassembly_trees, 3);
     EXPECT_EQ(cell.count().plans, 7);
+}
+
+// A housing, a lid (faulty) and the seal between them: H - S - L. Separating the seal from
+// either part destroys it.
+std::string sealed(const std::string& spares) {
+    return R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}],
+               "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}])" +
+           spares + "}";
+}
+
+TEST(PhysicalSetup, ASealIsConsumedByTheDisassemblyThatFreesIt) {
+    // Replacing L: either L comes off {H S}, tearing S from L, so {H S} must be opened to take
+    // S out; or {S L} comes off H, tearing S from H, and is opened. Both leave H, S and L
+    // apart, and the chain H-S-L goes back together in 2 ways: 2 disassembly trees, 4 plans,
+    // each with one order of each tree.
+    const testing::Loaded l(sealed(R"(, "spares": ["S"])"));
+    const PartSet L = PartSet::single(*l.model.find_part("L")), S = PartSet::single(*l.model.find_part("S"));
+    ReplacePart repair(l.feasibility, repair_of(L));
+    const RepairCounts c = repair.count();
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 4);
+    EXPECT_EQ(c.sequences, 4);
+    std::size_t listed = 0;
+    while (auto plan = repair.next_plan()) {
+        ++listed;
+        EXPECT_EQ(plan->disassembly.size(), 2u);
+        ASSERT_EQ(plan->replacements.size(), 2u);  // L and the seal, each by its spare
+        std::set<PartSet> replaced;
+        for (const Replacement& r : plan->replacements) {
+            EXPECT_EQ(r.kind, ReplacementKind::spare_part);
+            replaced.insert(r.piece);
+        }
+        EXPECT_EQ(replaced, (std::set<PartSet>{L, S}));
+    }
+    EXPECT_EQ(listed, 4u);
+    // A seal like any other part: the chain's repair of an end, 2 trees, 3 plans.
+    const testing::Loaded plain(R"({"parts": [{"id": "H"}, {"id": "S"}, {"id": "L"}],
+                                    "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}]})");
+    ReplacePart again(plain.feasibility, repair_of(L));
+    EXPECT_EQ(again.count().plans, 3);
+    // Without a spare seal no plan exists, and the reason says so.
+    const testing::Loaded none(sealed(""));
+    ReplacePart stuck(none.feasibility, repair_of(L));
+    EXPECT_EQ(stuck.count().plans, 0);
+    EXPECT_EQ(stuck.why_no_plan(), "L can be freed, but {S} must be replaced (the disassembly destroys it) and there is no spare for it\n");
+}
+
+TEST(PhysicalSetup, SingleUseAttachmentsDrawFromStock) {
+    const auto riveted = [](const std::string& stock) {
+        return R"({"parts": [{"id": "H"}, {"id": "L"}], "contacts": [{"parts": ["H", "L"]}],
+                   "attachments": [{"id": "rivets", "type": "rivet", "parts": ["H", "L"], "single_use": true}],
+                   "stock": {"rivet": )" +
+               stock + "}}";
+    };
+    const testing::Loaded one(riveted("1"));
+    const PartSet L = PartSet::single(1);
+    ReplacePart with_rivet(one.feasibility, repair_of(L));
+    EXPECT_EQ(with_rivet.count().plans, 1);
+    const testing::Loaded none(riveted("0"));
+    ReplacePart without(none.feasibility, repair_of(L));
+    EXPECT_EQ(without.count().plans, 0);
+    EXPECT_EQ(without.why_no_plan(), "L can be freed, but making rivets again needs 1 of rivet, and the stock holds 0\n");
 }
 
 TEST(PhysicalSetup, StockNamesKindsAndCounts) {

@@ -40,6 +40,7 @@ void write_task(std::ostream& out, const Model& model, const TaskStep& step, std
         for (auto k : t.attachments) {
             const Attachment& a = model.attachments[k];
             names += (names.empty() ? "" : ", ") + a.id + (a.type.empty() ? "" : " (" + a.type + ")");
+            if (a.single_use) names += assembling ? " with a new one" : " (single use)";
         }
         line += fmt::format(" {} {}.", assembling ? "Fasten" : "Release", names);
     }
@@ -66,7 +67,11 @@ void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, s
         const std::string piece = braces(model, r.piece);
         switch (r.kind) {
             case ReplacementKind::spare_part:
-                out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.label(r.piece));
+                if (r.piece.is_subset_of(plan.faulty))
+                    out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.label(r.piece));
+                else  // a consumable part the disassembly destroyed (DESIGN §12)
+                    out << fmt::format("  {:>3}. Replace {} with a new one from stock (consumed by the disassembly).\n", ++step,
+                                       model.label(r.piece));
                 break;
             case ReplacementKind::spare_module:
                 out << fmt::format("  {:>3}. Replace the module {} with the spare module.\n", ++step, piece);

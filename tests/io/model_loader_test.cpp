@@ -133,14 +133,15 @@ TEST(ModelLoader, PhysicalSetupAndStock) {
                  {"/attachments/0/covered_by", "its own part A"});
     expect_error(model(R"("attachments": [{"parts": ["A", "B"], "covered_by": []}])"),
                  {"/attachments/0/covered_by", "at least 1"});
-    expect_error(R"({"parts": [{"id": "A", "type": "A"}, {"id": "B"}], "spares": ["A"]})", {"/spares/0", "both a part id and a part type"});
+    expect_error(R"({"parts": [{"id": "A", "type": "A"}, {"id": "B"}], "spares": ["A"]})", {"/spares/0", "more than one of a part id, a part type"});
     expect_error(model(R"("spares": ["cell"])"), {"/spares/0", "unknown part or part type \"cell\""});
     expect_error(model(R"("spares": ["A"], "stock": {"B": 1})"), {"/stock", "\"A\" is in \"spares\" but not in \"stock\""});
     expect_error(model(R"("stock": {"A": -1})"), {"/stock/A", "negative"});
     expect_error(model(R"("stock": {"A": 1.5})"), {"/stock/A", "whole number"});
-    expect_error(R"({"parts": [{"id": "A", "consumable": true}]})", {"/parts/0/consumable", "not planned yet"});
-    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "single_use": true}])"),
-                 {"/attachments/0/single_use", "not planned yet"});
+    expect_error(R"({"parts": [{"id": "A", "consumable": 1}]})", {"/parts/0/consumable", "true or false"});
+    expect_error(model(R"("attachments": [{"parts": ["A", "B"], "single_use": "no"}])"),
+                 {"/attachments/0/single_use", "true or false"});
+    expect_error(model(R"("stock": {"rivet": 1})"), {"/stock/rivet", "unknown part, part type or single-use attachment type"});
     // Types expand in spares; stock counts replace the one-per-entry default.
     const Model m = parse_model(R"({"parts": [{"id": "A", "type": "cell"}, {"id": "B", "type": "cell"}, {"id": "C"}],
                                     "gravity": "-y", "fixture": "C", "spares": ["cell", "C"], "stock": {"cell": 3, "C": 0}})",
