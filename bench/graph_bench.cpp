@@ -147,6 +147,22 @@ std::string layered(std::size_t layers, std::size_t width) {
     return product(layers * width, e, x);
 }
 
+// `layered`, standing on a base plate p0 under the whole bottom layer (blocked along -z by it):
+// under gravity -z with p0 clamped, a part stands on the one below it.
+std::string layered_on_base(std::size_t layers, std::size_t width) {
+    Edges e;
+    Extra x;
+    for (std::size_t l = 0; l < layers; ++l)
+        for (std::size_t w = 0; w < width; ++w) {
+            const std::size_t p = 1 + l * width + w;
+            const std::size_t below = l == 0 ? 0 : p - width;
+            if (w + 1 < width) e.emplace_back(p, p + 1);
+            e.emplace_back(below, p);
+            x.blocking.push_back(fmt::format(R"({{"part": "p{}", "by": "p{}", "directions": ["-z"]}})", p, below));
+        }
+    return product(1 + layers * width, e, x);
+}
+
 double peak_mb() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -461,13 +477,11 @@ void add_setup(const std::string& name, const std::string& text, bool build_too)
 }
 
 void register_all() {
-    add_setup("layered4x4", layered(4, 4), true);
-    add_setup("layered5x4", layered(5, 4), true);
-    add_setup("random30", random_sparse(30, 30), true);
+    // Gravity prunes: a part must stand on the one below it, or be held.
+    add_setup("layered4x4-on-base", layered_on_base(4, 4), true);
+    add_setup("layered5x4-on-base", layered_on_base(5, 4), true);
     add_setup("random40", random_sparse(40, 40), true);
-    add_setup("grid4x4", grid(4, 4), true);
-    add_setup("chain100", chain(100), true);
-    add_setup("complete14", complete(14), true);
+    // Gravity prunes nothing (every contact glued): the stability test's own cost.
     add_setup("layered5x4-glued", glued(layered(5, 4)), true);
     add_setup("random40-glued", glued(random_sparse(40, 40)), true);
     add_setup("grid4x4-glued", glued(grid(4, 4)), true);

@@ -297,7 +297,9 @@ def setup_section(runs, get):
     out.append("Each product as it is and with `\"gravity\": \"-z\", \"fixture\": \"p0\"` added, measured in the "
                "same process (`Setup/...`). Stability is tested on words for every split that passes the other "
                "rules, so the ratio is the extra cost per split plus the effect of the graph it prunes "
-               "(the nodes columns). Below 1× the pruned graph is cheaper than the test.")
+               "(the nodes columns). Below 1× the pruned graph is cheaper than the test. The `-glued` products have every "
+               "contact also an attachment, so that every connected set stands and the graph stays whole: their "
+               "ratio is the test's own cost, the worst case.")
     out.append("")
     out.append("| product | nodes | nodes with gravity | count | with gravity | ratio | build | with gravity | ratio |")
     out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")

@@ -12,6 +12,7 @@
 // the graphs exist.
 
 #include <array>
+#include <cstdint>
 #include <unordered_set>
 #include <vector>
 
@@ -52,6 +53,7 @@ public:
             for (const PartSet& s : f.held_by()) held_by_.push_back(WordSet<Set>::from(s));
             for (const PartSet& s : f.holds()) holds_.push_back(WordSet<Set>::from(s));
             fixture_ = f.model().fixture;
+            remembered_.resize(std::size_t{1} << kRememberedBits);
         }
     }
     [[nodiscard]] bool operator()(const Set& a, const Set& b) const {
@@ -72,7 +74,23 @@ public:
     }
 
 private:
-    [[nodiscard]] bool stable(const Set& s) const { return count(s) == 1 || none(falling(held_by_, holds_, fixture_, s)); }
+    // Stability is a property of the set, and one set is a side of many splits: the answers are
+    // kept in a small direct-mapped cache (a collision only recomputes). This makes a TaskTest
+    // one thread's: each counting thread has its own, and a graph is built on one thread.
+    [[nodiscard]] bool stable(const Set& s) const {
+        if (count(s) == 1) return true;
+        const std::uint64_t h = static_cast<std::uint64_t>(typename WordSet<Set>::Hash{}(s)) * 0x9E3779B97F4A7C15ULL;
+        Remembered& r = remembered_[h >> (64 - kRememberedBits)];
+        if (r.filled && r.key == s) return r.stable;
+        r = {s, none(falling(held_by_, holds_, fixture_, s)), true};
+        return r.stable;
+    }
+    static constexpr unsigned kRememberedBits = 12;
+    struct Remembered {
+        Set key{};
+        bool stable = false;
+        bool filled = false;
+    };
 
     // A direction along which `side` moves clear of `other`, D of them.
     // The first direction alone first: in a loosely blocked product most splits that are free
@@ -111,6 +129,7 @@ private:
     std::vector<Set> held_by_;                  // with gravity (DESIGN §11), else empty
     std::vector<Set> holds_;
     std::optional<PartIndex> fixture_;
+    mutable std::vector<Remembered> remembered_;
 };
 
 // Larger products: the feasibility's own judgement.
