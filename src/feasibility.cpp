@@ -48,7 +48,6 @@ Feasibility::Feasibility(const Model& model, std::optional<Resources> resources)
             attachment_fits_[index(m)].push_back(!resources_ || fits(a.requirements[m], *resources_));
     }
     unstable_.insert(model.unstable.begin(), model.unstable.end());
-    for (const Attachment& a : model.attachments) has_covers_ = has_covers_ || !a.covered_by.empty();
     if (model.gravity) {
         held_by_ = blockers_[*model.gravity];
         holds_ = blockers_[model.opposite[*model.gravity]];

@@ -87,7 +87,6 @@ public:
     [[nodiscard]] const std::vector<PartSet>& holds() const { return holds_; }
     // The parts covering attachment k (DESIGN §11 covered_by).
     [[nodiscard]] const PartSet& covers(std::size_t k) const { return model_.attachments[k].covered_by; }
-    [[nodiscard]] bool has_covers() const { return has_covers_; }
     // Which side of the split of a ∪ b moves: the side without the fixture part; elsewhere the
     // smaller side (a robot lifts the lighter piece), on a tie the side without the lowest part.
     [[nodiscard]] bool first_moves(const PartSet& a, const PartSet& b) const;
@@ -139,7 +138,6 @@ private:
     std::vector<bool> attachment_fits_[2];  // [mode][attachment]
     std::vector<PartSet> held_by_;
     std::vector<PartSet> holds_;
-    bool has_covers_ = false;
     std::unordered_set<PartSet> unstable_;
     std::unordered_map<PartSet, std::vector<std::size_t>> annotations_;  // by the split node
     std::unordered_map<PartSet, std::vector<std::pair<PartSet, Mode>>> forbidden_;  // by the split node
