@@ -20,8 +20,10 @@ PartSet RepairGoals::damaged(const PartSet& s) const {
 }
 
 bool RepairGoals::is_goal(const PartSet& s) const {
-    if (damaged(s).empty()) return true;
-    if (s.size() == 1) return true;
+    return s.size() == 1 || damaged(s).empty();
+}
+
+bool RepairGoals::may_stop(const PartSet& s) const {
     return use_modules_ && (s.is_subset_of(spared_) || modules_.count(s) != 0);
 }
 

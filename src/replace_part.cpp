@@ -359,11 +359,32 @@ RepairCounts ReplacePart::count() {
     };
 
     using Level = std::unordered_map<DisassemblyState, StateCounts, DisassemblyStateHash>;
-    DisassemblyState start{static_cast<NodeId>(roots_.size())};
-    start.insert(start.end(), roots_.begin(), roots_.end());
-    std::sort(start.begin() + 1, start.end());
+    // Adds the states with these open nodes and tips, each optional goal in `either` taken both
+    // ways: as a tip, or open (then it is split). Returns the bytes of the states it created.
+    auto place = [&](Level& into, const std::vector<NodeId>& open, const std::vector<NodeId>& tips,
+                     const std::vector<NodeId>& either, const StateCounts& c, bool trees) {
+        std::size_t bytes = 0;
+        for (std::size_t way = 0; way < (std::size_t{1} << either.size()); ++way) {
+            std::vector<NodeId> opened = open, ended = tips;
+            for (std::size_t k = 0; k < either.size(); ++k) ((way >> k & 1) != 0 ? opened : ended).push_back(either[k]);
+            std::sort(opened.begin(), opened.end());
+            std::sort(ended.begin(), ended.end());
+            DisassemblyState after{static_cast<NodeId>(opened.size())};
+            after.insert(after.end(), opened.begin(), opened.end());
+            after.insert(after.end(), ended.begin(), ended.end());
+            auto [it, inserted] = into.try_emplace(std::move(after));
+            if (inserted) bytes += state_bytes(it->first);
+            it->second.orders += c.orders;
+            if (trees) it->second.trees += c.trees;
+        }
+        return bytes;
+    };
     Level level;
-    level.emplace(std::move(start), StateCounts{1, 1});
+    {
+        std::vector<NodeId> open, either;
+        for (NodeId r : roots_) (disassembly_space_.may_stop(r) ? either : open).push_back(r);
+        place(level, open, {}, either, StateCounts{1, 1}, true);
+    }
     std::size_t level_bytes = 0;
     std::optional<LimitExceeded> cut;  // a limit met by the count itself, between states
     try {
@@ -389,20 +410,14 @@ RepairCounts ReplacePart::count() {
                     for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
                         const Hyperarc h = disassembly_graph_.hyperarc(a);
                         if (!disassembly_space_.solvable(h.first) || !disassembly_space_.solvable(h.second)) continue;
-                        // The open nodes without this one, with its non-goal halves; the tips with its goal halves.
-                        std::vector<NodeId> opened, tips(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
+                        // The open nodes without this one, with its halves that are no goals; the tips
+                        // with its goal halves; an optional goal either way.
+                        std::vector<NodeId> opened, either, tips(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
                         for (std::size_t j = 0; j < open; ++j)
                             if (j != i) opened.push_back(state[1 + j]);
-                        for (NodeId half : {h.first, h.second}) (disassembly_space_.is_goal(half) ? tips : opened).push_back(half);
-                        std::sort(opened.begin(), opened.end());
-                        std::sort(tips.begin(), tips.end());
-                        DisassemblyState after{static_cast<NodeId>(opened.size())};
-                        after.insert(after.end(), opened.begin(), opened.end());
-                        after.insert(after.end(), tips.begin(), tips.end());
-                        auto [it, inserted] = next.try_emplace(std::move(after));
-                        if (inserted) next_bytes += state_bytes(it->first);
-                        it->second.orders += c.orders;
-                        if (i == 0) it->second.trees += c.trees;
+                        for (NodeId half : {h.first, h.second})
+                            (disassembly_space_.is_goal(half) ? tips : disassembly_space_.may_stop(half) ? either : opened).push_back(half);
+                        next_bytes += place(next, opened, tips, either, c, i == 0);
                     }
                 }
                 if (settings.memory_limit != 0 && level_bytes + next_bytes > settings.memory_limit) {
@@ -449,7 +464,8 @@ std::optional<RepairPlanParts> ReplacePart::next_plan_parts() {
         current_disassembly_ = disassembly_of(std::move(*trees));
         choices_ = choices(*current_disassembly_);
         choice_ = 0;
-        start_reassembly();
+        // A disassembly whose pieces have no replacement within the stock gives no plan.
+        if (!choices_.empty()) start_reassembly();
     }
 }
 

@@ -13,9 +13,15 @@ bool SearchSpace::is_goal(NodeId n) {
     return g == yes;
 }
 
+bool SearchSpace::may_stop(NodeId n) {
+    std::uint8_t& m = slot(may_stop_, n);
+    if (m == unknown) m = !is_goal(n) && goals_.may_stop(graph_.parts(n)) ? yes : no;
+    return m == yes;
+}
+
 bool SearchSpace::solvable(NodeId n) {
     if (slot(solvable_, n) != unknown) return solvable_[n] == yes;
-    bool found = is_goal(n);
+    bool found = is_goal(n) || may_stop(n);
     if (!found) {
         const ArcRange arcs = graph_.hyperarcs(n);
         for (std::size_t k = arcs.begin; k < arcs.end && !found; ++k) {

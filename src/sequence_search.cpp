@@ -113,10 +113,11 @@ public:
             replacement_bound_ = pieces * costs_.costs().replace;
         }
         State start;
+        std::vector<NodeId> either;
         for (NodeId r : roots)
-            if (!first_.space.is_goal(r)) start.open.push_back(r);
+            if (!first_.space.is_goal(r)) (first_.space.may_stop(r) ? either : start.open).push_back(r);
         std::sort(start.open.begin(), start.open.end());
-        push(std::move(start));
+        push_each_way(std::move(start), either);
         std::vector<std::size_t> found;
         std::set<std::string> plans_found;
         while (!heap_.empty() && found.size() < k) {
@@ -175,6 +176,16 @@ private:
         return h;
     }
 
+    // Pushes s with each optional goal of `either` as a tip or as a node still to split.
+    void push_each_way(State s, const std::vector<NodeId>& either) {
+        for (std::size_t way = 0; way < (std::size_t{1} << either.size()); ++way) {
+            State t = s;
+            for (std::size_t k = 0; k < either.size(); ++k)
+                if ((way >> k & 1) != 0) t.open.insert(std::upper_bound(t.open.begin(), t.open.end(), either[k]), either[k]);
+            push(std::move(t));
+        }
+    }
+
     void push(State s) {
         const double f = s.complete ? s.g : s.g + bound(s);
         if (f > upper_bound + 1e-9) return;
@@ -219,8 +230,12 @@ private:
                 if (directions.empty()) directions.push_back(-1);
                 State next = s;
                 next.open.erase(std::find(next.open.begin(), next.open.end(), n));
+                std::vector<NodeId> either;
                 for (NodeId c : {h.first, h.second})
-                    if (!st.space.is_goal(c)) next.open.insert(std::upper_bound(next.open.begin(), next.open.end(), c), c);
+                    if (!st.space.is_goal(c)) {
+                        if (st.space.may_stop(c)) either.push_back(c);
+                        else next.open.insert(std::upper_bound(next.open.begin(), next.open.end(), c), c);
+                    }
                 next.chosen.insert(std::upper_bound(next.chosen.begin(), next.chosen.end(), a), a);
                 next.parent = static_cast<int>(id);
                 next.arc = a;
@@ -230,7 +245,7 @@ private:
                     t.g = s.g + time + change_cost(s.near, tag, costs_.costs());
                     t.near = tag;
                     t.direction = dir;
-                    push(std::move(t));
+                    push_each_way(std::move(t), either);
                 }
             }
         }

@@ -211,7 +211,9 @@ private:
         // First the halves, which may grow tallies_, and the range of task counts of this
         // node's trees; then the sums, with no reference moved under them.
         const ArcRange arcs = space.graph().hyperarcs(n);
-        std::uint32_t lo = std::numeric_limits<std::uint32_t>::max();
+        // An optional goal also has its trivial tree: no task, one order.
+        const bool stops = space.may_stop(n);
+        std::uint32_t lo = stops ? 0 : std::numeric_limits<std::uint32_t>::max();
         std::uint32_t hi = 0;
         for (std::size_t k = arcs.begin; k < arcs.end; ++k) {
             const Hyperarc h = space.graph().hyperarc(k);
@@ -253,6 +255,12 @@ private:
                     Numbers::add_product(orders[ta + tb + 1 - lo], a.orders[i], b.orders[j], binomials_(ta + tb, ta), scratch_);
                 }
             }
+        }
+        if (stops) {
+            Number one{};
+            Numbers::one(one);
+            Numbers::add(t.trees, one);
+            Numbers::add(orders[0], one);
         }
         t.orders = orders;
         t.min_tasks = lo;

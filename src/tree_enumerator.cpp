@@ -4,7 +4,8 @@ namespace aoplan {
 
 struct TreeEnumerator::Cursor {
     NodeId node = 0;
-    bool goal = false;
+    bool goal = false;      // at the trivial tree {node}
+    bool expands = false;   // has trees through its hyperarcs too (not a goal)
     std::size_t arc = 0;  // current hyperarc index in the graph
     std::size_t end = 0;
     std::unique_ptr<Cursor> first;
@@ -34,18 +35,29 @@ bool TreeEnumerator::next_solvable_arc(Cursor& c) {
     return false;
 }
 
-// Puts a cursor on the first tree of its (solvable) node.
+// Puts a cursor on the first tree of its (solvable) node: the trivial tree of a goal or an
+// optional goal, else the first through a hyperarc.
 void TreeEnumerator::start(Cursor& c) {
-    c.goal = space_->is_goal(c.node);
+    c.expands = !space_->is_goal(c.node);
+    c.goal = !c.expands || space_->may_stop(c.node);
     if (c.goal) return;
+    start_arcs(c);
+}
+
+bool TreeEnumerator::start_arcs(Cursor& c) {
     const ArcRange arcs = space_->graph().hyperarcs(c.node);
     c.arc = arcs.begin;
     c.end = arcs.end;
-    next_solvable_arc(c);
+    return next_solvable_arc(c);
 }
 
 bool TreeEnumerator::advance(Cursor& c) {
-    if (c.goal) return false;
+    if (c.goal) {
+        // An optional goal goes on from its trivial tree to the trees through its hyperarcs.
+        if (!c.expands) return false;
+        c.goal = false;
+        return start_arcs(c);
+    }
     if (advance(*c.second)) return true;
     if (advance(*c.first)) {
         c.second = std::make_unique<Cursor>();

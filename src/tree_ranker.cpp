@@ -10,6 +10,8 @@ namespace aoplan {
 namespace {
 constexpr double unreached = std::numeric_limits<double>::infinity();
 constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+// The derivation of an optional goal's trivial tree: no hyperarc, no cost.
+constexpr std::size_t stop_here = static_cast<std::size_t>(-1);
 }  // namespace
 
 TreeRanker::TreeRanker(SearchSpace& space, Weight weight, Combine combine)
@@ -34,7 +36,8 @@ TreeRanker::Bound& TreeRanker::bound(NodeId n) {
 
 double TreeRanker::rest(NodeId n) {
     double& r = bound(n).rest;
-    if (std::isnan(r)) r = space_.is_goal(n) ? 0.0 : std::max(0.0, lower_bound_(space_.graph().parts(n)));
+    if (std::isnan(r))
+        r = space_.is_goal(n) || space_.may_stop(n) ? 0.0 : std::max(0.0, lower_bound_(space_.graph().parts(n)));
     return r;
 }
 
@@ -141,6 +144,8 @@ void TreeRanker::solve(NodeId n, NodeRanks& r) {
         const auto d = derive(a, 0, 0);
         if (d && (!best || d->cost < best->cost)) best = d;
     }
+    // Last in the order of ties, as in the queue (stop_here is the largest arc index).
+    if (space_.may_stop(n) && (!best || best->cost > 0)) best = Derivation{0.0, stop_here, 0, 0};
     if (best) r.found.push_back(*best);
 }
 
@@ -153,6 +158,8 @@ void TreeRanker::build_queue(NodeId n, NodeRanks& r) {
     const ArcRange arcs = space_.graph().hyperarcs(n);
     for (std::size_t a = arcs.begin; a < arcs.end; ++a)
         if (a != best.arc && usable(a)) push(r, a, 0, 0);
+    if (best.arc == stop_here) return;
+    if (space_.may_stop(n)) r.candidates.push(Derivation{0.0, stop_here, 0, 0});
     push(r, best.arc, 0, 1);
     push(r, best.arc, 1, 0);
 }
@@ -167,6 +174,7 @@ std::optional<double> TreeRanker::ranked(NodeId n, std::size_t k) {
         const Derivation d = r.candidates.top();
         r.candidates.pop();
         r.found.push_back(d);
+        if (d.arc == stop_here) continue;
         push(r, d.arc, d.first_rank, d.second_rank + 1);
         if (d.second_rank == 0) push(r, d.arc, d.first_rank + 1, 0);
     }
@@ -190,6 +198,7 @@ void TreeRanker::build(NodeId n, std::size_t k, SolutionTree& out) {
     out.vertices.push_back({n, SolutionTree::tip, -1, -1});
     if (space_.is_goal(n)) return;
     const Derivation d = ranks(n).found[k];
+    if (d.arc == stop_here) return;
     const Hyperarc h = space_.graph().hyperarc(d.arc);
     out.vertices[v].arc = d.arc;
     out.vertices[v].first = static_cast<int>(out.vertices.size());

@@ -183,6 +183,35 @@ TEST_P(BestPlansVsReference, SeveralFaultyParts) {
     EXPECT_GT(compared, kProducts / 3);
 }
 
+// DESIGN §4: module goals are optional, so stocking more spares never removes a plan nor raises
+// the best cost. Each product's repairs with modules, with and without one more spared part.
+TEST(BestPlansMonotone, MoreSparesNeverMakeTheBestPlanWorse) {
+    std::size_t compared = 0, cheaper = 0;
+    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
+        const std::string text = ref::random_model_json(seed, with_costs(seed % 2 == 1));
+        const Model model = parse_model(text, "random.json");
+        const Feasibility f(model, model.resources);
+        const CostModel costs(f);
+        const std::size_t n = model.part_count();
+        for (PartIndex part = 0; part < n; ++part) {
+            const PartIndex more = (part + 1) % n;
+            ReplacePart fewer(f, repair_of(PartSet::single(part), true));
+            ReplacePart extra(f, repair_of(PartSet::single(part), true, PartSet::single(more)));
+            SCOPED_TRACE(::testing::Message() << "seed " << seed << " part p" << part << " spare p" << more << "\n" << text);
+            EXPECT_GE(extra.count().plans, fewer.count().plans);
+            auto a = RepairRanker(fewer, costs, Criterion::time).next();
+            auto b = RepairRanker(extra, costs, Criterion::time).next();
+            if (!a) continue;
+            ASSERT_TRUE(b.has_value());
+            EXPECT_LE(b->cost.total, a->cost.total + 1e-9);
+            ++compared;
+            cheaper += b->cost.total < a->cost.total - 1e-9 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(compared, kProducts);
+    EXPECT_GT(cheaper, 0u);  // a spare can help
+}
+
 INSTANTIATE_TEST_SUITE_P(Setups, BestPlansVsReference, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "UnderGravity" : "Plain"; });
 

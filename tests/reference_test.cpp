@@ -410,21 +410,24 @@ TEST(ReferenceRepair, ModulesAndRebuilding) {
     RepairCounts c = repair_counts(plain, 0, part_bit(1), false, kNoResources);
     EXPECT_EQ(c.disassembly_trees, 3);
     EXPECT_EQ(c.plans, 7);
-    // With --modules and p1 spared, {p0 p1} is a goal: root -> {0 1}+{2} stops there (rebuilt:
-    // 3 reassembly trees); root -> {0}+{1 2} (1); root -> {0 2}+{1} -> {0}+{2} (3).
+    // With --modules and p1 spared, {p0 p1} is an optional goal: root -> {0 1}+{2} stops there
+    // (rebuilt: 3 reassembly trees) or goes on to {0}+{1} (3); root -> {0}+{1 2} (1); root ->
+    // {0 2}+{1} -> {0}+{2} (3). Each disassembly is a chain and each reassembly tree of three
+    // parts has one order.
     c = repair_counts(plain, 0, part_bit(1), true, kNoResources);
-    EXPECT_EQ(c.disassembly_trees, 3);
-    EXPECT_EQ(c.plans, 7);
-    EXPECT_EQ(c.sequences, 7);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 10);
+    EXPECT_EQ(c.sequences, 10);
     // Spares in the model work like extra spares.
     const Model spared = parse(model_json(3, {{0, 1}, {0, 2}, {1, 2}}, R"(, "spares": ["p1"])"));
     EXPECT_EQ(repair_plans(spared, 0, 0, true, kNoResources), repair_plans(plain, 0, part_bit(1), true, kNoResources));
-    // Also a spare module {p0 p1}: a second option for the same disassembly tree (goals {0 1}, {2}).
+    // Also a spare module {p0 p1}: a second option where the tree stops at {p0 p1} (its pieces
+    // {0 1} and {2} join one way): 10 + 1.
     const Model both = parse(model_json(3, {{0, 1}, {0, 2}, {1, 2}}, R"(, "spares": ["p1"], "spare_modules": [["p0", "p1"]])"));
     c = repair_counts(both, 0, 0, true, kNoResources);
-    EXPECT_EQ(c.disassembly_trees, 3);
-    EXPECT_EQ(c.plans, 8);
-    EXPECT_EQ(c.sequences, 8);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 11);
+    EXPECT_EQ(c.sequences, 11);
     const std::vector<ReferenceRepairPlan> plans = repair_plans(both, 0, 0, true, kNoResources);
     std::size_t module_plans = 0;
     for (const ReferenceRepairPlan& p : plans) {
@@ -435,33 +438,45 @@ TEST(ReferenceRepair, ModulesAndRebuilding) {
         EXPECT_EQ(p.reassembly, (Tree{{0b111, {0b011, 0b100}}}));
     }
     EXPECT_EQ(module_plans, 1U);
-    // A spare module alone (p1 not spared): module option only.
+    // A spare module alone (p1 not spared): at {p0 p1} the module swap (1) or going on (3), and
+    // the other two trees as before (1 + 3).
     const Model module_only = parse(model_json(3, {{0, 1}, {0, 2}, {1, 2}}, R"(, "spare_modules": [["p0", "p1"]])"));
     c = repair_counts(module_only, 0, 0, true, kNoResources);
-    EXPECT_EQ(c.disassembly_trees, 3);
-    EXPECT_EQ(c.plans, 5);
-    EXPECT_EQ(c.sequences, 5);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 8);
+    EXPECT_EQ(c.sequences, 8);
     // Without --modules the module is ignored.
     EXPECT_EQ(repair_counts(module_only, 0, 0, false, kNoResources).plans, 7);
 }
 
-TEST(ReferenceRepair, RootIsAGoal) {
-    // Everything spared and the whole product a module: no disassembly at all; two options.
+TEST(ReferenceRepair, RootMayBeSwappedWhole) {
+    // Everything spared and the whole product a module: no disassembly at all, with two options
+    // (the module, or rebuilt from its two parts), or p1 taken off and p0 replaced alone.
     const Model m = parse(model_json(2, {{0, 1}}, R"(, "spares": ["p1"], "spare_modules": [["p0", "p1"]])"));
     const std::vector<ReferenceRepairPlan> plans = repair_plans(m, 0, 0, true, kNoResources);
-    ASSERT_EQ(plans.size(), 2U);
+    ASSERT_EQ(plans.size(), 3U);
+    std::size_t whole = 0;
     for (const ReferenceRepairPlan& p : plans) {
-        EXPECT_TRUE(p.disassembly.empty());
+        if (!p.disassembly.empty()) {
+            EXPECT_EQ(p.disassembly, (std::vector<std::pair<Mask, Mask>>{{0b11, 0b10}}));
+            EXPECT_EQ(p.replaced, 0b01U);
+            EXPECT_EQ(p.replacement, ReplacementKind::spare_part);
+            continue;
+        }
+        ++whole;
         EXPECT_EQ(p.replaced, 0b11U);
+        if (p.replacement == ReplacementKind::spare_module) {
+            EXPECT_TRUE(p.reassembly.empty());
+        } else {
+            EXPECT_EQ(p.replacement, ReplacementKind::rebuilt);
+            EXPECT_EQ(p.reassembly, (Tree{{0b11, {0b01, 0b10}}}));
+        }
     }
-    EXPECT_EQ(plans[0].replacement, ReplacementKind::spare_module);
-    EXPECT_TRUE(plans[0].reassembly.empty());
-    EXPECT_EQ(plans[1].replacement, ReplacementKind::rebuilt);
-    EXPECT_EQ(plans[1].reassembly, (Tree{{0b11, {0b01, 0b10}}}));
+    EXPECT_EQ(whole, 2U);
     const RepairCounts c = repair_counts(m, 0, 0, true, kNoResources);
-    EXPECT_EQ(c.disassembly_trees, 1);
-    EXPECT_EQ(c.plans, 2);
-    EXPECT_EQ(c.sequences, 2);
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 3);
+    EXPECT_EQ(c.sequences, 3);
 }
 
 TEST(ReferenceRepair, ReassemblyNeedNotMirror) {

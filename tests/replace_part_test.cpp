@@ -133,15 +133,18 @@ TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
     EXPECT_NE(why.find("torque"), std::string::npos) << why;
 }
 
-TEST(ReplacePart, ModulesStopAtSparedSubassemblies) {
-    // Chain p0-p1-p2, all spared, with modules: the whole product is already a goal holding p1,
-    // so the one disassembly tree is empty and R is the product, rebuilt from spares (2 trees
-    // of the chain) or not a module.
+TEST(ReplacePart, ModulesMayStopAtSparedSubassemblies) {
+    // Chain p0-p1-p2, all spared, with modules: every piece holding p1 may be swapped whole
+    // (rebuilt from spares) or opened further (DESIGN §4). Disassembly trees: the empty one
+    // (R the product); {p0} off, then {p1 p2} kept or split; {p2} off, then {p0 p1} kept or
+    // split: 1 + 2 + 2 = 5. Every one of them ends with p0, p1 and p2 apart on the bench
+    // (rebuilt pieces go back as their single parts), and the chain goes back together in 2
+    // ways of one order each: 10 plans, 10 sequences.
     const Loaded p(testing::contact_product(3, {{0, 1}, {1, 2}}, R"(, "spares": ["p0", "p1", "p2"])"));
     const RepairCounts c = repair(p, "p1", true);
-    EXPECT_EQ(c.disassembly_trees, 1);
-    EXPECT_EQ(c.plans, 2);
-    EXPECT_EQ(c.sequences, 2);
+    EXPECT_EQ(c.disassembly_trees, 5);
+    EXPECT_EQ(c.plans, 10);
+    EXPECT_EQ(c.sequences, 10);
 }
 
 }  // namespace

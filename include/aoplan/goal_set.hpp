@@ -10,10 +10,14 @@
 
 namespace aoplan {
 
+// `is_goal`: a tree must end there (SOLVE-ASSEMBLY's goal nodes, never expanded).
+// `may_stop`: an optional goal, asked only of nodes that are not goals: a tree may end there
+// or go on through its hyperarcs (DESIGN §4's spared pieces and modules with --modules).
 class GoalSet {
 public:
     virtual ~GoalSet() = default;
     [[nodiscard]] virtual bool is_goal(const PartSet& s) const = 0;
+    [[nodiscard]] virtual bool may_stop(const PartSet&) const { return false; }
 };
 
 // Full plans: every single part.
@@ -39,9 +43,9 @@ struct Consumable {
     PartSet touching;
 };
 
-// Disassembly for repair: each single part and every subassembly without a damaged part; with
-// modules also every subassembly holding one whose parts are all spared, and every spare module
-// holding one. Damaged: the faulty parts, and the consumables a disassembly has separated from a
+// Disassembly for repair: goals are each single part and every subassembly without a damaged
+// part; with modules every subassembly holding one whose parts are all spared, and every spare
+// module holding one, are optional goals. Damaged: the faulty parts, and the consumables a disassembly has separated from a
 // part they touch. Which consumables of a piece are destroyed depends on the piece alone (one
 // that touches a part outside the piece was separated from it on the way), so this stays a set
 // of goal nodes.
@@ -50,6 +54,7 @@ public:
     RepairGoals(PartSet faulty, PartSet spared, std::vector<PartSet> modules, bool use_modules,
                 std::vector<Consumable> consumables = {});
     [[nodiscard]] bool is_goal(const PartSet& s) const override;
+    [[nodiscard]] bool may_stop(const PartSet& s) const override;
     // The parts of piece s that must be replaced.
     [[nodiscard]] PartSet damaged(const PartSet& s) const;
 

@@ -18,10 +18,14 @@ public:
     [[nodiscard]] AndOrGraph& graph() { return graph_; }
     [[nodiscard]] const AndOrGraph& graph() const { return graph_; }
 
+    // A tree must end at n (GoalSet::is_goal).
     [[nodiscard]] bool is_goal(NodeId n);
+    // A tree may end at n or go on through it (GoalSet::may_stop of a node that is no goal).
+    [[nodiscard]] bool may_stop(NodeId n);
     // Has a solution tree. Goal nodes are never expanded.
     [[nodiscard]] bool solvable(NodeId n);
-    // The hyperarcs of a non-goal node whose two halves are both solvable.
+    // The hyperarcs of a non-goal node (optional goals included) whose two halves are both
+    // solvable.
     [[nodiscard]] std::vector<std::size_t> solvable_arcs(NodeId n);
 
 private:
@@ -31,6 +35,7 @@ private:
     AndOrGraph& graph_;
     const GoalSet& goals_;
     std::vector<std::uint8_t> goal_;
+    std::vector<std::uint8_t> may_stop_;
     std::vector<std::uint8_t> solvable_;
 };
 

@@ -25,6 +25,7 @@ public:
 private:
     struct Cursor;
     void start(Cursor& c);
+    bool start_arcs(Cursor& c);
     bool advance(Cursor& c);
     bool next_solvable_arc(Cursor& c);
     void emit(const Cursor& c, SolutionTree& tree) const;

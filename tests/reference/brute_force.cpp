@@ -328,24 +328,28 @@ public:
         return it->second;
     }
 
-    // SOLVE-ASSEMBLY: every solution tree of node s for the goal predicate.
-    std::vector<Tree> solve(Mask s, const std::function<bool(Mask)>& goal) {
+    // SOLVE-ASSEMBLY: every solution tree of node s for the goal predicate; a node for which
+    // `optional` holds (and `goal` does not) has its trivial tree and the trees through its
+    // tasks (DESIGN §4: with --modules a spared piece may end the tree or be opened further).
+    std::vector<Tree> solve(Mask s, const std::function<bool(Mask)>& goal,
+                            const std::function<bool(Mask)>& optional = [](Mask) { return false; }) {
         std::map<Mask, std::vector<Tree>> memo;
-        return solve(s, goal, memo);
+        return solve(s, goal, optional, memo);
     }
 
 private:
-    // The trees of s, remembered in `memo` for this goal predicate (std::map keeps references valid).
-    const std::vector<Tree>& solve(Mask s, const std::function<bool(Mask)>& goal,
+    // The trees of s, remembered in `memo` for these predicates (std::map keeps references valid).
+    const std::vector<Tree>& solve(Mask s, const std::function<bool(Mask)>& goal, const std::function<bool(Mask)>& optional,
                                    std::map<Mask, std::vector<Tree>>& memo) {
         if (auto it = memo.find(s); it != memo.end()) return it->second;
         std::vector<Tree> out;
         if (goal(s)) {
             out.emplace_back();  // the trivial tree {s}
         } else {
+            if (optional(s)) out.emplace_back();
             for (const auto& [a, b] : tasks(s)) {
-                const std::vector<Tree>& left = solve(a, goal, memo);
-                const std::vector<Tree>& right = solve(b, goal, memo);
+                const std::vector<Tree>& left = solve(a, goal, optional, memo);
+                const std::vector<Tree>& right = solve(b, goal, optional, memo);
                 for (const Tree& l : left) {
                     for (const Tree& r : right) {
                         Tree t = l;
@@ -497,13 +501,11 @@ struct RepairSetting {
     // Disassembly goal nodes: DESIGN §4 for one faulty part, the header's generalisation for several.
     bool disassembly_goal(Mask s) const {
         if (std::popcount(s) == 1 && (s & faulty) != 0) return true;  // a faulty part alone
-        if ((s & faulty) == 0) return true;                           // holds no faulty part
-        if (use_modules) {
-            if ((s & ~spared) == 0) return true;  // holds a faulty part, every part spared
-            if (is_spare_module(s)) return true;  // a spare module holding a faulty part
-        }
-        return false;
+        return (s & faulty) == 0;                                     // holds no faulty part
     }
+    // Optional goals (DESIGN §4 as changed): with modules, a piece holding a faulty part whose
+    // parts are all spared, or that is a spare module, may end the tree or be opened further.
+    bool optional_goal(Mask s) const { return use_modules && ((s & ~spared) == 0 || is_spare_module(s)); }
 
     // The replacement options of a tip holding faulty parts.
     std::vector<ReplacementKind> options(Mask r) const {
@@ -562,7 +564,7 @@ std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool mod
     const Mask root = whole_product(m);
     Graph dis(m, Mode::disassembly, resources);
     Graph as(m, Mode::assembly, resources);
-    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); });
+    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); }, [&](Mask s) { return rs.optional_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
     for (const Tree& dt : dtrees) {
         const auto [chain, r] = chain_of(dt, root, part_bit(faulty));
@@ -604,7 +606,8 @@ std::vector<Tree> disassembly_trees(const Model& m, PartIndex faulty, Mask extra
                                     const std::optional<Resources>& resources) {
     const RepairSetting rs = single_setting(m, faulty, extra_spares_mask, modules);
     Graph dis(m, Mode::disassembly, resources);
-    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); });
+    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); },
+                                         [&](Mask s) { return rs.optional_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
     return dtrees;
 }
@@ -645,7 +648,7 @@ std::size_t for_each_general_plan(const Model& m, Mask faulty, Mask extra, bool 
     const Mask root = whole_product(m);
     Graph dis(m, Mode::disassembly, resources);
     Graph as(m, Mode::assembly, resources);
-    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); });
+    std::vector<Tree> dtrees = dis.solve(root, [&](Mask s) { return rs.disassembly_goal(s); }, [&](Mask s) { return rs.optional_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
     for (const Tree& dt : dtrees) {
         const mpz_class dt_orders = linear_orders(dt, Mode::disassembly);
@@ -699,7 +702,8 @@ std::vector<Tree> disassembly_trees(const Model& m, FaultyParts faulty, Mask ext
                                     const std::optional<Resources>& resources) {
     const RepairSetting rs = setting(m, faulty.parts, extra_spares_mask, modules);
     Graph dis(m, Mode::disassembly, resources);
-    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); });
+    std::vector<Tree> dtrees = dis.solve(whole_product(m), [&](Mask s) { return rs.disassembly_goal(s); },
+                                         [&](Mask s) { return rs.optional_goal(s); });
     std::sort(dtrees.begin(), dtrees.end());
     return dtrees;
 }

@@ -171,8 +171,9 @@ struct RepairCounts {
 //
 // The generalisation of DESIGN §4 to a set F of faulty parts:
 // disassembly goal nodes are each faulty part alone and every subassembly holding no faulty
-// part; with modules also every subassembly holding a faulty part whose parts are all spared
-// (spares ∪ extra ∪ all faulty parts), and every spare module holding a faulty part.
+// part; with modules every subassembly holding a faulty part whose parts are all spared
+// (spares ∪ extra ∪ all faulty parts), and every spare module holding a faulty part, are
+// optional goals: a tree may end there or split them further (DESIGN §4).
 // Disassembly trees are solution trees of the root in disassembly mode with those goals (now
 // real trees, not chains). Tips holding no faulty part are the removed pieces; tips holding
 // faulty parts are the pieces R1..Rm to replace. Each Ri gets a replacement option as in
