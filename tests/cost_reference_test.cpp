@@ -440,38 +440,41 @@ TEST(MultiFault, CompleteFourWithTwoFaultyParts) {
 }
 
 TEST(MultiFault, CompleteFourWithTwoFaultyPartsAndAModule) {
-    // As above with --modules and a spare module {p0 p1}. Spared: {p0 p1} (the faulty parts),
-    // so {p0 p1} is a goal, and a spare module: two options, the module (reassembly goal {p0 p1})
-    // and rebuilt (goals p0 and p1). Still 15 disassembly trees (where {p0 p1} was split into
-    // p0 | p1, it now stops). Three of them have the tip {p0 p1}: {p0 p1} | {p2 p3};
-    // p2 | {p0 p1 p3} then p3 | {p0 p1}; p3 | {p0 p1 p2} then p2 | {p0 p1}. Rebuilt, they give
-    // the plans they gave before; the module adds k - 1 pieces' trees: 1, 3 and 3 plans, with
-    // 1, 3 and 3 orders. plans = 189 + 7 = 196, sequences = 261 + 7 = 268.
+    // As above with --modules and a spare module {p0 p1}. Spared: {p0 p1} (the faulty parts), so
+    // {p0 p1} is an optional goal, and a spare module: where a tree reaches {p0 p1} it may stop
+    // there, with two options, the module (reassembly goal {p0 p1}) and rebuilt (goals p0 and
+    // p1), or split it as before. Three of the 15 trees reach {p0 p1}: {p0 p1} | {p2 p3};
+    // p2 | {p0 p1 p3} then p3 | {p0 p1}; p3 | {p0 p1 p2} then p2 | {p0 p1}: 18 trees. Stopped
+    // and rebuilt, they give what they gave split: 3, 15 and 15 plans with 3, 18 and 18 orders;
+    // the module adds the trees of one piece fewer: 1, 3 and 3 plans, with 1, 3 and 3 orders.
+    // plans = 189 + 33 + 7 = 229, sequences = 261 + 39 + 7 = 307.
     const Model m = complete(4, R"(, "spare_modules": [["p0", "p1"]])");
     const RepairCounts c = repair_counts(m, FaultyParts{0b0011}, 0, true, kNoResources);
-    EXPECT_EQ(c.disassembly_trees, 15);
-    EXPECT_EQ(c.plans, 196);
-    EXPECT_EQ(c.sequences, 268);
-    std::size_t module_plans = 0;
+    EXPECT_EQ(c.disassembly_trees, 18);
+    EXPECT_EQ(c.plans, 229);
+    EXPECT_EQ(c.sequences, 307);
+    std::size_t module_plans = 0, whole_pieces = 0;
     for (const ReferenceRepairPlan& p : repair_plans(m, FaultyParts{0b0011}, 0, true, kNoResources)) {
         if (p.replaced_pieces.size() != 1) continue;
         EXPECT_EQ(p.replaced_pieces[0].first, 0b0011U);
         EXPECT_EQ(p.replaced, 0b0011U);  // one piece: the ordered form too
         EXPECT_FALSE(p.disassembly.empty());
         module_plans += p.replacement == ReplacementKind::spare_module ? 1 : 0;
+        ++whole_pieces;
     }
     EXPECT_EQ(module_plans, 7U);
+    EXPECT_EQ(whole_pieces, 40U);
     EXPECT_EQ(replacement_options(m, FaultyParts{0b0011}, 0, true, 0b0011),
               (std::vector<ReplacementKind>{ReplacementKind::spare_module, ReplacementKind::rebuilt}));
     EXPECT_EQ(replacement_options(m, FaultyParts{0b0011}, 0, true, 0b0001),
               (std::vector<ReplacementKind>{ReplacementKind::spare_part}));
     EXPECT_TRUE(replacement_options(m, FaultyParts{0b0011}, 0, false, 0b0011).empty());
-    // Without the module, {p0 p1} is still a goal (all spared) but only rebuilt: 189 plans, and
-    // 261 sequences ({p0 p1} never split: the trees lose a task but not an order).
+    // Without the module, {p0 p1} is still an optional goal (all spared) but only rebuilt: the
+    // same 18 trees, 189 + 33 = 222 plans and 261 + 39 = 300 sequences.
     const RepairCounts plain = repair_counts(complete(4), FaultyParts{0b0011}, 0, true, kNoResources);
-    EXPECT_EQ(plain.disassembly_trees, 15);
-    EXPECT_EQ(plain.plans, 189);
-    EXPECT_EQ(plain.sequences, 261);
+    EXPECT_EQ(plain.disassembly_trees, 18);
+    EXPECT_EQ(plain.plans, 222);
+    EXPECT_EQ(plain.sequences, 300);
 }
 
 TEST(MultiFault, EveryPartFaulty) {

@@ -142,27 +142,55 @@ std::string lamp(const std::string& stock) {
 }
 
 TEST(PhysicalSetup, TwoCellsOfOneTypeWithOneSpare) {
-    // Every part is spared (the faulty lamp, and the cells by type), so with modules the whole
-    // product is a goal: it is rebuilt from spares, from its three single parts (3 trees, each
-    // a chain of two joins). That takes two cells from stock.
+    // Every part is spared (the faulty lamp, and the cells by type), so with modules every piece
+    // holding the lamp may be rebuilt from spares or opened further. Disassembly trees: the
+    // empty one; {lamp} | {c1 c2}; {c2} off, then {lamp c1} kept or split; the same with c1: 6.
+    // Plans: the whole product rebuilt (3 reassembly trees of its single parts); {c1 c2} put
+    // back on the new lamp (1); 3 for each of the other four: 16, each of one order.
     const testing::Loaded two(lamp(R"(, "stock": {"AA-cell": 2})"));
     const PartSet lamp_part = PartSet::single(*two.model.find_part("lamp"));
     ReplacePart with_two(two.feasibility, repair_of(lamp_part, true));
     const RepairCounts c = with_two.count();
-    EXPECT_EQ(c.disassembly_trees, 1);
-    EXPECT_EQ(c.plans, 3);
-    EXPECT_EQ(c.sequences, 3);
-    // One spare cell (no stock: one per entry of spares) cannot rebuild it.
+    EXPECT_EQ(c.disassembly_trees, 6);
+    EXPECT_EQ(c.plans, 16);
+    EXPECT_EQ(c.sequences, 16);
+    // One spare cell (no stock: one per entry of spares) cannot rebuild the whole product,
+    // which takes both cells from stock: 3 plans fewer.
     const testing::Loaded one(lamp(""));
     ReplacePart with_one(one.feasibility, repair_of(lamp_part, true));
-    EXPECT_EQ(with_one.count().plans, 0);
-    EXPECT_EQ(with_one.why_no_plan(),
-              "lamp can be freed, but rebuilding {lamp c1 c2} from spares needs 2 of AA-cell, and the stock holds 1\n");
-    // A faulty cell never draws from stock: replacing c1 rebuilds... nothing but c1 itself
-    // without modules: DESIGN §8's repair of the complete three-part product, 3 trees, 7 plans.
+    EXPECT_EQ(with_one.count().disassembly_trees, 6);
+    EXPECT_EQ(with_one.count().plans, 13);
+    // A faulty cell never draws from stock: replacing c1 without modules is DESIGN §8's repair
+    // of the complete three-part product, 3 trees, 7 plans.
     ReplacePart cell(one.feasibility, repair_of(PartSet::single(*one.model.find_part("c1"))));
     EXPECT_EQ(cell.count().disassembly_trees, 3);
     EXPECT_EQ(cell.count().plans, 7);
+}
+
+TEST(PhysicalSetup, TwoConsumedCellsNeedTwoSpares) {
+    // Two cells clipped to a lamp, each touching only the lamp and destroyed when taken off it
+    // (consumable, of one type). Replacing the lamp takes both off: two cells from stock.
+    const auto clipped = [](const std::string& count) {
+        return R"({"parts": [{"id": "lamp"}, {"id": "c1", "type": "AA-cell", "consumable": true},
+                             {"id": "c2", "type": "AA-cell", "consumable": true}],
+                   "contacts": [{"parts": ["lamp", "c1"]}, {"parts": ["lamp", "c2"]}],
+                   "stock": {"AA-cell": )" +
+               count + "}}";
+    };
+    const testing::Loaded two(clipped("2"));
+    const PartSet lamp_part = PartSet::single(0);
+    // Disassembly: c1 then c2 or c2 then c1 off the lamp ({c1 c2} is no subassembly): 2 trees,
+    // each leaving three single parts that go back in 2 ways (the star's reassembly orders).
+    ReplacePart enough(two.feasibility, repair_of(lamp_part));
+    const RepairCounts c = enough.count();
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 4);
+    const testing::Loaded one(clipped("1"));
+    ReplacePart short_of_one(one.feasibility, repair_of(lamp_part));
+    EXPECT_EQ(short_of_one.count().plans, 0);
+    EXPECT_EQ(short_of_one.why_no_plan(),
+              "lamp can be freed, but replacing c2, replacing c1 needs 2 of AA-cell, and the stock holds 1\n");
+    EXPECT_FALSE(short_of_one.next_plan().has_value());
 }
 
 // A housing, a lid (faulty) and the seal between them: H - S - L. Separating the seal from
