@@ -124,6 +124,8 @@ ojson model_to_json(const Model& m) {
         for (const PartSet& s : m.unstable) us.push_back(ids(m, s));
         out["unstable"] = us;
     }
+    if (m.gravity) out["gravity"] = m.directions[*m.gravity].name;
+    if (m.fixture) out["fixture"] = m.parts[*m.fixture].id;
     if (!m.spares.empty()) out["spares"] = ids(m, m.spares);
     if (!m.spare_modules.empty()) {
         ojson ms = ojson::array();

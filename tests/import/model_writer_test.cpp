@@ -53,4 +53,30 @@ TEST(ModelWriter, MeshKeyAndCubeDirections) {
     EXPECT_EQ(model_text(m).find("directions"), std::string::npos);
 }
 
+TEST(ModelWriter, GravityAndFixtureSurviveARoundTrip) {
+    Model m;
+    m.directions = cube_directions();
+    m.opposite = opposites(m.directions);
+    m.parts.resize(3);
+    m.parts[0].id = "base";
+    m.parts[1].id = "lid";
+    m.parts[2].id = "pin";
+    m.contacts.push_back({0, 1, std::nullopt});
+    m.contacts.push_back({1, 2, std::nullopt});
+    EXPECT_EQ(model_text(m).find("gravity"), std::string::npos);
+    EXPECT_EQ(model_text(m).find("fixture"), std::string::npos);
+    m.gravity = *m.find_direction("-x-y");
+    m.fixture = 1;
+    const std::string text = model_text(m);
+    EXPECT_NE(text.find("\n  \"gravity\": \"-x-y\",\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n  \"fixture\": \"lid\"\n"), std::string::npos) << text;
+    // Reading sorts the direction names, so the index changes; the name must not.
+    const Model back = parse_model(text, "back.json");
+    ASSERT_TRUE(back.gravity.has_value());
+    ASSERT_TRUE(back.fixture.has_value());
+    EXPECT_EQ(back.directions[*back.gravity].name, "-x-y");
+    EXPECT_EQ(back.parts[*back.fixture].id, "lid");
+    EXPECT_EQ(model_text(back), model_text(parse_model(model_text(back), "again.json")));
+}
+
 }  // namespace
