@@ -32,6 +32,8 @@ struct ImportOptions {
     double tolerance = 0;
     int directions = 6;
     std::string name;
+    std::string gravity;
+    std::string fixture;
     std::string output;
 };
 
@@ -80,6 +82,8 @@ int run_import_meshes(const ImportOptions& o) {
     MeshImportOptions options;
     if (o.tolerance != 0) options.tolerance = o.tolerance;
     options.directions = o.directions;
+    options.gravity = o.gravity;
+    options.fixture = o.fixture;
     const std::vector<std::string> files = mesh_files(o.meshes);
     options.name = o.name.empty() ? fs::path(files.front()).parent_path().filename().string() : o.name;
     MeshImport result = import_mesh_files(files, options);
@@ -101,6 +105,16 @@ int run_import_meshes(const ImportOptions& o) {
                        r.tolerance_chosen ? " (chosen: 0.2% of the size; set it with --tolerance)" : "");
     out << fmt::format("  {} contacts, {} blocking entries, {} directions\n", r.contacts, r.blocking_entries,
                        result.model.directions.size());
+    const Model& m = result.model;
+    if (m.gravity || m.fixture) {
+        std::string setup;
+        if (m.gravity) setup = "gravity " + m.directions[*m.gravity].name;
+        if (m.fixture) {
+            setup += (setup.empty() ? "" : "; ") + fmt::format("fixture {}", m.parts[*m.fixture].id);
+            if (r.fixture_largest) setup += fmt::format(" (the largest bounding box: volume {:.6g})", r.fixture_volume);
+        }
+        out << "  " << setup << "\n";
+    }
     if (r.components.size() > 1) {
         out << fmt::format("  warning: the contact graph has {} components:", r.components.size());
         for (const auto& c : r.components) {
@@ -139,6 +153,8 @@ std::function<int()> add_import_commands(CLI::App& app) {
     meshes->add_option("--directions", o->directions, "6 (the axes) or 26 (with the diagonals)")
         ->check(CLI::IsMember({6, 26}));
     meshes->add_option("--name", o->name, "the model's name (default: the folder's name)");
+    meshes->add_option("--gravity", o->gravity, "the direction parts fall along, e.g. -y (written as the model's gravity)");
+    meshes->add_option("--fixture", o->fixture, "the clamped part: a part id (the file name), or largest (the largest bounding box)");
     meshes->add_option("-o,--output", o->output, "the model file to write (- for standard output)")->required();
 
     return [o, matrices, meshes]() -> int {

@@ -1,5 +1,6 @@
 #include "aoplan/import/mesh_import.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -38,6 +39,47 @@ bool boxes_can_meet(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, 
         if (t0 > t1) return false;
     }
     return true;
+}
+
+// The direction named by --gravity; throws InputError for a name not in the set.
+DirectionIndex gravity_direction(const std::vector<Direction>& directions, const std::string& name) {
+    std::string names;
+    for (DirectionIndex d = 0; d < directions.size(); ++d) {
+        if (directions[d].name == name) return d;
+        names += (names.empty() ? "" : " ") + directions[d].name;
+    }
+    throw InputError("command line", "--gravity", fmt::format("unknown direction \"{}\" (the directions are {})", name, names));
+}
+
+// Throws InputError unless --fixture names one of the ids, or is "largest".
+void check_fixture_name(const std::vector<std::string>& ids, const std::string& name) {
+    if (name == "largest" || std::find(ids.begin(), ids.end(), name) != ids.end()) return;
+    std::string list;
+    for (const std::string& id : ids) list += (list.empty() ? "" : " ") + id;
+    throw InputError("command line", "--fixture",
+                     fmt::format("unknown part \"{}\" (the parts are {}, or \"largest\"; a part's id is its mesh file's name "
+                                 "without the extension)", name, list));
+}
+
+// The part named by --fixture: an id, or "largest" (the largest bounding box by volume, the
+// first of equals); sets the report's fields for the latter.
+PartIndex fixture_part(const Model& m, const std::vector<TriangleMesh>& meshes, const std::string& name, MeshImportReport& report) {
+    if (const auto p = m.find_part(name)) return *p;
+    PartIndex best = 0;
+    double volume = -1;
+    for (PartIndex p = 0; p < meshes.size(); ++p) {
+        const double v = meshes[p].bounds().volume();
+        if (v > volume) best = p, volume = v;
+    }
+    report.fixture_largest = true;
+    report.fixture_volume = volume;
+    return best;
+}
+
+std::vector<std::string> stems(const std::vector<std::string>& files) {
+    std::vector<std::string> out;
+    for (const std::string& f : files) out.push_back(std::filesystem::path(f).stem().string());
+    return out;
 }
 
 std::vector<std::vector<std::string>> components(const Model& m) {
@@ -97,6 +139,13 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
         model.parts.push_back(std::move(part));
         meshes.push_back(std::move(p.mesh));
     }
+    if (!options.gravity.empty()) model.gravity = gravity_direction(model.directions, options.gravity);
+    if (!options.fixture.empty()) {
+        std::vector<std::string> all_ids;
+        for (const Part& p : model.parts) all_ids.push_back(p.id);
+        check_fixture_name(all_ids, options.fixture);
+        model.fixture = fixture_part(model, meshes, options.fixture, report);
+    }
     report.tolerance_chosen = !options.tolerance;
     report.tolerance = options.tolerance ? *options.tolerance : default_tolerance(report.size);
     const double tol = report.tolerance;
@@ -147,6 +196,9 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
 }
 
 MeshImport import_mesh_files(const std::vector<std::string>& files, const MeshImportOptions& options) {
+    // The set-up's names are checked before the files are read: a typo fails at once.
+    if (!options.gravity.empty()) (void)gravity_direction(direction_set(options.directions), options.gravity);
+    if (!options.fixture.empty()) check_fixture_name(stems(files), options.fixture);
     const Clock::time_point start = Clock::now();
     std::vector<PartMesh> parts;
     for (const std::string& f : files) parts.push_back({std::filesystem::path(f).stem().string(), f, read_mesh(f)});

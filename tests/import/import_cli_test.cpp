@@ -88,4 +88,40 @@ TEST_F(ImportCli, UnreadableOrEmptyMeshExitsTwo) {
     EXPECT_EQ(run("import-meshes " + good + " --tolerance -1 -o " + path("m.json")).status, 2);
 }
 
+TEST_F(ImportCli, MeshesWithGravityAndFixture) {
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/base.obj")), b(path("parts/top.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({0, 0, 0}, {2, 2, 1}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 1}, {1, 1, 1.5}));
+    }
+    Outcome r = run("import-meshes " + path("parts") + " --gravity -z --fixture top -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  gravity -z; fixture top\n"), std::string::npos) << r.out;
+    aoplan::Model m = aoplan::load_model(path("m.json"));
+    ASSERT_TRUE(m.gravity && m.fixture);
+    EXPECT_EQ(m.directions[*m.gravity].name, "-z");
+    EXPECT_EQ(m.parts[*m.fixture].id, "top");
+    // largest: base's box is 2 x 2 x 1, top's 1 x 1 x 0.5.
+    r = run("import-meshes " + path("parts") + " --fixture largest -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  fixture base (the largest bounding box: volume 4)\n"), std::string::npos) << r.out;
+    m = aoplan::load_model(path("m.json"));
+    EXPECT_FALSE(m.gravity.has_value());
+    ASSERT_TRUE(m.fixture.has_value());
+    EXPECT_EQ(m.parts[*m.fixture].id, "base");
+    // Unknown names: usage errors, exit 2, and no model written.
+    fs::remove(path("m.json"));
+    r = run("import-meshes " + path("parts") + " --gravity down -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--gravity: unknown direction \"down\" (the directions are +x -x +y -y +z -z)"), std::string::npos) << r.err;
+    r = run("import-meshes " + path("parts") + " --directions 26 --gravity -x-y -o " + path("m.json"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    fs::remove(path("m.json"));
+    r = run("import-meshes " + path("parts") + " --fixture base.obj -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--fixture: unknown part \"base.obj\" (the parts are base top, or \"largest\""), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("m.json")));
+}
+
 }  // namespace

@@ -160,4 +160,60 @@ TEST(MeshImport, ReportsComponentsOfTheContactGraph) {
     EXPECT_EQ(r.report.components, (std::vector<Strings>{{"a"}, {"b"}}));
 }
 
+TEST(MeshImport, GravityAndFixtureAreWritten) {
+    auto stack = [] { return std::vector{part("base", {{V(0, 0, 0), V(1, 1, 1)}}), part("top", {{V(0, 0, 1), V(1, 1, 2)}})}; };
+    import::MeshImportOptions o;
+    o.tolerance = 0.05;
+    o.gravity = "-z";
+    o.fixture = "base";
+    const auto r = import::import_meshes(stack(), o);
+    ASSERT_TRUE(r.model.gravity && r.model.fixture);
+    EXPECT_EQ(r.model.directions[*r.model.gravity].name, "-z");
+    EXPECT_EQ(r.model.parts[*r.model.fixture].id, "base");
+    EXPECT_FALSE(r.report.fixture_largest);
+    // Neither given: neither set.
+    const auto plain = run(stack());
+    EXPECT_FALSE(plain.model.gravity || plain.model.fixture);
+    // Unknown names are input errors that say what there is.
+    o.gravity = "+w";
+    try {
+        (void)import::import_meshes(stack(), o);
+        ADD_FAILURE() << "no error for --gravity +w";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "command line: --gravity: unknown direction \"+w\" (the directions are +x -x +y -y +z -z)");
+    }
+    o.gravity = "-z";
+    o.fixture = "bottom";
+    try {
+        (void)import::import_meshes(stack(), o);
+        ADD_FAILURE() << "no error for --fixture bottom";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--fixture: unknown part \"bottom\" (the parts are base top, or \"largest\""), std::string::npos) << e.what();
+    }
+}
+
+TEST(MeshImport, LargestFixtureHasTheLargestBoundingBox) {
+    // Bounding-box volumes: cube 1; slab 3 x 0.5 x 0.5 = 0.75; the two small cubes of "far",
+    // (0, 0, 1)-(0.2, 0.2, 1.2) and (3, 3, 1.5)-(3.2, 3.2, 1.7), 3.2 x 3.2 x 0.7 = 7.168,
+    // though their own volume is only 0.016.
+    const auto parts = [] {
+        return std::vector{part("cube", {{V(0, 0, 0), V(1, 1, 1)}}), part("slab", {{V(0, 0, 1), V(3, 0.5, 1.5)}}),
+                           part("far", {{V(0, 0, 1), V(0.2, 0.2, 1.2)}, {V(3, 3, 1.5), V(3.2, 3.2, 1.7)}})};
+    };
+    import::MeshImportOptions o;
+    o.tolerance = 0.05;
+    o.fixture = "largest";
+    const auto r = import::import_meshes(parts(), o);
+    ASSERT_TRUE(r.model.fixture.has_value());
+    EXPECT_EQ(r.model.parts[*r.model.fixture].id, "far");
+    EXPECT_TRUE(r.report.fixture_largest);
+    EXPECT_NEAR(r.report.fixture_volume, 7.168, 1e-12);
+    // A part called "largest" is meant by its id.
+    auto named = parts();
+    named[0].id = "largest";
+    const auto byid = import::import_meshes(named, o);
+    EXPECT_EQ(byid.model.parts[*byid.model.fixture].id, "largest");
+    EXPECT_FALSE(byid.report.fixture_largest);
+}
+
 }  // namespace

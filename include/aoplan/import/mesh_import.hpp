@@ -16,6 +16,11 @@ struct MeshImportOptions {
     std::optional<double> tolerance;  // default: default_tolerance() of the model's size
     int directions = 6;               // 6 or 26
     std::string name;                 // the model's name
+    // The physical set-up (DESIGN §11), written into the model when given: a direction name of
+    // the set, and a part id or "largest" (the part whose mesh has the largest axis-aligned
+    // bounding box by volume; a part whose id is "largest" is meant by its id).
+    std::string gravity;
+    std::string fixture;
     std::size_t max_rays = std::size_t{1} << 22;  // per pair and direction (see SweepSettings)
 };
 
@@ -35,6 +40,8 @@ struct MeshImportReport {
     std::size_t contacts = 0;
     std::size_t blocking_entries = 0;
     std::size_t pair_tests = 0;           // (pair, direction) sweeps actually rasterized
+    bool fixture_largest = false;         // the fixture was chosen as the largest part
+    double fixture_volume = 0;            // its bounding-box volume, when so chosen
     double read_seconds = 0;
     double contact_seconds = 0;
     double blocking_seconds = 0;
