@@ -79,6 +79,7 @@ find_package(assimp REQUIRED)
 add_library(aoplan_import
   src/import/csv_matrix.cpp
   src/import/direction_set.cpp
+  src/import/inside_test.cpp
   src/import/interference_matrices.cpp
   src/import/mesh_import.cpp
   src/import/mesh_reader.cpp

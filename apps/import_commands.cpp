@@ -126,6 +126,9 @@ int run_import_meshes(const ImportOptions& o) {
     }
     out << fmt::format("  time {:.3f} s: reading {:.3f} s, contacts {:.3f} s, blocking {:.3f} s ({} pair sweeps)\n",
                        r.total_seconds(), r.read_seconds, r.contact_seconds, r.blocking_seconds, r.pair_tests);
+    // Warnings go to standard error, after the summary: the model is written all the same.
+    out.flush();
+    for (const std::string& line : overlap_warnings(r)) std::cerr << line << "\n";
     return 0;
 }
 

@@ -100,6 +100,23 @@ std::vector<std::vector<std::string>> components(const Model& m) {
 
 }  // namespace
 
+std::vector<std::string> overlap_warnings(const MeshImportReport& report, std::size_t max_pairs) {
+    std::vector<std::string> out;
+    const std::size_t n = report.overlaps.size();
+    if (n == 0) return out;
+    out.push_back(fmt::format("warning: {} of parts {} by more than the tolerance {:.6g} (meshes not in assembled pose, "
+                              "or at different scales?); the blocking computed there is not to be trusted:",
+                              n == 1 ? std::string("1 pair") : fmt::format("{} pairs", n), n == 1 ? "overlaps" : "overlap",
+                              report.tolerance));
+    for (std::size_t k = 0; k < std::min(n, max_pairs); ++k) {
+        const PartOverlap& o = report.overlaps[k];
+        out.push_back(fmt::format("  {} and {} overlap by at least {:.3g}, at ({:.6g}, {:.6g}, {:.6g})", o.first, o.second, o.depth,
+                                  o.point[0], o.point[1], o.point[2]));
+    }
+    if (n > max_pairs) out.push_back(fmt::format("  and {} more {}", n - max_pairs, n - max_pairs == 1 ? "pair" : "pairs"));
+    return out;
+}
+
 double default_tolerance(double size) { return size > 0 ? 0.002 * size : 1e-6; }
 
 MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& options) {
@@ -153,6 +170,8 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
     const std::size_t n = meshes.size();
     std::vector<char> touching(n * n, 0);
     for (const SurfaceProximity& p : near_pairs(meshes, tol)) touching[p.first * n + p.second] = 1;
+    for (const SurfaceOverlap& o : deep_overlaps(meshes, tol))
+        report.overlaps.push_back({model.parts[o.first].id, model.parts[o.second].id, o.depth, {o.point.x(), o.point.y(), o.point.z()}});
     report.contact_seconds = seconds_since(contacts_start);
 
     // blocked[d][i * n + j]: i translated along d collides with j.

@@ -1,8 +1,10 @@
 // Real furniture (../shared/data/ikea, IKEA-Manuals-at-Work, CC-BY-4.0): a few small pieces,
-// imported and checked where the answer is known. The full table of all pieces is made by
+// imported and checked where the answer is known, and warned about where they overlap. The full table of all pieces is made by
 // scripts/ikea-table (docs/IMPORT.md).
 
 #include <filesystem>
+#include <set>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +39,8 @@ TEST(Ikea, LackTableTopLiftsOffItsLegs) {
     }
     // The top cannot drop through the shelf below it.
     EXPECT_TRUE(blocked(m, "00", "01", "-y"));
+    // The meshes are in assembled pose: nothing overlaps.
+    EXPECT_TRUE(r.report.overlaps.empty()) << import::overlap_warnings(r.report).front();
     EXPECT_GT(disassembly_counts(m).trees, 0);
 }
 
@@ -47,8 +51,32 @@ TEST(Ikea, SmallPiecesAreConnectedAndCanBeTakenApart) {
         const auto r = load(piece);
         EXPECT_EQ(r.report.components.size(), 1u);
         EXPECT_GT(r.report.contacts, 0u);
+        EXPECT_TRUE(r.report.overlaps.empty()) << import::overlap_warnings(r.report).front();
         EXPECT_GT(disassembly_counts(r.model).trees, 0);
     }
+}
+
+TEST(Ikea, OverlapsAreFoundWhereTheMeshesInterpenetrate) {
+    if (!have_data()) GTEST_SKIP() << "no " << AOPLAN_IKEA_DIR;
+    // Bench/silveran: a corner of part 03's surface is 7.6 mm inside part 02, a closed mesh,
+    // at the default tolerance of 4 mm (an independent check: the distance from that point to
+    // each of 02's triangles).
+    const auto r = load("Bench/silveran");
+    ASSERT_EQ(r.report.overlaps.size(), 1u);
+    const import::PartOverlap& o = r.report.overlaps[0];
+    EXPECT_EQ(o.first, "02");
+    EXPECT_EQ(o.second, "03");
+    EXPECT_NEAR(o.depth, 0.00762, 1e-5);
+    // Lowered by 5 cm (more than half its thickness of 8.9 cm), LACK's top sinks into its four
+    // legs, and each of those pairs is found.
+    auto parts = std::vector<import::PartMesh>{};
+    for (const std::string& f : import::mesh_files({std::string(AOPLAN_IKEA_DIR) + "/Table/lack"}))
+        parts.push_back({std::filesystem::path(f).stem().string(), f, import::read_mesh(f)});
+    for (Eigen::Vector3d& v : parts[0].mesh.vertices) v.y() -= 0.05;
+    const auto sunk = import::import_meshes(std::move(parts), import::MeshImportOptions{});
+    std::set<std::pair<std::string, std::string>> pairs;
+    for (const auto& p : sunk.report.overlaps) pairs.insert({p.first, p.second});
+    for (const char* leg : {"02", "03", "04", "05"}) EXPECT_EQ(pairs.count({"00", leg}), 1u) << leg;
 }
 
 }  // namespace

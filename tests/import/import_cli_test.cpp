@@ -124,4 +124,27 @@ TEST_F(ImportCli, MeshesWithGravityAndFixture) {
     EXPECT_FALSE(fs::exists(path("m.json")));
 }
 
+TEST_F(ImportCli, OverlappingMeshesWarnOnStandardError) {
+    // Two meshes each about its own origin: the cube and the slab overlap by 0.5 + 0.1 at the
+    // origin (the middle of both), far more than the tolerance.
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/cube.obj")), b(path("parts/slab.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({-2, -2, -0.1}, {2, 2, 0.1}));
+    }
+    const Outcome r = run("import-meshes " + path("parts") + " --tolerance 0.01 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;  // a warning: the model is written all the same
+    EXPECT_EQ(r.err,
+              "warning: 1 pair of parts overlaps by more than the tolerance 0.01 (meshes not in assembled pose, or at different "
+              "scales?); the blocking computed there is not to be trusted:\n"
+              "  cube and slab overlap by at least 0.6, at (0, 0, 0)\n");
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+    EXPECT_EQ(aoplan::load_model(path("m.json")).part_count(), 2u);
+    // With the model on standard output the summary is on standard error too, and the warning after it.
+    const Outcome piped = run("import-meshes " + path("parts") + " --tolerance 0.01 -o -");
+    ASSERT_EQ(piped.status, 0) << piped.err;
+    EXPECT_NE(piped.err.find(" pair sweeps)\nwarning: 1 pair of parts overlaps"), std::string::npos) << piped.err;
+}
+
 }  // namespace

@@ -1,6 +1,6 @@
 // Random arrangements of axis-aligned boxes in contact: the imported blocking relation and
 // contacts must equal, exactly, what the box coordinates say (geometry.hpp's reference), along
-// the six axes and along all 26 directions.
+// the six axes and along all 26 directions; and no pair is said to overlap.
 
 #include <random>
 
@@ -56,7 +56,10 @@ void compare(std::uint32_t seed, int directions) {
     import::MeshImportOptions o;
     o.tolerance = 0.1;
     o.directions = directions;
-    const Model m = import::import_meshes(std::move(parts), o).model;
+    const import::MeshImport r = import::import_meshes(std::move(parts), o);
+    const Model& m = r.model;
+    // Touching boxes never overlap.
+    EXPECT_TRUE(r.report.overlaps.empty()) << "seed " << seed << ": " << r.report.overlaps.size() << " overlapping pairs";
     const auto rel = import::blocking_relation(m);
     const std::size_t n = boxes.size();
     for (std::size_t i = 0; i < n; ++i)

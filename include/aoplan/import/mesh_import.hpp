@@ -3,6 +3,7 @@
 // the tolerance, and for every ordered pair and direction whether translating the one part all
 // the way out collides with the other. docs/IMPORT.md describes the method.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,15 @@ struct PartMesh {
     TriangleMesh mesh;
 };
 
+// Two parts that overlap by more than the tolerance: no translation shorter than `depth`
+// separates them, as `point` shows (SurfaceOverlap in surface_distance.hpp).
+struct PartOverlap {
+    std::string first;
+    std::string second;
+    double depth = 0;
+    std::array<double, 3> point{};
+};
+
 struct MeshImportReport {
     std::size_t parts = 0;
     std::size_t triangles = 0;            // after dropping degenerate ones
@@ -47,6 +57,9 @@ struct MeshImportReport {
     double blocking_seconds = 0;
     // The parts in each connected component of the contact graph (one when connected).
     std::vector<std::vector<std::string>> components;
+    // Pairs that overlap by more than the tolerance, the deepest first: the meshes are not in
+    // assembled pose, or not at one scale, or really interpenetrate.
+    std::vector<PartOverlap> overlaps;
     [[nodiscard]] double total_seconds() const { return read_seconds + contact_seconds + blocking_seconds; }
 };
 
@@ -54,6 +67,10 @@ struct MeshImport {
     Model model;
     MeshImportReport report;
 };
+
+// The warnings about overlapping pairs, one a line (none when there are none): a line saying how
+// many pairs overlap, then one per pair, the deepest `max_pairs`, then how many more there are.
+[[nodiscard]] std::vector<std::string> overlap_warnings(const MeshImportReport& report, std::size_t max_pairs = 10);
 
 // The tolerance used when none is given: 0.2% of the diagonal of the model's bounding box.
 [[nodiscard]] double default_tolerance(double size);
