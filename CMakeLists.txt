@@ -84,6 +84,7 @@ add_library(aoplan_import
   src/import/mesh_import.cpp
   src/import/mesh_reader.cpp
   src/import/model_writer.cpp
+  src/import/pose_file.cpp
   src/import/surface_distance.cpp
   src/import/sweep_raster.cpp
   src/import/triangle_mesh.cpp

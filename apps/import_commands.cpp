@@ -15,6 +15,7 @@
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/model_writer.hpp"
+#include "aoplan/import/pose_file.hpp"
 #include "aoplan/io/model_loader.hpp"
 
 namespace {
@@ -84,6 +85,7 @@ int run_import_meshes(const ImportOptions& o) {
     options.directions = o.directions;
     options.gravity = o.gravity;
     options.fixture = o.fixture;
+    options.poses = directory_pose_files(o.meshes);
     const std::vector<std::string> files = mesh_files(o.meshes);
     options.name = o.name.empty() ? fs::path(files.front()).parent_path().filename().string() : o.name;
     MeshImport result = import_mesh_files(files, options);
@@ -105,6 +107,11 @@ int run_import_meshes(const ImportOptions& o) {
                        r.tolerance_chosen ? " (chosen: 0.2% of the size; set it with --tolerance)" : "");
     out << fmt::format("  {} contacts, {} blocking entries, {} directions\n", r.contacts, r.blocking_entries,
                        result.model.directions.size());
+    if (!options.poses.empty()) {
+        std::string files;
+        for (const PoseFile& f : options.poses) files += (files.empty() ? "" : ", ") + f.file;
+        out << fmt::format("  poses of {} {} from {}\n", r.posed_parts, r.posed_parts == 1 ? "part" : "parts", files);
+    }
     const Model& m = result.model;
     if (m.gravity || m.fixture) {
         std::string setup;

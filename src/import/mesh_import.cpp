@@ -13,6 +13,7 @@
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/surface_distance.hpp"
 #include "aoplan/import/sweep_raster.hpp"
+#include "io/json_reader.hpp"
 
 namespace aoplan::import {
 namespace {
@@ -76,6 +77,27 @@ PartIndex fixture_part(const Model& m, const std::vector<TriangleMesh>& meshes, 
     return best;
 }
 
+// Moves the meshes that the pose files name; returns how many. A pose for no part, or two for
+// one, is an error.
+std::size_t apply_poses(std::vector<PartMesh>& parts, const std::vector<PoseFile>& files) {
+    std::map<std::string, std::string> posed;  // part id -> the file that posed it
+    for (const PoseFile& f : files)
+        for (const auto& [id, pose] : f.poses) {
+            const auto part = std::find_if(parts.begin(), parts.end(), [&](const PartMesh& p) { return p.id == id; });
+            std::string at = "/";  // not "/" + ...: GCC 12 warns wrongly (-Wrestrict) on that
+            at += io::escape_pointer_token(id);
+            if (part == parts.end()) {
+                std::string list;
+                for (const PartMesh& p : parts) list += (list.empty() ? "" : " ") + p.id;
+                throw InputError(f.file, at, fmt::format("no mesh gives the part \"{}\" (the parts are {})", id, list));
+            }
+            if (!posed.emplace(id, f.file).second)
+                throw InputError(f.file, at, fmt::format("the part \"{}\" has a pose in {} already", id, posed[id]));
+            apply_pose(pose, part->mesh);
+        }
+    return posed.size();
+}
+
 std::vector<std::string> stems(const std::vector<std::string>& files) {
     std::vector<std::string> out;
     for (const std::string& f : files) out.push_back(std::filesystem::path(f).stem().string());
@@ -132,13 +154,14 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
 
     const Clock::time_point contacts_start = Clock::now();
     std::set<std::string> ids;
-    Eigen::AlignedBox3d all;
     for (PartMesh& p : parts) {
         if (p.id.empty()) throw InputError(p.file, "", "a part needs a non-empty id (the file name)");
         if (!ids.insert(p.id).second)
             throw InputError(p.file, "", fmt::format("two meshes give the part id \"{}\": ids come from file names without the extension", p.id));
-        all.extend(p.mesh.bounds());
     }
+    report.posed_parts = apply_poses(parts, options.poses);
+    Eigen::AlignedBox3d all;
+    for (const PartMesh& p : parts) all.extend(p.mesh.bounds());
     report.parts = parts.size();
     report.size = all.isEmpty() ? 0.0 : all.diagonal().norm();
     const double min_area = 1e-14 * report.size * report.size;

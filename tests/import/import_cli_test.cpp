@@ -147,4 +147,29 @@ TEST_F(ImportCli, OverlappingMeshesWarnOnStandardError) {
     EXPECT_NE(piped.err.find(" pair sweeps)\nwarning: 1 pair of parts overlaps"), std::string::npos) << piped.err;
 }
 
+TEST_F(ImportCli, PoseFileOfTheFolderPlacesTheMeshes) {
+    // b.obj in its own frame overlaps a.obj; the folder's config.json (ASAP's format) turns it a
+    // quarter about z and lifts it onto a's top face (see pose_file_test).
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/a.obj")), b(path("parts/b.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({0, 0, 0}, {1, 2, 1}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 0}, {2, 1, 1}));
+    }
+    write("parts/config.json", R"({"b": {"initial_state": [5, 5, 0], "final_state": [1, 0, 1, 0, 0, 1.5707963267948966]}})");
+    Outcome r = run("import-meshes " + path("parts") + " --tolerance 0.02 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  poses of 1 part from " + path("parts") + "/config.json\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 contacts, 0 blocking entries"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "");
+    // The meshes named on the command line are not posed: the folder's file is not looked at.
+    r = run("import-meshes " + path("parts/a.obj") + " " + path("parts/b.obj") + " --tolerance 0.02 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: 1 pair of parts overlaps"), std::string::npos) << r.err;
+    write("parts/config.json", R"({"c": {"final_state": [0, 0, 0]}})");
+    r = run("import-meshes " + path("parts") + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("config.json: /c: no mesh gives the part \"c\" (the parts are a b)"), std::string::npos) << r.err;
+}
+
 }  // namespace

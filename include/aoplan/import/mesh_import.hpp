@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "aoplan/import/pose_file.hpp"
 #include "aoplan/import/triangle_mesh.hpp"
 #include "aoplan/model.hpp"
 
@@ -22,6 +23,8 @@ struct MeshImportOptions {
     // bounding box by volume; a part whose id is "largest" is meant by its id).
     std::string gravity;
     std::string fixture;
+    // Poses applied to the parts' meshes before anything else (an ASAP config.json; pose_file.hpp).
+    std::vector<PoseFile> poses;
     std::size_t max_rays = std::size_t{1} << 22;  // per pair and direction (see SweepSettings)
 };
 
@@ -50,6 +53,7 @@ struct MeshImportReport {
     std::size_t contacts = 0;
     std::size_t blocking_entries = 0;
     std::size_t pair_tests = 0;           // (pair, direction) sweeps actually rasterized
+    std::size_t posed_parts = 0;          // meshes moved by a pose file
     bool fixture_largest = false;         // the fixture was chosen as the largest part
     double fixture_volume = 0;            // its bounding-box volume, when so chosen
     double read_seconds = 0;
