@@ -79,10 +79,12 @@ find_package(assimp REQUIRED)
 add_library(aoplan_import
   src/import/csv_matrix.cpp
   src/import/direction_set.cpp
+  src/import/inside_test.cpp
   src/import/interference_matrices.cpp
   src/import/mesh_import.cpp
   src/import/mesh_reader.cpp
   src/import/model_writer.cpp
+  src/import/pose_file.cpp
   src/import/surface_distance.cpp
   src/import/sweep_raster.cpp
   src/import/triangle_mesh.cpp

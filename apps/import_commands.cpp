@@ -15,6 +15,7 @@
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/model_writer.hpp"
+#include "aoplan/import/pose_file.hpp"
 #include "aoplan/io/model_loader.hpp"
 
 namespace {
@@ -32,6 +33,8 @@ struct ImportOptions {
     double tolerance = 0;
     int directions = 6;
     std::string name;
+    std::string gravity;
+    std::string fixture;
     std::string output;
 };
 
@@ -80,6 +83,9 @@ int run_import_meshes(const ImportOptions& o) {
     MeshImportOptions options;
     if (o.tolerance != 0) options.tolerance = o.tolerance;
     options.directions = o.directions;
+    options.gravity = o.gravity;
+    options.fixture = o.fixture;
+    options.poses = directory_pose_files(o.meshes);
     const std::vector<std::string> files = mesh_files(o.meshes);
     options.name = o.name.empty() ? fs::path(files.front()).parent_path().filename().string() : o.name;
     MeshImport result = import_mesh_files(files, options);
@@ -101,6 +107,21 @@ int run_import_meshes(const ImportOptions& o) {
                        r.tolerance_chosen ? " (chosen: 0.2% of the size; set it with --tolerance)" : "");
     out << fmt::format("  {} contacts, {} blocking entries, {} directions\n", r.contacts, r.blocking_entries,
                        result.model.directions.size());
+    if (!options.poses.empty()) {
+        std::string files;
+        for (const PoseFile& f : options.poses) files += (files.empty() ? "" : ", ") + f.file;
+        out << fmt::format("  poses of {} {} from {}\n", r.posed_parts, r.posed_parts == 1 ? "part" : "parts", files);
+    }
+    const Model& m = result.model;
+    if (m.gravity || m.fixture) {
+        std::string setup;
+        if (m.gravity) setup = "gravity " + m.directions[*m.gravity].name;
+        if (m.fixture) {
+            setup += (setup.empty() ? "" : "; ") + fmt::format("fixture {}", m.parts[*m.fixture].id);
+            if (r.fixture_largest) setup += fmt::format(" (the largest bounding box: volume {:.6g})", r.fixture_volume);
+        }
+        out << "  " << setup << "\n";
+    }
     if (r.components.size() > 1) {
         out << fmt::format("  warning: the contact graph has {} components:", r.components.size());
         for (const auto& c : r.components) {
@@ -112,6 +133,9 @@ int run_import_meshes(const ImportOptions& o) {
     }
     out << fmt::format("  time {:.3f} s: reading {:.3f} s, contacts {:.3f} s, blocking {:.3f} s ({} pair sweeps)\n",
                        r.total_seconds(), r.read_seconds, r.contact_seconds, r.blocking_seconds, r.pair_tests);
+    // Warnings go to standard error, after the summary: the model is written all the same.
+    out.flush();
+    for (const std::string& line : overlap_warnings(r)) std::cerr << line << "\n";
     return 0;
 }
 
@@ -139,6 +163,8 @@ std::function<int()> add_import_commands(CLI::App& app) {
     meshes->add_option("--directions", o->directions, "6 (the axes) or 26 (with the diagonals)")
         ->check(CLI::IsMember({6, 26}));
     meshes->add_option("--name", o->name, "the model's name (default: the folder's name)");
+    meshes->add_option("--gravity", o->gravity, "the direction parts fall along, e.g. -y (written as the model's gravity)");
+    meshes->add_option("--fixture", o->fixture, "the clamped part: a part id (the file name), or largest (the largest bounding box)");
     meshes->add_option("-o,--output", o->output, "the model file to write (- for standard output)")->required();
 
     return [o, matrices, meshes]() -> int {

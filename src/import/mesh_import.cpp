@@ -1,5 +1,6 @@
 #include "aoplan/import/mesh_import.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -12,6 +13,7 @@
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/surface_distance.hpp"
 #include "aoplan/import/sweep_raster.hpp"
+#include "io/json_reader.hpp"
 
 namespace aoplan::import {
 namespace {
@@ -40,6 +42,68 @@ bool boxes_can_meet(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, 
     return true;
 }
 
+// The direction named by --gravity; throws InputError for a name not in the set.
+DirectionIndex gravity_direction(const std::vector<Direction>& directions, const std::string& name) {
+    std::string names;
+    for (DirectionIndex d = 0; d < directions.size(); ++d) {
+        if (directions[d].name == name) return d;
+        names += (names.empty() ? "" : " ") + directions[d].name;
+    }
+    throw InputError("command line", "--gravity", fmt::format("unknown direction \"{}\" (the directions are {})", name, names));
+}
+
+// Throws InputError unless --fixture names one of the ids, or is "largest".
+void check_fixture_name(const std::vector<std::string>& ids, const std::string& name) {
+    if (name == "largest" || std::find(ids.begin(), ids.end(), name) != ids.end()) return;
+    std::string list;
+    for (const std::string& id : ids) list += (list.empty() ? "" : " ") + id;
+    throw InputError("command line", "--fixture",
+                     fmt::format("unknown part \"{}\" (the parts are {}, or \"largest\"; a part's id is its mesh file's name "
+                                 "without the extension)", name, list));
+}
+
+// The part named by --fixture: an id, or "largest" (the largest bounding box by volume, the
+// first of equals); sets the report's fields for the latter.
+PartIndex fixture_part(const Model& m, const std::vector<TriangleMesh>& meshes, const std::string& name, MeshImportReport& report) {
+    if (const auto p = m.find_part(name)) return *p;
+    PartIndex best = 0;
+    double volume = -1;
+    for (PartIndex p = 0; p < meshes.size(); ++p) {
+        const double v = meshes[p].bounds().volume();
+        if (v > volume) best = p, volume = v;
+    }
+    report.fixture_largest = true;
+    report.fixture_volume = volume;
+    return best;
+}
+
+// Moves the meshes that the pose files name; returns how many. A pose for no part, or two for
+// one, is an error.
+std::size_t apply_poses(std::vector<PartMesh>& parts, const std::vector<PoseFile>& files) {
+    std::map<std::string, std::string> posed;  // part id -> the file that posed it
+    for (const PoseFile& f : files)
+        for (const auto& [id, pose] : f.poses) {
+            const auto part = std::find_if(parts.begin(), parts.end(), [&](const PartMesh& p) { return p.id == id; });
+            std::string at = "/";  // not "/" + ...: GCC 12 warns wrongly (-Wrestrict) on that
+            at += io::escape_pointer_token(id);
+            if (part == parts.end()) {
+                std::string list;
+                for (const PartMesh& p : parts) list += (list.empty() ? "" : " ") + p.id;
+                throw InputError(f.file, at, fmt::format("no mesh gives the part \"{}\" (the parts are {})", id, list));
+            }
+            if (!posed.emplace(id, f.file).second)
+                throw InputError(f.file, at, fmt::format("the part \"{}\" has a pose in {} already", id, posed[id]));
+            apply_pose(pose, part->mesh);
+        }
+    return posed.size();
+}
+
+std::vector<std::string> stems(const std::vector<std::string>& files) {
+    std::vector<std::string> out;
+    for (const std::string& f : files) out.push_back(std::filesystem::path(f).stem().string());
+    return out;
+}
+
 std::vector<std::vector<std::string>> components(const Model& m) {
     const std::size_t n = m.part_count();
     std::vector<std::size_t> root(n);
@@ -58,6 +122,23 @@ std::vector<std::vector<std::string>> components(const Model& m) {
 
 }  // namespace
 
+std::vector<std::string> overlap_warnings(const MeshImportReport& report, std::size_t max_pairs) {
+    std::vector<std::string> out;
+    const std::size_t n = report.overlaps.size();
+    if (n == 0) return out;
+    out.push_back(fmt::format("warning: {} of parts {} by more than the tolerance {:.6g} (meshes not in assembled pose, "
+                              "or at different scales?); the blocking computed there is not to be trusted:",
+                              n == 1 ? std::string("1 pair") : fmt::format("{} pairs", n), n == 1 ? "overlaps" : "overlap",
+                              report.tolerance));
+    for (std::size_t k = 0; k < std::min(n, max_pairs); ++k) {
+        const PartOverlap& o = report.overlaps[k];
+        out.push_back(fmt::format("  {} and {} overlap by at least {:.3g}, at ({:.6g}, {:.6g}, {:.6g})", o.first, o.second, o.depth,
+                                  o.point[0], o.point[1], o.point[2]));
+    }
+    if (n > max_pairs) out.push_back(fmt::format("  and {} more {}", n - max_pairs, n - max_pairs == 1 ? "pair" : "pairs"));
+    return out;
+}
+
 double default_tolerance(double size) { return size > 0 ? 0.002 * size : 1e-6; }
 
 MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& options) {
@@ -73,13 +154,14 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
 
     const Clock::time_point contacts_start = Clock::now();
     std::set<std::string> ids;
-    Eigen::AlignedBox3d all;
     for (PartMesh& p : parts) {
         if (p.id.empty()) throw InputError(p.file, "", "a part needs a non-empty id (the file name)");
         if (!ids.insert(p.id).second)
             throw InputError(p.file, "", fmt::format("two meshes give the part id \"{}\": ids come from file names without the extension", p.id));
-        all.extend(p.mesh.bounds());
     }
+    report.posed_parts = apply_poses(parts, options.poses);
+    Eigen::AlignedBox3d all;
+    for (const PartMesh& p : parts) all.extend(p.mesh.bounds());
     report.parts = parts.size();
     report.size = all.isEmpty() ? 0.0 : all.diagonal().norm();
     const double min_area = 1e-14 * report.size * report.size;
@@ -97,6 +179,13 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
         model.parts.push_back(std::move(part));
         meshes.push_back(std::move(p.mesh));
     }
+    if (!options.gravity.empty()) model.gravity = gravity_direction(model.directions, options.gravity);
+    if (!options.fixture.empty()) {
+        std::vector<std::string> all_ids;
+        for (const Part& p : model.parts) all_ids.push_back(p.id);
+        check_fixture_name(all_ids, options.fixture);
+        model.fixture = fixture_part(model, meshes, options.fixture, report);
+    }
     report.tolerance_chosen = !options.tolerance;
     report.tolerance = options.tolerance ? *options.tolerance : default_tolerance(report.size);
     const double tol = report.tolerance;
@@ -104,6 +193,8 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
     const std::size_t n = meshes.size();
     std::vector<char> touching(n * n, 0);
     for (const SurfaceProximity& p : near_pairs(meshes, tol)) touching[p.first * n + p.second] = 1;
+    for (const SurfaceOverlap& o : deep_overlaps(meshes, tol))
+        report.overlaps.push_back({model.parts[o.first].id, model.parts[o.second].id, o.depth, {o.point.x(), o.point.y(), o.point.z()}});
     report.contact_seconds = seconds_since(contacts_start);
 
     // blocked[d][i * n + j]: i translated along d collides with j.
@@ -147,6 +238,9 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
 }
 
 MeshImport import_mesh_files(const std::vector<std::string>& files, const MeshImportOptions& options) {
+    // The set-up's names are checked before the files are read: a typo fails at once.
+    if (!options.gravity.empty()) (void)gravity_direction(direction_set(options.directions), options.gravity);
+    if (!options.fixture.empty()) check_fixture_name(stems(files), options.fixture);
     const Clock::time_point start = Clock::now();
     std::vector<PartMesh> parts;
     for (const std::string& f : files) parts.push_back({std::filesystem::path(f).stem().string(), f, read_mesh(f)});

@@ -88,4 +88,88 @@ TEST_F(ImportCli, UnreadableOrEmptyMeshExitsTwo) {
     EXPECT_EQ(run("import-meshes " + good + " --tolerance -1 -o " + path("m.json")).status, 2);
 }
 
+TEST_F(ImportCli, MeshesWithGravityAndFixture) {
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/base.obj")), b(path("parts/top.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({0, 0, 0}, {2, 2, 1}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 1}, {1, 1, 1.5}));
+    }
+    Outcome r = run("import-meshes " + path("parts") + " --gravity -z --fixture top -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  gravity -z; fixture top\n"), std::string::npos) << r.out;
+    aoplan::Model m = aoplan::load_model(path("m.json"));
+    ASSERT_TRUE(m.gravity && m.fixture);
+    EXPECT_EQ(m.directions[*m.gravity].name, "-z");
+    EXPECT_EQ(m.parts[*m.fixture].id, "top");
+    // largest: base's box is 2 x 2 x 1, top's 1 x 1 x 0.5.
+    r = run("import-meshes " + path("parts") + " --fixture largest -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  fixture base (the largest bounding box: volume 4)\n"), std::string::npos) << r.out;
+    m = aoplan::load_model(path("m.json"));
+    EXPECT_FALSE(m.gravity.has_value());
+    ASSERT_TRUE(m.fixture.has_value());
+    EXPECT_EQ(m.parts[*m.fixture].id, "base");
+    // Unknown names: usage errors, exit 2, and no model written.
+    fs::remove(path("m.json"));
+    r = run("import-meshes " + path("parts") + " --gravity down -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--gravity: unknown direction \"down\" (the directions are +x -x +y -y +z -z)"), std::string::npos) << r.err;
+    r = run("import-meshes " + path("parts") + " --directions 26 --gravity -x-y -o " + path("m.json"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    fs::remove(path("m.json"));
+    r = run("import-meshes " + path("parts") + " --fixture base.obj -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--fixture: unknown part \"base.obj\" (the parts are base top, or \"largest\""), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("m.json")));
+}
+
+TEST_F(ImportCli, OverlappingMeshesWarnOnStandardError) {
+    // Two meshes each about its own origin: the cube and the slab overlap by 0.5 + 0.1 at the
+    // origin (the middle of both), far more than the tolerance.
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/cube.obj")), b(path("parts/slab.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({-2, -2, -0.1}, {2, 2, 0.1}));
+    }
+    const Outcome r = run("import-meshes " + path("parts") + " --tolerance 0.01 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;  // a warning: the model is written all the same
+    EXPECT_EQ(r.err,
+              "warning: 1 pair of parts overlaps by more than the tolerance 0.01 (meshes not in assembled pose, or at different "
+              "scales?); the blocking computed there is not to be trusted:\n"
+              "  cube and slab overlap by at least 0.6, at (0, 0, 0)\n");
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+    EXPECT_EQ(aoplan::load_model(path("m.json")).part_count(), 2u);
+    // With the model on standard output the summary is on standard error too, and the warning after it.
+    const Outcome piped = run("import-meshes " + path("parts") + " --tolerance 0.01 -o -");
+    ASSERT_EQ(piped.status, 0) << piped.err;
+    EXPECT_NE(piped.err.find(" pair sweeps)\nwarning: 1 pair of parts overlaps"), std::string::npos) << piped.err;
+}
+
+TEST_F(ImportCli, PoseFileOfTheFolderPlacesTheMeshes) {
+    // b.obj in its own frame overlaps a.obj; the folder's config.json (ASAP's format) turns it a
+    // quarter about z and lifts it onto a's top face (see pose_file_test).
+    fs::create_directories(path("parts"));
+    {
+        std::ofstream a(path("parts/a.obj")), b(path("parts/b.obj"));
+        aoplan::import::write_obj(a, aoplan::import::box_mesh({0, 0, 0}, {1, 2, 1}));
+        aoplan::import::write_obj(b, aoplan::import::box_mesh({0, 0, 0}, {2, 1, 1}));
+    }
+    write("parts/config.json", R"({"b": {"initial_state": [5, 5, 0], "final_state": [1, 0, 1, 0, 0, 1.5707963267948966]}})");
+    Outcome r = run("import-meshes " + path("parts") + " --tolerance 0.02 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\n  poses of 1 part from " + path("parts") + "/config.json\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 contacts, 0 blocking entries"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "");
+    // The meshes named on the command line are not posed: the folder's file is not looked at.
+    r = run("import-meshes " + path("parts/a.obj") + " " + path("parts/b.obj") + " --tolerance 0.02 -o " + path("m.json"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: 1 pair of parts overlaps"), std::string::npos) << r.err;
+    write("parts/config.json", R"({"c": {"final_state": [0, 0, 0]}})");
+    r = run("import-meshes " + path("parts") + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("config.json: /c: no mesh gives the part \"c\" (the parts are a b)"), std::string::npos) << r.err;
+}
+
 }  // namespace

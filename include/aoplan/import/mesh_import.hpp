@@ -3,10 +3,12 @@
 // the tolerance, and for every ordered pair and direction whether translating the one part all
 // the way out collides with the other. docs/IMPORT.md describes the method.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "aoplan/import/pose_file.hpp"
 #include "aoplan/import/triangle_mesh.hpp"
 #include "aoplan/model.hpp"
 
@@ -16,6 +18,13 @@ struct MeshImportOptions {
     std::optional<double> tolerance;  // default: default_tolerance() of the model's size
     int directions = 6;               // 6 or 26
     std::string name;                 // the model's name
+    // The physical set-up (DESIGN §11), written into the model when given: a direction name of
+    // the set, and a part id or "largest" (the part whose mesh has the largest axis-aligned
+    // bounding box by volume; a part whose id is "largest" is meant by its id).
+    std::string gravity;
+    std::string fixture;
+    // Poses applied to the parts' meshes before anything else (an ASAP config.json; pose_file.hpp).
+    std::vector<PoseFile> poses;
     std::size_t max_rays = std::size_t{1} << 22;  // per pair and direction (see SweepSettings)
 };
 
@@ -23,6 +32,15 @@ struct PartMesh {
     std::string id;
     std::string file;  // written as the part's "mesh"; may be empty
     TriangleMesh mesh;
+};
+
+// Two parts that overlap by more than the tolerance: no translation shorter than `depth`
+// separates them, as `point` shows (SurfaceOverlap in surface_distance.hpp).
+struct PartOverlap {
+    std::string first;
+    std::string second;
+    double depth = 0;
+    std::array<double, 3> point{};
 };
 
 struct MeshImportReport {
@@ -35,11 +53,17 @@ struct MeshImportReport {
     std::size_t contacts = 0;
     std::size_t blocking_entries = 0;
     std::size_t pair_tests = 0;           // (pair, direction) sweeps actually rasterized
+    std::size_t posed_parts = 0;          // meshes moved by a pose file
+    bool fixture_largest = false;         // the fixture was chosen as the largest part
+    double fixture_volume = 0;            // its bounding-box volume, when so chosen
     double read_seconds = 0;
     double contact_seconds = 0;
     double blocking_seconds = 0;
     // The parts in each connected component of the contact graph (one when connected).
     std::vector<std::vector<std::string>> components;
+    // Pairs that overlap by more than the tolerance, the deepest first: the meshes are not in
+    // assembled pose, or not at one scale, or really interpenetrate.
+    std::vector<PartOverlap> overlaps;
     [[nodiscard]] double total_seconds() const { return read_seconds + contact_seconds + blocking_seconds; }
 };
 
@@ -47,6 +71,10 @@ struct MeshImport {
     Model model;
     MeshImportReport report;
 };
+
+// The warnings about overlapping pairs, one a line (none when there are none): a line saying how
+// many pairs overlap, then one per pair, the deepest `max_pairs`, then how many more there are.
+[[nodiscard]] std::vector<std::string> overlap_warnings(const MeshImportReport& report, std::size_t max_pairs = 10);
 
 // The tolerance used when none is given: 0.2% of the diagonal of the model's bounding box.
 [[nodiscard]] double default_tolerance(double size);
