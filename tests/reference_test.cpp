@@ -506,6 +506,217 @@ TEST(ReferenceRepair, PlansCarryBothForms) {
     EXPECT_EQ(tips_of(Tree{}, 0b111), (std::vector<Mask>{0b111}));
 }
 
+// --- §12 hand-worked repairs (physical_repair_*) ------------------------------------------------
+
+// A housing H, a seal S (consumable) and a lid L in a chain H - S - L, with `more` keys.
+Model sealed(const std::string& more) {
+    return parse(R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}],
+                     "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}])" + more + "}");
+}
+
+constexpr Mask kH = 0b001, kS = 0b010, kL = 0b100;
+
+TEST(ReferencePhysicalRepair, PartialTrees) {
+    // P(S) = 1 + sum over the tasks (a, b) of S of P(a) P(b): chain of 3: 1 + 2 + 2; complete
+    // products of 3 and 4 parts: 1 + 3·2 = 7 and 1 + 4·7 + 3·2·2 = 41.
+    EXPECT_EQ(partial_trees(chain(3), Mode::disassembly, kNoResources).size(), 5U);
+    EXPECT_EQ(partial_trees(complete(3), Mode::disassembly, kNoResources).size(), 7U);
+    EXPECT_EQ(partial_trees(complete(4), Mode::disassembly, kNoResources).size(), 41U);
+    const std::vector<Tree> trees = partial_trees(chain(2), Mode::disassembly, kNoResources);
+    EXPECT_EQ(trees, (std::vector<Tree>{Tree{}, Tree{{0b11, {0b01, 0b10}}}}));
+}
+
+TEST(ReferencePhysicalRepair, DamagedOnThePath) {
+    const Model m = sealed("");
+    // At the root nothing was separated yet: only the faulty part.
+    EXPECT_EQ(damaged_parts(m, kL, 0b111, {}), kL);
+    // {H S} after L came off: S was separated from L.
+    EXPECT_EQ(damaged_parts(m, kL, kH | kS, {{kL, kH | kS}}), kS);
+    // {S L} after H came off: S separated from H; and S alone after that.
+    EXPECT_EQ(damaged_parts(m, kL, kS | kL, {{kH, kS | kL}}), kS | kL);
+    EXPECT_EQ(damaged_parts(m, kL, kS, {{kH, kS | kL}, {kS, kL}}), kS);
+    // A task that separates H from L (not touching each other: no contact) destroys nothing.
+    const Model open = parse(R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}],
+                                 "contacts": [{"parts": ["H", "S"]}, {"parts": ["H", "L"]}]})");
+    EXPECT_EQ(damaged_parts(open, kL, kH | kS, {{kL, kH | kS}}), 0U);
+}
+
+TEST(ReferencePhysicalRepair, ASealConsumedByTheDisassembly) {
+    // Replacing L: L comes off {H S}, tearing S from L, and {H S} must be opened; or {S L}
+    // comes off H, tearing S from H, and is opened. Both leave H, S, L apart (S and L replaced
+    // by spares) and the chain goes back together in 2 ways, each tree with one order.
+    const FaultyParts lid{kL};
+    RepairCounts c = physical_repair_counts(sealed(R"(, "spares": ["S"])"), lid, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 4);
+    EXPECT_EQ(c.sequences, 4);
+    const std::vector<ReferenceRepairPlan> plans = physical_repair_plans(sealed(R"(, "spares": ["S"])"), lid, 0, false, kNoResources);
+    ASSERT_EQ(plans.size(), 4U);
+    for (const ReferenceRepairPlan& p : plans) {
+        EXPECT_EQ(p.replaced_pieces, (std::vector<std::pair<Mask, ReplacementKind>>{{kS, ReplacementKind::spare_part},
+                                                                                   {kL, ReplacementKind::spare_part}}));
+        EXPECT_EQ(p.disassembly_tree.size(), 2U);
+    }
+    // Sorted by tree: first the one that opens {H S}, then the one that opens {S L}.
+    EXPECT_EQ(plans[0].disassembly_tree, (Tree{{0b111, {kH | kS, kL}}, {kH | kS, {kH, kS}}}));
+    EXPECT_EQ(plans[3].disassembly_tree, (Tree{{0b111, {kH, kS | kL}}, {kS | kL, {kS, kL}}}));
+    // No spare seal: the same two disassembly trees, no plan; a spare from the command line
+    // (extra) or a stock entry gives them back; a stock of 0 does not.
+    c = physical_repair_counts(sealed(""), lid, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 0);
+    EXPECT_EQ(physical_repair_counts(sealed(""), lid, kS, false, kNoResources).plans, 4);
+    EXPECT_EQ(physical_repair_counts(sealed(R"(, "stock": {"S": 1})"), lid, 0, false, kNoResources).plans, 4);
+    EXPECT_EQ(physical_repair_counts(sealed(R"(, "stock": {"S": 0})"), lid, 0, false, kNoResources).plans, 0);
+    // The seal itself faulty: it draws nothing (H off {S L}, or L off {H S}, then the seal
+    // taken out: 2 trees, 2 reassemblies each).
+    c = physical_repair_counts(sealed(R"(, "stock": {"S": 0})"), FaultyParts{kS}, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 4);
+}
+
+TEST(ReferencePhysicalRepair, ASealLeftWithWhatItTouchesIsKept) {
+    // H - S - L - X, X faulty. Taking X off {H S L} keeps the seal whole (1 plan). Taking
+    // {L X} off {H S} tears S from L: {H S} is opened (S replaced) and {L X} too; the two
+    // tasks after the first come in 2 orders; 5 reassembly trees of the chain of 4, 6 orders.
+    // Taking H off {S L X} tears S from H: then {S}+{L X} or {S L}+{X}, each opened on.
+    const std::string parts = R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}, {"id": "X"}],
+        "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}, {"parts": ["L", "X"]}])";
+    const Model spared = parse(parts + R"(, "stock": {"S": 1}})");
+    RepairCounts c = physical_repair_counts(spared, FaultyParts{0b1000}, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 1 + 5 + 5 + 5);
+    EXPECT_EQ(c.sequences, 1 + 2 * 6 + 6 + 6);
+    const Model none = parse(parts + "}");
+    c = physical_repair_counts(none, FaultyParts{0b1000}, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 1);
+    EXPECT_EQ(c.sequences, 1);
+}
+
+TEST(ReferencePhysicalRepair, TwoSealsOfOneType) {
+    // S1 - L - S2, L faulty: every disassembly destroys both seals (2 trees of 2 tasks, all
+    // three parts apart, 2 reassembly trees). Both draw from the type's entry unless one has
+    // an entry of its own id.
+    const auto seals = [&](const std::string& stock) {
+        return parse(R"({"parts": [{"id": "S1", "type": "seal", "consumable": true}, {"id": "L"},
+                                   {"id": "S2", "type": "seal", "consumable": true}],
+                         "contacts": [{"parts": ["S1", "L"]}, {"parts": ["L", "S2"]}], "stock": )" + stock + "}");
+    };
+    const FaultyParts lid{0b010};
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 2})"), lid, 0, false, kNoResources).plans, 4);
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 2})"), lid, 0, false, kNoResources).sequences, 4);
+    RepairCounts c = physical_repair_counts(seals(R"({"seal": 1})"), lid, 0, false, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 2);
+    EXPECT_EQ(c.plans, 0);
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 1, "S2": 1})"), lid, 0, false, kNoResources).plans, 4);
+    // ...and an entry of its own id is used even when it holds none (the type's is not tried).
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 2, "S2": 0})"), lid, 0, false, kNoResources).plans, 0);
+    // One seal from the command line: the other alone draws from the type.
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 1})"), lid, 0b100, false, kNoResources).plans, 4);
+    const Model m = seals(R"({"seal": 1, "S2": 1})");
+    const auto entry = [&](PartIndex p) -> std::string {
+        const auto k = part_stock_entry(m, p);
+        return k ? m.stock[*k].name : "none";
+    };
+    EXPECT_EQ(entry(0), "seal");
+    EXPECT_EQ(entry(1), "none");
+    EXPECT_EQ(entry(2), "S2");
+    // The faulty part draws from no entry: S1 faulty with no seal in stock. S1 off {L S2}
+    // leaves S2 with L (1 plan); {S1 L} off S2 destroys S2, which has its own spare, and
+    // everything comes apart (2 reassemblies): 3.
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 0, "S2": 1})"), FaultyParts{0b001}, 0, false, kNoResources).plans,
+              3);
+    EXPECT_EQ(physical_repair_counts(seals(R"({"seal": 0, "S2": 0})"), FaultyParts{0b001}, 0, false, kNoResources).plans,
+              1);
+}
+
+TEST(ReferencePhysicalRepair, SingleUseAttachments) {
+    const auto riveted = [&](const std::string& more) {
+        return parse(R"({"parts": [{"id": "H"}, {"id": "L"}, {"id": "C"}],
+                         "contacts": [{"parts": ["H", "L"]}, {"parts": ["H", "C"]}],
+                         "attachments": [{"id": "rivets", "type": "rivet", "parts": ["H", "L"], "single_use": true}])" +
+                     more + "}");
+    };
+    // H touches L and C; the rivets hold H and L. Replacing L releases them in every plan: L
+    // off {H C} (1 reassembly), or C off {H L} and L off H (all apart: the star at H, 2).
+    const FaultyParts lid{0b010};
+    EXPECT_EQ(physical_repair_counts(riveted(R"(, "stock": {"rivet": 1})"), lid, 0, false, kNoResources).plans, 3);
+    EXPECT_EQ(physical_repair_counts(riveted(R"(, "stock": {"rivet": 0})"), lid, 0, false, kNoResources).plans, 0);
+    EXPECT_EQ(physical_repair_counts(riveted(R"(, "stock": {"rivet": 0})"), lid, 0, false, kNoResources).disassembly_trees,
+              2);
+    // The stock does not name the type: nothing is drawn.
+    EXPECT_EQ(physical_repair_counts(riveted(""), lid, 0, false, kNoResources).plans, 3);
+    // Replacing C: C off {H L} keeps the rivets whole (1 plan); L off {H C} first releases
+    // them (a disassembly tree, but no plan with none on hand).
+    EXPECT_EQ(physical_repair_counts(riveted(R"(, "stock": {"rivet": 0})"), FaultyParts{0b100}, 0, false, kNoResources)
+                  .disassembly_trees,
+              2);
+    EXPECT_EQ(physical_repair_counts(riveted(R"(, "stock": {"rivet": 0})"), FaultyParts{0b100}, 0, false, kNoResources).plans,
+              1);
+    EXPECT_EQ(attachment_stock_entry(riveted(R"(, "stock": {"rivet": 0})"), 0), std::optional<std::size_t>(0));
+    EXPECT_EQ(attachment_stock_entry(riveted(""), 0), std::nullopt);
+}
+
+TEST(ReferencePhysicalRepair, OptionalModuleGoals) {
+    // The complete product of 3, p0 faulty, p1 spared from the command line. With mandatory
+    // module goals (repair_counts): 3 trees, 7 plans. Optional: {p0 p1} may also be opened,
+    // root -> {p0 p1}+{p2} -> {p0}+{p1}, one more tree with 3 reassemblies: 4, 10, 10.
+    const Model m = complete(3);
+    const RepairCounts c = physical_repair_counts(m, FaultyParts{0b001}, 0b010, true, kNoResources);
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 10);
+    EXPECT_EQ(c.sequences, 10);
+    // A spare module draws nothing, rebuilding draws every part but the faulty and the extra.
+    const Model module = parse(model_json(3, {{0, 1}, {0, 2}, {1, 2}}, R"(, "stock": {"p1": 0}, "spare_modules": [["p0", "p1"]])"));
+    const std::vector<ReferenceRepairPlan> plans = physical_repair_plans(module, FaultyParts{0b001}, 0, true, kNoResources);
+    std::size_t swapped = 0;
+    for (const ReferenceRepairPlan& p : plans)
+        for (const auto& [piece, kind] : p.replaced_pieces) {
+            EXPECT_NE(kind, ReplacementKind::rebuilt);  // p1 has none on hand
+            swapped += kind == ReplacementKind::spare_module;
+        }
+    EXPECT_EQ(swapped, 1U);
+    // Stocking more spares never removes a plan (DESIGN §4 as changed).
+    const Model more = parse(model_json(3, {{0, 1}, {0, 2}, {1, 2}}, R"(, "stock": {"p1": 1}, "spare_modules": [["p0", "p1"]])"));
+    const std::vector<ReferenceRepairPlan> with = physical_repair_plans(more, FaultyParts{0b001}, 0, true, kNoResources);
+    EXPECT_TRUE(std::includes(with.begin(), with.end(), plans.begin(), plans.end()));
+    EXPECT_GT(with.size(), plans.size());
+}
+
+TEST(ReferencePhysicalRepair, AgreesWithTheGeneralRepairWithoutSection12) {
+    // Random products without types, stock limits, consumables or single-use attachments: the
+    // literal enumeration (every partial tree, filtered) gives what SOLVE-ASSEMBLY with the goal
+    // sets gives; with --modules (optional goals) it keeps all those plans and may add more.
+    RandomModelOptions o;
+    o.max_parts = 5;
+    std::size_t more_with_modules = 0;
+    for (std::uint64_t seed = 0; seed < 60; ++seed) {
+        const Model m = parse(random_model_json(seed, o));
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        for (PartIndex f = 0; f < m.parts.size(); ++f) {
+            const FaultyParts faulty{part_bit(f) | (f % 2 ? part_bit(0) : 0)};
+            const RepairCounts general = repair_counts(m, faulty, 0, false, m.resources);
+            const RepairCounts physical = physical_repair_counts(m, faulty, 0, false, m.resources);
+            EXPECT_EQ(physical.disassembly_trees, general.disassembly_trees);
+            EXPECT_EQ(physical.plans, general.plans);
+            EXPECT_EQ(physical.sequences, general.sequences);
+            if (general.plans > 2000) continue;
+            std::vector<ReferenceRepairPlan> g = repair_plans(m, faulty, 0, false, m.resources);
+            for (ReferenceRepairPlan& p : g) p = ReferenceRepairPlan{{}, 0, ReplacementKind::spare_part, p.reassembly, p.disassembly_tree, p.replaced_pieces};
+            std::sort(g.begin(), g.end());
+            EXPECT_EQ(physical_repair_plans(m, faulty, 0, false, m.resources), g);
+            std::vector<ReferenceRepairPlan> gm = repair_plans(m, faulty, 0, true, m.resources);
+            for (ReferenceRepairPlan& p : gm) p = ReferenceRepairPlan{{}, 0, ReplacementKind::spare_part, p.reassembly, p.disassembly_tree, p.replaced_pieces};
+            std::sort(gm.begin(), gm.end());
+            const std::vector<ReferenceRepairPlan> pm = physical_repair_plans(m, faulty, 0, true, m.resources);
+            EXPECT_TRUE(std::includes(pm.begin(), pm.end(), gm.begin(), gm.end()));
+            more_with_modules += pm.size() > gm.size();
+        }
+    }
+    EXPECT_GT(more_with_modules, 10U);
+}
+
 // --- random models --------------------------------------------------------------------------------
 
 TEST(ReferenceRandom, DeterministicAndLoadable) {

@@ -732,4 +732,282 @@ std::vector<ReplacementKind> replacement_options(const Model& m, FaultyParts fau
     return setting(m, faulty.parts, extra_spares_mask, modules).options(piece);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Repair with DESIGN §12 (the rules in the header, one function each)
+
+std::optional<std::size_t> part_stock_entry(const Model& m, PartIndex p) {
+    // "the entry of its id, or else of its type": look for the id first, over the whole stock.
+    for (std::size_t k = 0; k < m.stock.size(); ++k)
+        if (m.stock[k].kind == StockKind::part && m.stock[k].name == m.parts.at(p).id) return k;
+    if (m.parts.at(p).type.empty()) return std::nullopt;
+    for (std::size_t k = 0; k < m.stock.size(); ++k)
+        if (m.stock[k].kind == StockKind::part_type && m.stock[k].name == m.parts[p].type) return k;
+    return std::nullopt;
+}
+
+std::optional<std::size_t> attachment_stock_entry(const Model& m, std::size_t attachment) {
+    const Attachment& a = m.attachments.at(attachment);
+    if (!a.single_use || a.type.empty()) return std::nullopt;
+    for (std::size_t k = 0; k < m.stock.size(); ++k)
+        if (m.stock[k].kind == StockKind::attachment_type && m.stock[k].name == a.type) return k;
+    return std::nullopt;
+}
+
+namespace {
+
+// Parts c and t share a contact of the model (in either order).
+bool touch(const Model& m, PartIndex c, PartIndex t) {
+    for (const Contact& k : m.contacts)
+        if ((k.first == c && k.second == t) || (k.first == t && k.second == c)) return true;
+    return false;
+}
+
+// Every partial solution tree of node s: the trivial tree, and for each task (a, b) of s each
+// partial tree of a united with each of b. Remembered per node (they depend on s alone).
+const std::vector<Tree>& partial_trees_of(Graph& g, Mask s, std::map<Mask, std::vector<Tree>>& memo) {
+    if (auto it = memo.find(s); it != memo.end()) return it->second;
+    std::vector<Tree> out;
+    out.emplace_back();  // s is a tip
+    for (const auto& [a, b] : g.tasks(s)) {
+        const std::vector<Tree>& left = partial_trees_of(g, a, memo);  // std::map keeps references valid
+        const std::vector<Tree>& right = partial_trees_of(g, b, memo);
+        for (const Tree& l : left) {
+            for (const Tree& r : right) {
+                Tree t = l;
+                t.insert(r.begin(), r.end());
+                t.insert({s, {a, b}});
+                out.push_back(std::move(t));
+            }
+        }
+    }
+    return memo[s] = std::move(out);
+}
+
+}  // namespace
+
+std::vector<Tree> partial_trees(const Model& m, Mode mode, const std::optional<Resources>& resources) {
+    Graph g(m, mode, resources);
+    std::map<Mask, std::vector<Tree>> memo;
+    std::vector<Tree> out = partial_trees_of(g, whole_product(m), memo);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+Mask damaged_parts(const Model& m, Mask faulty, Mask node, const std::vector<std::pair<Mask, Mask>>& path) {
+    Mask out = node & faulty;
+    for (PartIndex c = 0; c < m.parts.size(); ++c) {
+        if (!has(node, c) || !m.parts[c].consumable) continue;
+        for (const auto& [x, y] : path)
+            for (PartIndex t = 0; t < m.parts.size(); ++t)
+                if (touch(m, c, t) && ((has(x, c) && has(y, t)) || (has(y, c) && has(x, t)))) out |= part_bit(c);
+    }
+    return out;
+}
+
+namespace {
+
+struct PhysicalSetting {
+    const Model& model;
+    Mask faulty;
+    Mask extra;
+    Mask spared;  // model.spares | extra | faulty
+    std::vector<Mask> modules;
+    bool use_modules;
+
+    bool is_spare_module(Mask s) const { return std::find(modules.begin(), modules.end(), s) != modules.end(); }
+    bool all_spared(Mask s) const { return (s & ~spared) == 0; }
+};
+
+PhysicalSetting physical_setting(const Model& m, Mask faulty, Mask extra, bool modules) {
+    const Mask all = whole_product(m);  // checks the size
+    if (faulty == 0) throw std::invalid_argument("reference: no faulty part");
+    if ((faulty & ~all) != 0) throw std::invalid_argument("reference: a faulty part past the product's parts");
+    PhysicalSetting s{m, faulty, extra, to_mask(m.spares) | extra | faulty, {}, modules};
+    for (const PartSet& p : m.spare_modules) s.modules.push_back(to_mask(p));
+    return s;
+}
+
+// Walks a partial tree from `node`, the splits of its ancestors in `path`: false as soon as a
+// node breaks the rules; the tips reached go to `tips` as (tip, its damaged parts).
+bool walk(const PhysicalSetting& ps, const std::map<Mask, std::pair<Mask, Mask>>& split, Mask node,
+          std::vector<std::pair<Mask, Mask>>& path, std::vector<std::pair<Mask, Mask>>& tips) {
+    const Mask damaged = damaged_parts(ps.model, ps.faulty, node, path);
+    auto it = split.find(node);
+    if (it == split.end()) {
+        const bool stops = damaged == 0 || std::popcount(node) == 1 ||
+                           (ps.use_modules && (ps.all_spared(node) || ps.is_spare_module(node)));
+        if (stops) tips.emplace_back(node, damaged);
+        return stops;
+    }
+    if (damaged == 0) return false;  // a piece without damaged parts is set aside, never split
+    path.push_back(it->second);
+    const bool ok = walk(ps, split, it->second.first, path, tips) && walk(ps, split, it->second.second, path, tips);
+    path.pop_back();
+    return ok;
+}
+
+// The replacement options of a tip holding damaged parts, in ReplacementKind order.
+std::vector<ReplacementKind> physical_options(const PhysicalSetting& ps, Mask tip) {
+    std::vector<ReplacementKind> out;
+    if (std::popcount(tip) == 1) {
+        if (ps.all_spared(tip)) out.push_back(ReplacementKind::spare_part);
+        return out;
+    }
+    if (!ps.use_modules) return out;  // cannot happen: such a tip is split without modules
+    if (ps.is_spare_module(tip)) out.push_back(ReplacementKind::spare_module);
+    if (ps.all_spared(tip)) out.push_back(ReplacementKind::rebuilt);
+    return out;
+}
+
+// What a choice takes from each stock entry, by the header's rule.
+std::vector<std::size_t> draws_of(const PhysicalSetting& ps, const Tree& dt,
+                                  const std::vector<std::pair<Mask, ReplacementKind>>& pieces) {
+    const Model& m = ps.model;
+    std::vector<std::size_t> draws(m.stock.size(), 0);
+    for (const auto& [piece, kind] : pieces) {
+        if (kind == ReplacementKind::spare_module) continue;
+        for (PartIndex p = 0; p < m.parts.size(); ++p) {
+            if (!has(piece, p) || has(ps.faulty, p) || has(ps.extra, p)) continue;
+            if (auto k = part_stock_entry(m, p)) ++draws[*k];
+        }
+    }
+    for (std::size_t a = 0; a < m.attachments.size(); ++a) {
+        const auto k = attachment_stock_entry(m, a);
+        if (!k) continue;
+        bool released = false;
+        for (const auto& [node, sides] : dt) released = released || both_sides(m.attachments[a].parts, sides.first, sides.second);
+        if (released) ++draws[*k];
+    }
+    return draws;
+}
+
+// The reassembly trees for one set of goal nodes, with the sum of their linear orders.
+struct Reassemblies {
+    std::vector<Tree> trees;
+    mpz_class orders = 0;
+};
+
+// The kept disassembly trees, each with its tips (tip, damaged parts), sorted by tree.
+std::vector<std::pair<Tree, std::vector<std::pair<Mask, Mask>>>> kept_trees(const PhysicalSetting& ps, Graph& dis) {
+    std::map<Mask, std::vector<Tree>> memo;
+    const Mask root = whole_product(ps.model);
+    std::vector<Tree> all = partial_trees_of(dis, root, memo);
+    std::sort(all.begin(), all.end());
+    std::vector<std::pair<Tree, std::vector<std::pair<Mask, Mask>>>> out;
+    for (const Tree& t : all) {
+        std::map<Mask, std::pair<Mask, Mask>> split;
+        for (const auto& [parent, children] : t) split[parent] = children;
+        std::vector<std::pair<Mask, Mask>> path;
+        std::vector<std::pair<Mask, Mask>> tips;
+        if (!walk(ps, split, root, path, tips)) continue;
+        std::sort(tips.begin(), tips.end());
+        out.emplace_back(t, std::move(tips));
+    }
+    return out;
+}
+
+// Calls emit(disassembly tree, its linear orders, replaced pieces, reassemblies) once per
+// (kept tree, choice within the stock); returns the number of kept trees.
+template <class F>
+std::size_t for_each_physical_choice(const Model& m, Mask faulty, Mask extra, bool modules,
+                                     const std::optional<Resources>& resources, F&& emit) {
+    const PhysicalSetting ps = physical_setting(m, faulty, extra, modules);
+    const Mask root = whole_product(m);
+    Graph dis(m, Mode::disassembly, resources);
+    Graph as(m, Mode::assembly, resources);
+    std::map<std::set<Mask>, Reassemblies> reassemblies;  // by goal nodes
+    const auto kept = kept_trees(ps, dis);
+    for (const auto& [dt, tips] : kept) {
+        const mpz_class dt_orders = linear_orders(dt, Mode::disassembly);
+        std::vector<Mask> removed;
+        std::vector<Mask> held;
+        std::vector<std::vector<ReplacementKind>> options;
+        for (const auto& [tip, damaged] : tips) {
+            if (damaged == 0) {
+                removed.push_back(tip);
+            } else {
+                held.push_back(tip);
+                options.push_back(physical_options(ps, tip));
+            }
+        }
+        if (std::any_of(options.begin(), options.end(), [](const auto& o) { return o.empty(); })) continue;
+        std::vector<std::size_t> choice(held.size(), 0);
+        while (true) {
+            std::vector<std::pair<Mask, ReplacementKind>> pieces;
+            for (std::size_t k = 0; k < held.size(); ++k) pieces.emplace_back(held[k], options[k][choice[k]]);
+            const std::vector<std::size_t> draws = draws_of(ps, dt, pieces);
+            bool within = true;
+            for (std::size_t k = 0; k < draws.size(); ++k) within = within && draws[k] <= m.stock[k].count;
+            if (within) {
+                std::set<Mask> goals(removed.begin(), removed.end());
+                for (const auto& [piece, kind] : pieces) {
+                    if (kind == ReplacementKind::rebuilt) {
+                        for (PartIndex i = 0; i < m.parts.size(); ++i)
+                            if (has(piece, i)) goals.insert(part_bit(i));
+                    } else {
+                        goals.insert(piece);
+                    }
+                }
+                auto it = reassemblies.find(goals);
+                if (it == reassemblies.end()) {
+                    Reassemblies r;
+                    r.trees = as.solve(root, [&](Mask s) { return goals.count(s) != 0; });
+                    for (const Tree& t : r.trees) r.orders += linear_orders(t, Mode::assembly);
+                    it = reassemblies.emplace(goals, std::move(r)).first;
+                }
+                emit(dt, dt_orders, pieces, it->second);
+            }
+            std::size_t k = 0;
+            while (k < held.size() && ++choice[k] == options[k].size()) choice[k++] = 0;
+            if (k == held.size()) break;
+        }
+    }
+    return kept.size();
+}
+
+}  // namespace
+
+std::vector<Tree> physical_disassembly_trees(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                                             const std::optional<Resources>& resources) {
+    const PhysicalSetting ps = physical_setting(m, faulty.parts, extra_spares_mask, modules);
+    Graph dis(m, Mode::disassembly, resources);
+    std::vector<Tree> out;
+    for (auto& [t, tips] : kept_trees(ps, dis)) out.push_back(std::move(t));
+    return out;
+}
+
+RepairCounts physical_repair_counts(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                                    const std::optional<Resources>& resources) {
+    RepairCounts out;
+    out.plans = 0;
+    out.sequences = 0;
+    const std::size_t d = for_each_physical_choice(
+        m, faulty.parts, extra_spares_mask, modules, resources,
+        [&](const Tree&, const mpz_class& dt_orders, const std::vector<std::pair<Mask, ReplacementKind>>&,
+            const Reassemblies& r) {
+            out.plans += static_cast<unsigned long>(r.trees.size());
+            out.sequences += dt_orders * r.orders;
+        });
+    out.disassembly_trees = static_cast<unsigned long>(d);
+    return out;
+}
+
+std::vector<ReferenceRepairPlan> physical_repair_plans(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                                       bool modules, const std::optional<Resources>& resources) {
+    std::vector<ReferenceRepairPlan> out;
+    for_each_physical_choice(m, faulty.parts, extra_spares_mask, modules, resources,
+                             [&](const Tree& dt, const mpz_class&, const std::vector<std::pair<Mask, ReplacementKind>>& pieces,
+                                 const Reassemblies& r) {
+                                 for (const Tree& rt : r.trees) {
+                                     ReferenceRepairPlan p;
+                                     p.disassembly_tree = dt;
+                                     p.replaced_pieces = pieces;
+                                     p.reassembly = rt;
+                                     out.push_back(std::move(p));
+                                 }
+                             });
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 }  // namespace aoplan::reference

@@ -204,4 +204,56 @@ struct FaultyParts {
 [[nodiscard]] std::vector<ReplacementKind> replacement_options(const Model& m, FaultyParts faulty,
                                                                Mask extra_spares_mask, bool modules, Mask piece);
 
+// --- repair with DESIGN §12: part types, stock, consumables, single-use attachments -----------
+//
+// DESIGN §4 and §12 taken literally, written without the goal sets above:
+// - Disassembly trees: every partial solution tree of the root in disassembly mode (each node
+//   either a tip or split by one of its tasks, recursively; partial_trees), kept when, walking
+//   it from the root, every node split holds a damaged part, and every tip holds no damaged
+//   part (a removed piece), or is a single part, or (with modules) holds only spared parts or
+//   is a spare module. With modules those last nodes may also be split further (DESIGN §4: the
+//   module goals are optional); a node holding no damaged part is never split.
+//   Damaged, in a node N: its faulty parts, and each consumable part c of N that some task on
+//   the path from the root to N (the tasks that split N's ancestors) separated from a part c
+//   touches (a contact of the model): c on one side of the task, that part on the other.
+// - Each tip holding damaged parts is replaced: a single part {p} by the spare of p (when p is
+//   spared: faulty, in model.spares, or in the extra spares); a larger piece (modules only) by
+//   the spare module if it is one, and by rebuilding it from spares if all its parts are
+//   spared, each a distinct option. A plan picks one option per such piece; a tree whose piece
+//   has no option gives no plan (it is still a disassembly tree).
+// - Stock (model.stock, when it has entries): every part of a piece replaced by a spare part or
+//   rebuilt, other than the faulty parts and the extra spares, draws one from the entry of its
+//   id (StockKind::part), else of its type (StockKind::part_type, the part's type non-empty);
+//   a spare module draws nothing; each single-use attachment that some task of the disassembly
+//   tree releases (its parts on both sides of the task) draws one from the entry of its type
+//   (StockKind::attachment_type) when there is one. A choice whose draws exceed the count of
+//   some entry is not a plan. The lookups are the reference's own (part_stock_entry,
+//   attachment_stock_entry), not Model::stock_of.
+// - Reassembly trees, plans and sequences as in the general function above: goal nodes the
+//   removed pieces plus the replacement pieces; sequences = sum over plans of (linear orders of
+//   the disassembly tree) × (linear orders of the reassembly tree).
+// Plans carry the general form only (the ordered fields are left empty even when one piece is
+// replaced): compare them with plans converted the same way.
+
+// Every partial solution tree of the root in `mode` (the trivial tree included), sorted.
+[[nodiscard]] std::vector<Tree> partial_trees(const Model& m, Mode mode, const std::optional<Resources>& resources);
+// The index in m.stock of the entry a replacement of part p draws from: the entry of its id,
+// else the entry of its type; std::nullopt when neither exists.
+[[nodiscard]] std::optional<std::size_t> part_stock_entry(const Model& m, PartIndex p);
+// The index in m.stock of the entry a single-use attachment made again draws from (the entry
+// of its type); std::nullopt when it is not single use, has no type, or the stock has none.
+[[nodiscard]] std::optional<std::size_t> attachment_stock_entry(const Model& m, std::size_t attachment);
+// The damaged parts of `node` reached through `path` (the splits (a, b) of its ancestors, the
+// root's first), by the rule above.
+[[nodiscard]] Mask damaged_parts(const Model& m, Mask faulty, Mask node, const std::vector<std::pair<Mask, Mask>>& path);
+
+[[nodiscard]] RepairCounts physical_repair_counts(const Model& m, FaultyParts faulty, Mask extra_spares_mask, bool modules,
+                                                  const std::optional<Resources>& resources);
+[[nodiscard]] std::vector<ReferenceRepairPlan> physical_repair_plans(const Model& m, FaultyParts faulty,
+                                                                     Mask extra_spares_mask, bool modules,
+                                                                     const std::optional<Resources>& resources);
+// The kept disassembly trees, sorted.
+[[nodiscard]] std::vector<Tree> physical_disassembly_trees(const Model& m, FaultyParts faulty, Mask extra_spares_mask,
+                                                           bool modules, const std::optional<Resources>& resources);
+
 }  // namespace aoplan::reference
