@@ -148,8 +148,36 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
     // Costs come from a generator of their own, so that a model with them is otherwise the same.
     Random times(seed ^ 0x9e3779b97f4a7c15ULL);
     Random physics(seed ^ 0xd1b54a32d192ed03ULL);  // DESIGN §11 keys: their own stream, as times
+    Random kinds(seed ^ 0x94d049bb133111ebULL);    // DESIGN §12 keys: their own stream too
     const std::size_t lo = std::max<std::size_t>(o.min_parts, 2);
     const std::size_t n = r.between(lo, std::max(lo, o.max_parts));
+
+    // DESIGN §12: consumable parts and part types.
+    std::vector<std::size_t> consumables;
+    if (kinds.coin(o.consumable_probability)) {
+        const std::size_t count = n >= 3 && kinds.coin(o.two_consumables_probability) ? 2 : 1;
+        consumables = members(random_subset(kinds, n, count, count), n);
+    }
+    std::vector<std::string> type_of(n);
+    std::vector<std::string> types;  // in use
+    // Two of the other types, on the parts without one yet.
+    auto type_some = [&](const std::string& type, std::size_t hi) {
+        std::vector<std::size_t> rest;
+        for (std::size_t i = 0; i < n; ++i)
+            if (type_of[i].empty()) rest.push_back(i);
+        if (rest.size() < 2) return;
+        const std::uint64_t chosen = random_subset(kinds, rest.size(), 2, std::min(hi, rest.size()));
+        for (std::size_t k : members(chosen, rest.size())) type_of[rest[k]] = type;
+        types.push_back(type);
+    };
+    if (consumables.size() == 2 && kinds.coin(o.part_type_probability)) {
+        for (std::size_t c : consumables) type_of[c] = "seal";
+        types.push_back("seal");
+    }
+    if (kinds.coin(o.part_type_probability)) {
+        type_some("cell", 3);
+        if (kinds.coin(o.part_type_probability / 2)) type_some("leg", 2);
+    }
     std::vector<std::pair<std::string, std::string>> keys;  // in output order
 
     keys.emplace_back("name", quoted("random model " + std::to_string(seed)));
@@ -161,8 +189,12 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
     }
 
     std::vector<std::string> parts;
-    for (std::size_t i = 0; i < n; ++i)
-        parts.push_back("{\"id\": " + quoted(part_id(i)) + ", \"name\": " + quoted("part " + std::to_string(i)) + "}");
+    for (std::size_t i = 0; i < n; ++i) {
+        std::string p = "{\"id\": " + quoted(part_id(i)) + ", \"name\": " + quoted("part " + std::to_string(i));
+        if (!type_of[i].empty()) p += ", \"type\": " + quoted(type_of[i]);
+        if (std::find(consumables.begin(), consumables.end(), i) != consumables.end()) p += ", \"consumable\": true";
+        parts.push_back(p + "}");
+    }
     keys.emplace_back("parts", join(parts, "    "));
 
     // Contacts: a random spanning tree, perhaps less one edge, plus extra pairs.
@@ -200,16 +232,23 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
 
     // Attachments of 2 or 3 parts.
     std::vector<std::string> attachments;
+    std::set<std::string> single_use_types;
     const std::size_t na = r.between(0, o.max_attachments);
     for (std::size_t k = 0; k < na; ++k) {
         const std::size_t size = n >= 3 && r.coin(0.35) ? 3 : 2;
         const std::vector<std::size_t> ps = members(random_subset(r, n, size, size), n);
-        std::string a = "{\"id\": " + quoted("f" + std::to_string(k)) + ", \"type\": " + quoted(r.pick(kTypes)) +
+        const std::string type = r.pick(kTypes);
+        std::string a = "{\"id\": " + quoted("f" + std::to_string(k)) + ", \"type\": " + quoted(type) +
                         ", \"parts\": " + id_list(ps);
-        if (r.coin(o.permanent_probability))
+        const bool permanent = r.coin(o.permanent_probability);
+        if (permanent)
             a += ", \"permanent\": true";
         else if (r.coin(0.3))
             a += ", \"permanent\": false";
+        if (!permanent && kinds.coin(o.single_use_probability)) {
+            a += ", \"single_use\": true";
+            single_use_types.insert(type);
+        }
         const std::string req = per_mode(r, "torque", {1, 2.5, 4, 4.5, 6});
         if (!req.empty()) a += ", \"requires\": " + req;
         if (o.costs && times.coin(0.7)) {
@@ -277,7 +316,28 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
     std::vector<std::size_t> spares;
     for (std::size_t i = 0; i < n; ++i)
         if (r.coin(o.spare_probability)) spares.push_back(i);
-    if (!spares.empty()) keys.emplace_back("spares", id_list(spares));
+    std::vector<std::string> spare_names;  // ids, then types
+    for (std::size_t i : spares)
+        if (type_of[i] != "seal" || kinds.coin(0.3)) spare_names.push_back(part_id(i));  // seals mostly by type
+    for (const std::string& t : types)
+        if (kinds.coin(o.type_spare_probability)) spare_names.push_back(t);
+    if (!spare_names.empty()) keys.emplace_back("spares", string_list(spare_names));
+
+    // The stock counts every name of `spares` (the loader demands it), and perhaps more kinds.
+    if (kinds.coin(o.stock_probability)) {
+        std::vector<std::string> stocked = spare_names;
+        auto listed = [&](const std::string& name) { return std::find(stocked.begin(), stocked.end(), name) != stocked.end(); };
+        for (std::size_t c : consumables)
+            if (!listed(part_id(c)) && kinds.coin(type_of[c].empty() ? 0.6 : 0.2)) stocked.push_back(part_id(c));
+        for (const std::string& t : types)
+            if (!listed(t) && kinds.coin(0.3)) stocked.push_back(t);
+        for (const std::string& t : single_use_types)
+            if (kinds.coin(0.85)) stocked.push_back(t);
+        std::string stock = "{";
+        for (std::size_t k = 0; k < stocked.size(); ++k)
+            stock += (k ? ", " : "") + quoted(stocked[k]) + ": " + std::to_string(kinds.between(0, 2));
+        keys.emplace_back("stock", stock + "}");
+    }
 
     std::vector<std::string> modules;
     std::set<std::uint64_t> seen_modules;

@@ -15,7 +15,7 @@
 // attachments and task annotations and usually a `costs` object (task seconds per mode,
 // replace, tool_change, direction_change), all whole seconds from 0 to 4 so that sums are exact
 // in double. They come from a second generator: with or without costs, a seed gives the same
-// product.
+// product. The same holds for the DESIGN §11 and §12 keys below.
 
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +46,22 @@ struct RandomModelOptions {
     double gravity_probability = 0;
     double fixture_probability = 0.6;
     double cover_probability = 0;
+    // DESIGN §12, from a fourth generator (off by default, so existing seeds keep their models):
+    // one or two `consumable` parts (two with `two_consumables_probability`), two sharing the
+    // type "seal" with `part_type_probability` (then `spares` mostly leaves their ids out); a
+    // part type "cell" on 2-3 other parts (and with half that probability a type "leg" on 2
+    // more), each type named in `spares` with `type_spare_probability`; `single_use` on
+    // attachments that are not permanent (their types are those of all attachments: bolt,
+    // screw, clip, weld, glue); and a `stock` object that counts (0 to 2) every name of
+    // `spares`, and at random the consumables' ids (rarely those of a typed one, so that most
+    // draw from their type's entry), the types `spares` leaves out, and the types of the
+    // single-use attachments.
+    double part_type_probability = 0;
+    double type_spare_probability = 0.5;
+    double consumable_probability = 0;
+    double two_consumables_probability = 0.4;  // of those products, with 3 parts or more
+    double single_use_probability = 0;  // per attachment
+    double stock_probability = 0;
 };
 
 [[nodiscard]] std::string random_model_json(std::uint64_t seed, const RandomModelOptions& options = {});
