@@ -28,8 +28,8 @@ aoplan_test(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aoplan_cli)
 
-# The brute-force reference: plain subset loops written from DESIGN §3-§4 (and §9 costs), sharing nothing with
-# the engine but the model loader.
+# The brute-force reference: plain subset loops written from DESIGN §3-§4 (and §9 costs, §11 set-up, §12 stock and
+# consumables), sharing nothing with the engine but the model loader.
 add_library(aoplan_reference STATIC reference/brute_force.cpp reference/cost_reference.cpp reference/random_model.cpp)
 target_link_libraries(aoplan_reference PUBLIC aoplan)
 target_include_directories(aoplan_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -39,6 +39,9 @@ aoplan_test(cost_reference_test cost_reference_test.cpp)
 target_link_libraries(cost_reference_test PRIVATE aoplan_reference)
 aoplan_test(engine_vs_reference_test engine_vs_reference_test.cpp)
 target_link_libraries(engine_vs_reference_test PRIVATE aoplan_reference)
+# DESIGN §12 (types, stock, consumables, single-use attachments) against the reference.
+aoplan_test(stock_vs_reference_test stock_vs_reference_test.cpp)
+target_link_libraries(stock_vs_reference_test PRIVATE aoplan_reference)
 aoplan_test(physical_examples_test physical_examples_test.cpp)
 target_link_libraries(physical_examples_test PRIVATE aoplan_reference)
 # The direct JSON-lines writer against the nlohmann-based one, on random products too.
