@@ -125,41 +125,7 @@ struct StockComparison {
     std::size_t stock_removed = 0;        // fewer plans than with a large stock
     std::size_t single_use_drawn = 0;     // the counts differ with the single-use flags dropped
     std::size_t typed_draws = 0;          // listed cases where a replaced part draws from its type's entry
-    std::size_t listed_by_parts = 0;      // listed through the engine's parts, not next_plan (see below)
 };
-
-// The engine's disassembly trees of the untouched product (one root, or none when the whole
-// product is a goal).
-std::vector<Disassembly> disassemblies(ReplacePart& engine) {
-    std::vector<Disassembly> out;
-    const std::vector<NodeId>& roots = engine.disassembly_roots();
-    if (roots.empty()) {
-        out.push_back(engine.disassembly_of({}));
-        return out;
-    }
-    TreeEnumerator trees(engine.disassembly_space(), roots.at(0));
-    while (auto t = trees.next()) out.push_back(engine.disassembly_of({*t}));
-    return out;
-}
-
-// ReplacePart::next_plan does not survive reaching a disassembly tree that leaves no
-// replacement choice within the stock (it starts a reassembly for choices_[0] of an empty list:
-// EngineListing.PastADisassemblyWithoutAChoice below). Such cases are listed here instead from
-// the engine's own parts, as next_plan puts them together: each disassembly tree, each choice
-// of ReplacePart::choices, each reassembly tree from ReplacePart::reassembly_pieces.
-std::vector<RepairPlan> plans_by_parts(ReplacePart& engine, const std::vector<Disassembly>& ds) {
-    std::vector<RepairPlan> out;
-    for (const Disassembly& d : ds)
-        for (const std::vector<ReplacementKind>& choice : engine.choices(d)) {
-            AndOrGraph graph(engine.feasibility(), Mode::assembly,
-                             Pieces(engine.feasibility().part_count(), engine.reassembly_pieces(d, choice)));
-            PieceGoals goals(graph.pieces());
-            SearchSpace space(graph, goals);
-            TreeEnumerator trees(space, graph.root());
-            while (auto t = trees.next()) out.push_back(engine.plan_of(d, choice, task_steps(*t, graph)));
-        }
-    return out;
-}
 
 // One faulty set: compares the engine with the reference, and records what the case exercised.
 void compare_case(const Engine& e, const std::string& text, PartSet faulty, PartSet extra, bool modules,
@@ -204,18 +170,9 @@ void compare_case(const Engine& e, const std::string& text, PartSet faulty, Part
     ++r.compared_lists;
     const ref::Mask root = ref::whole_product(e.model);
     std::vector<ref::ReferenceRepairPlan> listed;
-    const std::vector<Disassembly> ds = disassemblies(engine);
-    if (std::any_of(ds.begin(), ds.end(), [&](const Disassembly& d) { return engine.choices(d).empty(); })) {
-        ++r.listed_by_parts;
-        for (const RepairPlan& plan : plans_by_parts(engine, ds)) {
-            expect_valid_orders(plan, root);
-            listed.push_back(general_form(plan));
-        }
-    } else {
-        while (auto plan = engine.next_plan()) {
-            expect_valid_orders(*plan, root);
-            listed.push_back(general_form(*plan));
-        }
+    while (auto plan = engine.next_plan()) {
+        expect_valid_orders(*plan, root);
+        listed.push_back(general_form(*plan));
     }
     std::sort(listed.begin(), listed.end());
     const std::vector<ref::ReferenceRepairPlan> reference = ref::physical_repair_plans(e.model, mask, extra_mask, modules, e.model.resources);
@@ -287,8 +244,7 @@ void expect_exercised(const StockComparison& r, bool modules) {
     std::cout << "cases " << r.cases << ", counts compared " << r.compared_counts << ", lists " << r.compared_lists
               << ", with plans " << r.with_plans << ", consumable replaced " << r.consumable_replaced
               << ", consumables matter " << r.consumables_matter << ", stock removed plans " << r.stock_removed
-              << ", single use drawn " << r.single_use_drawn << ", drawn by type " << r.typed_draws << ", listed by parts "
-              << r.listed_by_parts << "\n";
+              << ", single use drawn " << r.single_use_drawn << ", drawn by type " << r.typed_draws << "\n";
     EXPECT_GT(r.compared_counts, r.cases * (modules ? 8 : 9) / 10);
     EXPECT_GT(r.compared_lists, r.cases * (modules ? 7 : 8) / 10);
     EXPECT_GT(r.with_plans, r.cases / 3);
@@ -304,40 +260,31 @@ void expect_exercised(const StockComparison& r, bool modules) {
 TEST(StockVsReference, CountsAndPlans) { expect_exercised(compare_stock(kProducts, false), false); }
 
 // DESIGN §4 as changed: with --modules, a spared piece or a spare module holding a damaged part
-// may be swapped or taken further apart. Enabled when the engine makes those goals optional.
-TEST(StockVsReference, DISABLED_CountsAndPlansOptionalModuleGoals) { expect_exercised(compare_stock(kProducts, true), true); }
+// may be swapped or taken further apart.
+TEST(StockVsReference, CountsAndPlansOptionalModuleGoals) { expect_exercised(compare_stock(kProducts, true), true); }
 
 // Listing the plans goes on past a disassembly tree that leaves no replacement choice within
 // the stock. H - S - L - X, the seal S consumable with none on hand, X faulty: taking X off
 // {H S L} keeps the seal (1 plan); the three other disassembly trees tear it and give none
 // (counted: 4 disassembly trees, 1 plan). The seal between H and L, L faulty: no plan at all,
-// the listing just ends. The listing runs in a child process: next_plan starts a reassembly
-// for the first of no choices today (a crash), and the suite must go on.
-TEST(StockListingDeathTest, PastADisassemblyWithoutAChoice) {
+// the listing just ends.
+TEST(StockListing, PastADisassemblyWithoutAChoice) {
     const std::string four = R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}, {"id": "X"}],
         "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}, {"parts": ["L", "X"]}], "stock": {"S": 0}})";
     const std::string three = R"({"parts": [{"id": "H"}, {"id": "S", "consumable": true}, {"id": "L"}],
         "contacts": [{"parts": ["H", "S"]}, {"parts": ["S", "L"]}]})";
-    {
-        const Engine e(four);
-        ReplacePart engine(e.feasibility, repair_of(PartSet::single(3)));
-        const RepairCounts c = engine.count();
-        EXPECT_EQ(c.disassembly_trees, 4);
-        EXPECT_EQ(c.plans, 1);
-        EXPECT_EQ(ref::physical_repair_counts(e.model, ref::FaultyParts{0b1000}, 0, false, std::nullopt).plans, 1);
-    }
-    EXPECT_EXIT(
-        {
-            std::size_t listed = 0;
-            const Engine e(four);
-            ReplacePart engine(e.feasibility, repair_of(PartSet::single(3)));
-            while (auto plan = engine.next_plan()) ++listed;
-            const Engine none(three);
-            ReplacePart stuck(none.feasibility, repair_of(PartSet::single(2)));
-            while (auto plan = stuck.next_plan()) ++listed;
-            std::exit(listed == 1 ? 0 : 1);
-        },
-        ::testing::ExitedWithCode(0), "");
+    const Engine e(four);
+    ReplacePart engine(e.feasibility, repair_of(PartSet::single(3)));
+    const RepairCounts c = engine.count();
+    EXPECT_EQ(c.disassembly_trees, 4);
+    EXPECT_EQ(c.plans, 1);
+    EXPECT_EQ(ref::physical_repair_counts(e.model, ref::FaultyParts{0b1000}, 0, false, std::nullopt).plans, 1);
+    std::size_t listed = 0;
+    while (auto plan = engine.next_plan()) ++listed;
+    EXPECT_EQ(listed, 1u);
+    const Engine none(three);
+    ReplacePart stuck(none.feasibility, repair_of(PartSet::single(2)));
+    EXPECT_FALSE(stuck.next_plan().has_value());
 }
 
 TEST(StockVsReference, RandomModelsLoadAndUseEveryKey) {

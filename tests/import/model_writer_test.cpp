@@ -31,11 +31,17 @@ TEST(ModelWriter, MeshKeyAndCubeDirections) {
     Model m;
     m.directions = cube_directions();
     m.opposite = opposites(m.directions);
-    m.parts.resize(2);
-    m.parts[0].id = "a";
-    m.parts[0].name = "frame";
-    m.parts[0].mesh = "meshes/a.obj";
-    m.parts[1].id = "b";
+    // Built through a helper: g++ 12 warns falsely (-Wrestrict) on short literals assigned
+    // into a resized vector's strings.
+    auto part = [](std::string id, std::string name, std::string mesh) {
+        Part p;
+        p.id = std::move(id);
+        p.name = std::move(name);
+        p.mesh = std::move(mesh);
+        return p;
+    };
+    m.parts.push_back(part("a", "frame", "meshes/a.obj"));
+    m.parts.push_back(part("b", "", ""));
     m.contacts.push_back({0, 1, std::vector<DirectionIndex>{0, 6}});
     const std::string text = model_text(m);
     EXPECT_NE(text.find(R"("+x+y": [1,1,0])"), std::string::npos) << text;
