@@ -702,7 +702,7 @@ TEST(ReferencePhysicalRepair, OptionalModuleGoals) {
 TEST(ReferencePhysicalRepair, AgreesWithTheGeneralRepairWithoutSection12) {
     // Random products without types, stock limits, consumables or single-use attachments: the
     // literal enumeration (every partial tree, filtered) gives what SOLVE-ASSEMBLY with the goal
-    // sets gives; with --modules (optional goals) it keeps all those plans and may add more.
+    // sets (and optional goals, with --modules) gives.
     RandomModelOptions o;
     o.max_parts = 5;
     std::size_t more_with_modules = 0;
@@ -725,11 +725,11 @@ TEST(ReferencePhysicalRepair, AgreesWithTheGeneralRepairWithoutSection12) {
             for (ReferenceRepairPlan& p : gm) p = ReferenceRepairPlan{{}, 0, ReplacementKind::spare_part, p.reassembly, p.disassembly_tree, p.replaced_pieces};
             std::sort(gm.begin(), gm.end());
             const std::vector<ReferenceRepairPlan> pm = physical_repair_plans(m, faulty, 0, true, m.resources);
-            EXPECT_TRUE(std::includes(pm.begin(), pm.end(), gm.begin(), gm.end()));
-            more_with_modules += pm.size() > gm.size();
+            EXPECT_EQ(pm, gm);
+            more_with_modules += pm.size() > g.size();
         }
     }
-    EXPECT_GT(more_with_modules, 10U);
+    EXPECT_GT(more_with_modules, 10U);  // modules mattered in many cases
 }
 
 // --- random models --------------------------------------------------------------------------------
