@@ -18,6 +18,7 @@
 #include "aoplan/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
+#include "support/reference_forms.hpp"
 #include "support/scale.hpp"
 
 namespace aoplan {
@@ -32,25 +33,8 @@ constexpr std::size_t kMaxListed = 3000;  // compare plan lists only when the re
 // closed-form tests cover large counts).
 constexpr std::size_t kMaxReferenceDisassemblyTrees = 250;
 
-ref::Hyperarc arc_of(const TaskStep& step) {
-    const ref::Mask a = ref::to_mask(step.details.moving), b = ref::to_mask(step.details.fixed);
-    return {ref::to_mask(step.node), {std::min(a, b), std::max(a, b)}};
-}
-
-ref::Tree tree_of(const std::vector<TaskStep>& steps) {
-    ref::Tree t;
-    for (const TaskStep& s : steps) t.insert(arc_of(s));
-    return t;
-}
-
-ref::ReplacementKind kind_of(ReplacementKind k) {
-    switch (k) {
-        case ReplacementKind::spare_part: return ref::ReplacementKind::spare_part;
-        case ReplacementKind::spare_module: return ref::ReplacementKind::spare_module;
-        case ReplacementKind::rebuilt_from_spares: return ref::ReplacementKind::rebuilt;
-    }
-    return ref::ReplacementKind::spare_part;
-}
+using testing::kind_of;
+using testing::tree_of;
 
 ref::ReferenceRepairPlan reference_form(const RepairPlan& plan) {
     ref::ReferenceRepairPlan r;
@@ -266,12 +250,7 @@ std::size_t compare_several_faulty(const ref::RandomModelOptions& options, std::
                 if (expected.plans > kMaxListed) continue;
                 std::vector<ref::ReferenceRepairPlan> listed;
                 while (auto plan = engine.next_plan()) {
-                    ref::ReferenceRepairPlan r;
-                    r.disassembly_tree = tree_of(plan->disassembly);
-                    for (const Replacement& rep : plan->replacements)
-                        r.replaced_pieces.emplace_back(ref::to_mask(rep.piece), kind_of(rep.kind));
-                    std::sort(r.replaced_pieces.begin(), r.replaced_pieces.end());
-                    r.reassembly = tree_of(plan->reassembly);
+                    ref::ReferenceRepairPlan r = testing::general_form_of(*plan);
                     if (plan->replacements.size() == 1) {  // one piece to replace: the reference's ordered form too
                         for (std::size_t k = 0; k < plan->disassembly.size(); ++k)
                             r.disassembly.emplace_back(ref::to_mask(plan->disassembly[k].node), ref::to_mask(plan->removed[k]));

@@ -9,11 +9,7 @@
 namespace aoplan {
 namespace {
 
-PartSet parts(const Model& m, std::initializer_list<const char*> ids) {
-    PartSet s;
-    for (const char* id : ids) s.insert(*m.find_part(id));
-    return s;
-}
+using testing::parts;
 
 // A peg in a blind hole of a block, and a cap over the peg, screwed to the block.
 const char* const peg = R"({

@@ -12,11 +12,7 @@
 namespace aoplan {
 namespace {
 
-PartSet parts(const Model& m, std::initializer_list<const char*> ids) {
-    PartSet s;
-    for (const char* id : ids) s.insert(*m.find_part(id));
-    return s;
-}
+using testing::parts;
 
 // Three blocks stacked in the corner of an L-shaped bracket on the fixture, gravity -z: b1 on
 // the bracket's floor, b2 on b1, b3 on b2, all three against its wall (on their -x side). A

@@ -26,6 +26,7 @@
 #include "aoplan/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
+#include "support/reference_forms.hpp"
 #include "support/scale.hpp"
 
 namespace aoplan {
@@ -37,35 +38,8 @@ constexpr std::uint64_t kProducts = testing::scaled(300);
 constexpr std::size_t kMaxListed = 2000;  // compare plan lists only when the reference has at most this many
 constexpr std::size_t kMaxReferenceDisassemblyTrees = 250;
 
-ref::Hyperarc arc_of(const TaskStep& step) {
-    const ref::Mask a = ref::to_mask(step.details.moving), b = ref::to_mask(step.details.fixed);
-    return {ref::to_mask(step.node), {std::min(a, b), std::max(a, b)}};
-}
-
-ref::Tree tree_of(const std::vector<TaskStep>& steps) {
-    ref::Tree t;
-    for (const TaskStep& s : steps) t.insert(arc_of(s));
-    return t;
-}
-
-ref::ReplacementKind kind_of(ReplacementKind k) {
-    switch (k) {
-        case ReplacementKind::spare_part: return ref::ReplacementKind::spare_part;
-        case ReplacementKind::spare_module: return ref::ReplacementKind::spare_module;
-        case ReplacementKind::rebuilt_from_spares: return ref::ReplacementKind::rebuilt;
-    }
-    return ref::ReplacementKind::spare_part;
-}
-
-// The general form only, as physical_repair_plans gives it.
-ref::ReferenceRepairPlan general_form(const RepairPlan& plan) {
-    ref::ReferenceRepairPlan r;
-    r.disassembly_tree = tree_of(plan.disassembly);
-    for (const Replacement& rep : plan.replacements) r.replaced_pieces.emplace_back(ref::to_mask(rep.piece), kind_of(rep.kind));
-    std::sort(r.replaced_pieces.begin(), r.replaced_pieces.end());
-    r.reassembly = tree_of(plan.reassembly);
-    return r;
-}
+using testing::kind_of;
+using testing::tree_of;
 
 // Each disassembly order the engine gives splits only pieces already made, starting from the
 // product; each reassembly order joins pieces already made, ending with the product.
@@ -172,7 +146,7 @@ void compare_case(const Engine& e, const std::string& text, PartSet faulty, Part
     std::vector<ref::ReferenceRepairPlan> listed;
     while (auto plan = engine.next_plan()) {
         expect_valid_orders(*plan, root);
-        listed.push_back(general_form(*plan));
+        listed.push_back(testing::general_form_of(*plan));
     }
     std::sort(listed.begin(), listed.end());
     const std::vector<ref::ReferenceRepairPlan> reference = ref::physical_repair_plans(e.model, mask, extra_mask, modules, e.model.resources);

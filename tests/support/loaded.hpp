@@ -1,6 +1,7 @@
 #pragma once
 // A model and its compiled feasibility, loaded from JSON text, for tests.
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,5 +17,12 @@ struct Loaded {
     Model model;
     Feasibility feasibility;
 };
+
+// The parts with these ids, as a set.
+inline PartSet parts(const Model& m, std::initializer_list<const char*> ids) {
+    PartSet s;
+    for (const char* id : ids) s.insert(*m.find_part(id));
+    return s;
+}
 
 }  // namespace aoplan::testing
