@@ -18,6 +18,7 @@
 #include "aoplan/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
+#include "support/loaded.hpp"
 #include "support/reference_forms.hpp"
 #include "support/scale.hpp"
 
@@ -70,11 +71,7 @@ void expect_valid_order(const std::vector<TaskStep>& steps, Mode mode, ref::Mask
     EXPECT_TRUE(steps.empty() || ref::to_mask(steps.back().node) == root) << "the last task must make the product";
 }
 
-struct Engine {
-    explicit Engine(const std::string& text) : model(parse_model(text, "random.json")), feasibility(model, model.resources) {}
-    Model model;
-    Feasibility feasibility;
-};
+using Engine = testing::Loaded;  // the model and its feasibility, with the model's resources
 
 // DESIGN §11 on: gravity on most products (a fixture on most of those), covers on some
 // attachments; more contacts with `free` lists, so that parts rest on each other.

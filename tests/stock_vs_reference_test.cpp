@@ -26,6 +26,7 @@
 #include "aoplan/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
+#include "support/loaded.hpp"
 #include "support/reference_forms.hpp"
 #include "support/scale.hpp"
 
@@ -62,11 +63,7 @@ void expect_valid_orders(const RepairPlan& plan, ref::Mask root) {
     EXPECT_TRUE(plan.reassembly.empty() || ref::to_mask(plan.reassembly.back().node) == root);
 }
 
-struct Engine {
-    explicit Engine(const std::string& text) : model(parse_model(text, "random.json")), feasibility(model, model.resources) {}
-    Model model;
-    Feasibility feasibility;
-};
+using Engine = testing::Loaded;  // the model and its feasibility, with the model's resources
 
 // DESIGN §12 on most products; more spares than the default, so that destroyed consumables
 // often have one.
