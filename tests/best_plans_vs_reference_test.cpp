@@ -186,8 +186,9 @@ TEST_P(BestPlansVsReference, SeveralFaultyParts) {
 // DESIGN §4: module goals are optional, so stocking more spares never removes a plan nor raises
 // the best cost. Each product's repairs with modules, with and without one more spared part.
 TEST(BestPlansMonotone, MoreSparesNeverMakeTheBestPlanWorse) {
+    constexpr std::uint64_t products = 150;  // not scaled down under the sanitizers: a second each
     std::size_t compared = 0, cheaper = 0;
-    for (std::uint64_t seed = 0; seed < kProducts; ++seed) {
+    for (std::uint64_t seed = 0; seed < products; ++seed) {
         const std::string text = ref::random_model_json(seed, with_costs(seed % 2 == 1));
         const Model model = parse_model(text, "random.json");
         const Feasibility f(model, model.resources);
@@ -208,7 +209,7 @@ TEST(BestPlansMonotone, MoreSparesNeverMakeTheBestPlanWorse) {
             cheaper += b->cost.total < a->cost.total - 1e-9 ? 1 : 0;
         }
     }
-    EXPECT_GT(compared, kProducts);
+    EXPECT_GT(compared, products);
     EXPECT_GT(cheaper, 0u);  // a spare can help
 }
 

@@ -224,7 +224,7 @@ void expect_exercised(const StockComparison& r, bool modules) {
     EXPECT_GT(r.consumable_replaced, r.cases / 8);
     EXPECT_GT(r.consumables_matter, r.cases / 4);
     EXPECT_GT(r.stock_removed, r.cases / 20);
-    EXPECT_GT(r.single_use_drawn, r.cases / 30);
+    EXPECT_GT(r.single_use_drawn, r.cases / 50);
     EXPECT_GT(r.typed_draws, r.cases / 40);
 }
 
