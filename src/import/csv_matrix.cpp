@@ -65,6 +65,8 @@ std::vector<std::string> split(const std::string& line, char sep, const std::str
 std::vector<Row> rows_of(const std::string& text_in, const std::string& file) {
     std::string text = text_in;
     if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
+    if (const std::size_t bad = io::invalid_utf8(text); bad != std::string::npos)
+        throw InputError(file, io::line_column(text, bad), "not UTF-8 text (part names must be UTF-8)");
     std::vector<Row> rows;
     std::istringstream in(text);
     std::string line;
@@ -204,7 +206,10 @@ std::string csv_text(std::size_t size, const std::vector<std::uint8_t>& cells, c
 }
 
 std::vector<std::string> read_names(const std::string& path) {
-    std::istringstream in(io::read_file(path));
+    const std::string text = io::read_file(path);
+    if (const std::size_t bad = io::invalid_utf8(text); bad != std::string::npos)
+        throw InputError(path, io::line_column(text, bad), "not UTF-8 text (part names must be UTF-8)");
+    std::istringstream in(text);
     std::vector<std::string> out;
     for (std::string line; std::getline(in, line);) {
         line = trim(line);

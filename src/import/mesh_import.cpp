@@ -98,9 +98,15 @@ std::size_t apply_poses(std::vector<PartMesh>& parts, const std::vector<PoseFile
     return posed.size();
 }
 
+// The part ids: the file names without their extensions, which must be UTF-8 (they become
+// JSON strings).
 std::vector<std::string> stems(const std::vector<std::string>& files) {
     std::vector<std::string> out;
-    for (const std::string& f : files) out.push_back(std::filesystem::path(f).stem().string());
+    for (const std::string& f : files) {
+        out.push_back(std::filesystem::path(f).stem().string());
+        if (io::invalid_utf8(out.back()) != std::string::npos)
+            throw InputError(f, "", "the file name is not UTF-8, and it names the part: rename the file");
+    }
     return out;
 }
 
@@ -242,8 +248,9 @@ MeshImport import_mesh_files(const std::vector<std::string>& files, const MeshIm
     if (!options.gravity.empty()) (void)gravity_direction(direction_set(options.directions), options.gravity);
     if (!options.fixture.empty()) check_fixture_name(stems(files), options.fixture);
     const Clock::time_point start = Clock::now();
+    const std::vector<std::string> ids = stems(files);
     std::vector<PartMesh> parts;
-    for (const std::string& f : files) parts.push_back({std::filesystem::path(f).stem().string(), f, read_mesh(f)});
+    for (std::size_t k = 0; k < files.size(); ++k) parts.push_back({ids[k], files[k], read_mesh(files[k])});
     const double read = seconds_since(start);
     MeshImport out = import_meshes(std::move(parts), options);
     out.report.read_seconds = read;

@@ -16,8 +16,6 @@ std::string read_file(const std::string& path) {
     return text.str();
 }
 
-namespace {
-
 std::string line_column(const std::string& text, std::size_t byte) {
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
@@ -31,7 +29,32 @@ std::string line_column(const std::string& text, std::size_t byte) {
     return fmt::format("line {}, column {}", line, column);
 }
 
-}  // namespace
+std::size_t invalid_utf8(const std::string& text) {
+    const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+    const std::size_t n = text.size();
+    for (std::size_t i = 0; i < n;) {
+        const unsigned char c = b[i];
+        std::size_t length = 0;
+        unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+        if (c < 0x80) length = 1;
+        else if (c >= 0xC2 && c <= 0xDF) length = 2;
+        else if (c == 0xE0) length = 3, low = 0xA0;
+        else if (c >= 0xE1 && c <= 0xEC) length = 3;
+        else if (c == 0xED) length = 3, high = 0x9F;  // no surrogates
+        else if (c >= 0xEE && c <= 0xEF) length = 3;
+        else if (c == 0xF0) length = 4, low = 0x90;
+        else if (c >= 0xF1 && c <= 0xF3) length = 4;
+        else if (c == 0xF4) length = 4, high = 0x8F;
+        else return i;
+        if (i + length > n) return i;
+        for (std::size_t k = 1; k < length; ++k) {
+            const unsigned char lo = k == 1 ? low : 0x80, hi = k == 1 ? high : 0xBF;
+            if (b[i + k] < lo || b[i + k] > hi) return i;
+        }
+        i += length;
+    }
+    return std::string::npos;
+}
 
 std::string escape_pointer_token(const std::string& key) {
     std::string out;
@@ -106,6 +129,14 @@ json parse_json(const std::string& text, const std::string& file) {
         const auto at = what.find("error: ");
         if (at != std::string::npos) what = what.substr(at + 7);
         throw InputError(file, line_column(text, e.byte == 0 ? 0 : e.byte - 1), "JSON syntax error: " + what);
+    } catch (const json::out_of_range& e) {
+        // A number beyond what a double holds (406): nlohmann gives the literal, not its place.
+        std::string what = e.what();
+        const auto quote = what.find('\'');
+        const std::string literal = quote == std::string::npos ? "" : what.substr(quote + 1, what.find('\'', quote + 1) - quote - 1);
+        const std::size_t at = literal.empty() ? std::string::npos : text.find(literal);
+        throw InputError(file, at == std::string::npos ? "" : line_column(text, at),
+                         fmt::format("the number {} is too large", literal.empty() ? std::string("here") : literal));
     }
     if (!finder.duplicate().empty()) throw InputError(file, finder.duplicate(), "duplicate key");
     return doc;

@@ -19,6 +19,11 @@ using json = nlohmann::json;
 
 [[nodiscard]] std::string read_file(const std::string& path);
 [[nodiscard]] std::string escape_pointer_token(const std::string& key);
+// The offset of the first byte that is not part of well-formed UTF-8, or npos: names become
+// JSON strings, which must be UTF-8.
+[[nodiscard]] std::size_t invalid_utf8(const std::string& text);
+// "line L, column C" of a byte offset.
+[[nodiscard]] std::string line_column(const std::string& text, std::size_t byte);
 // Parses, refusing repeated keys; syntax errors give line and column.
 [[nodiscard]] json parse_json(const std::string& text, const std::string& file);
 

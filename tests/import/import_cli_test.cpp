@@ -46,6 +46,36 @@ TEST_F(ImportCli, MatrixErrorsExitTwo) {
     EXPECT_EQ(run("import-matrices --liaisons " + path("none.csv") + " --convention free -o " + path("m.json")).status, 2);
 }
 
+// Inputs that crashed earlier builds (../shared/fuzz-inputs, README there) that this build
+// handles: each is refused with status 2 and a message naming the file and the place.
+TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
+    const fs::path dir = fs::path(AOPLAN_IKEA_DIR).parent_path().parent_path() / "fuzz-inputs";
+    if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir;
+    const std::string overflow = (dir / "number_overflow.json").string();
+    Outcome r = run("check " + overflow);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "error: " + overflow + ": line 1, column 1: the number 1e400 is too large\n");
+    for (const char* csv : {"min-non-utf8-label.csv", "non_utf8_header.csv"}) {
+        const std::string file = (dir / csv).string();
+        r = run("import-matrices --liaisons " + file + " --convention blocked -o " + path("m.json"));
+        EXPECT_EQ(r.status, 2) << csv;
+        EXPECT_NE(r.err.find("error: " + file + ": line 1, column "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("not UTF-8 text"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("m.json")));
+    }
+    // A names file and a mesh file name that are not UTF-8.
+    const std::string names = write("names.txt", "a\nb\xFF\n");
+    r = run("import-matrices --liaisons " + (dir / "liaisons_2x2.csv").string() + " --names " + names +
+            " --convention blocked -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "error: " + names + ": line 2, column 2: not UTF-8 text (part names must be UTF-8)\n");
+    const std::string cube = slurp(dir / "cube.obj");
+    const std::string odd = write("caf\xE9.obj", cube);
+    r = run("import-meshes " + odd + " " + (dir / "cube.obj").string() + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("the file name is not UTF-8, and it names the part: rename the file"), std::string::npos) << r.err;
+}
+
 TEST_F(ImportCli, MeshesFromADirectory) {
     fs::create_directories(path("parts"));
     {

@@ -66,6 +66,17 @@ TEST(CsvMatrix, Errors) {
     EXPECT_EQ(error_of([] { (void)csv(",a,b\nb,0,1\na,1,0\n"); }),
               "m.csv: line 2, field 1: row 1 is labelled \"b\" but column 1 \"a\": rows and columns must list the parts in the same order");
     EXPECT_EQ(error_of([] { (void)read_csv_matrix("/nonexistent/m.csv"); }), "/nonexistent/m.csv: cannot open the file");
+    // Names become JSON strings: bytes that are not UTF-8 are refused where they stand (a Latin-1
+    // "é", a lone continuation byte, a truncated sequence, an encoded surrogate).
+    EXPECT_EQ(error_of([] { (void)csv(",caf\xE9,b\ncaf\xE9,0,1\nb,1,0\n"); }),
+              "m.csv: line 1, column 5: not UTF-8 text (part names must be UTF-8)");
+    EXPECT_EQ(error_of([] { (void)csv("0,1\n1,0\n\x80"); }), "m.csv: line 3, column 1: not UTF-8 text (part names must be UTF-8)");
+    EXPECT_EQ(error_of([] { (void)csv(",a\xC3\na\xC3,0\n"); }), "m.csv: line 1, column 3: not UTF-8 text (part names must be UTF-8)");
+    EXPECT_EQ(error_of([] { (void)csv(",\xED\xA0\x80\n\xED\xA0\x80,0\n"); }),
+              "m.csv: line 1, column 2: not UTF-8 text (part names must be UTF-8)");
+    // Well-formed UTF-8 names load.
+    EXPECT_EQ(csv(",caf\xC3\xA9,\xE2\x9C\x93\ncaf\xC3\xA9,0,1\n\xE2\x9C\x93,1,0\n").labels,
+              (std::vector<std::string>{"caf\xC3\xA9", "\xE2\x9C\x93"}));
 }
 
 MatrixSources sources(const std::string& liaisons, const std::string& x, const std::string& y, const std::string& z,

@@ -126,6 +126,18 @@ TEST(ModelLoader, RefusesEachKindOfBadInput) {
     expect_error(model(R"("resources": {"torque": 1, "torque": 2})"), {"/resources/torque", "duplicate key"});
 }
 
+TEST(ModelLoader, NumbersBeyondADoubleAreInputErrors) {
+    // 1e400 overflows the parser (nlohmann's out_of_range 406, not a parse_error).
+    expect_error("1e400", {"line 1, column 1", "the number 1e400 is too large"});
+    expect_error(model(R"("resources": {"torque": -1e999})"), {"line 1, column 76", "the number -1e999 is too large"});
+    try {
+        (void)parse_resources("{\"torque\":\n 2e308}", "r.json");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "r.json: line 2, column 2: the number 2e308 is too large");
+    }
+}
+
 TEST(ModelLoader, PhysicalSetupAndStock) {
     expect_error(model(R"("gravity": "down")"), {"/gravity", "unknown direction \"down\""});
     expect_error(model(R"("fixture": "Q")"), {"/fixture", "unknown part \"Q\""});
