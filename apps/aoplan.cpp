@@ -2,6 +2,7 @@
 // writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage, 3 stopped
 // at a limit before the answer was known, 130 interrupted (Ctrl-C).
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -518,6 +519,42 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     Options o;
 
+    // Limits must be numbers that mean something: CLI11's range checks let "nan" through, and
+    // print the largest double in full for "inf".
+    const CLI::Validator finite_amount(
+        [](std::string& text) {
+            double v = 0;
+            std::size_t used = 0;
+            try {
+                v = std::stod(text, &used);
+            } catch (const std::out_of_range&) {
+                return std::string("the number \"") + text + "\" is too large";
+            } catch (const std::exception&) {
+                return std::string("expected a number, found \"") + text + "\"";
+            }
+            if (used != text.size() || !std::isfinite(v) || v < 0)
+                return std::string("expected a finite number, 0 or more, found \"") + text + "\"";
+            return std::string();
+        },
+        "NUMBER>=0");
+    // Each thread is a real one: more than this is a typo, and would take the machine down.
+    static constexpr std::size_t max_threads = 256;
+    const CLI::Validator thread_count(
+        [](std::string& text) {
+            const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits || text.size() > 3 || std::stoul(text) > max_threads)
+                return fmt::format("expected a whole number from 0 (every core) to {}, found \"{}\"", max_threads, text);
+            return std::string();
+        },
+        "0-256");
+    const CLI::Validator node_count(
+        [](std::string& text) {
+            const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits || text.size() > 19) return std::string("expected a whole number of nodes, 0 or more, found \"") + text + "\"";
+            return std::string();
+        },
+        "N>=0");
+
     auto model_arg = [&](CLI::App* c) { c->add_option("MODEL", o.model, "model file (JSON)")->required(); };
     auto mode_opt = [&](CLI::App* c) {
         c->add_option("--mode", o.mode, "assembly or disassembly")->check(CLI::IsMember({"assembly", "disassembly"}));
@@ -531,20 +568,20 @@ int main(int argc, char** argv) {
         auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
         c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
         c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 3")
-            ->check(CLI::NonNegativeNumber);
+            ->check(finite_amount);
     };
     // Graph building: generator and limits (--time-limit comes with ranking_opts where those are).
     auto limit_opts = [&](CLI::App* c, bool time) {
         c->add_option("--generator", o.generator, "split generator: fast (default), connected or naive (references)")
             ->check(CLI::IsMember({"fast", "connected", "naive"}));
-        c->add_option("--max-nodes", o.max_nodes, "stop with status 3 past N nodes of a graph (0: no limit)");
+        c->add_option("--max-nodes", o.max_nodes, "stop with status 3 past N nodes of a graph (0: no limit)")->check(node_count);
         c->add_option("--max-memory", o.max_memory_mb, "megabytes a graph may take (default: 4/5 of the machine's)")
-            ->check(CLI::NonNegativeNumber);
-        c->add_option("--threads", o.threads, "threads that count the whole graph (default: every core); the output is the same")
-            ->check(CLI::NonNegativeNumber);
+            ->check(finite_amount);
+        c->add_option("--threads", o.threads, "threads that count the whole graph (default: every core, at most 256); the output is the same")
+            ->check(thread_count);
         if (time)
             c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 3; 0: no limit)")
-                ->check(CLI::NonNegativeNumber);
+                ->check(finite_amount);
     };
     auto output_format = [&](CLI::App* c, bool lines) {
         auto* j = c->add_flag("--json", o.json, "one JSON document");

@@ -23,6 +23,39 @@ using namespace std::chrono_literals;
 
 class Limits : public aoplan::testing::CliFixture {};
 
+// Limits that mean nothing are refused (status 2, the option and the value named) rather than
+// taken silently (nan), printed as the largest double (inf), or obeyed into a hang (a hundred
+// thousand threads).
+TEST_F(Limits, MeaninglessLimitValuesAreRefused) {
+    const std::string model = example("four-part.json");
+    const struct {
+        const char* option;
+        const char* message;
+    } cases[] = {
+        {"--time-limit nan", "--time-limit: expected a finite number, 0 or more, found \"nan\""},
+        {"--time-limit inf", "--time-limit: expected a finite number, 0 or more, found \"inf\""},
+        {"--time-limit -1", "--time-limit: expected a finite number, 0 or more, found \"-1\""},
+        {"--time-limit 1e400", "--time-limit: the number \"1e400\" is too large"},
+        {"--time-limit 2s", "--time-limit: expected a finite number, 0 or more, found \"2s\""},
+        {"--max-memory nan", "--max-memory: expected a finite number, 0 or more, found \"nan\""},
+        {"--max-nodes -1", "--max-nodes: expected a whole number of nodes, 0 or more, found \"-1\""},
+        {"--max-nodes 1.5", "--max-nodes: expected a whole number of nodes, 0 or more, found \"1.5\""},
+        {"--threads 100000", "--threads: expected a whole number from 0 (every core) to 256, found \"100000\""},
+        {"--threads 18446744073709551615",
+         "--threads: expected a whole number from 0 (every core) to 256, found \"18446744073709551615\""},
+    };
+    for (const auto& c : cases) {
+        const Outcome r = run("count " + model + " " + c.option);
+        EXPECT_EQ(r.status, 2) << c.option;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.option << ": " << r.err;
+        EXPECT_TRUE(r.out.empty()) << c.option;
+    }
+    // The bounds themselves are fine.
+    for (const char* ok : {"--threads 256", "--threads 0", "--time-limit 0", "--time-limit 1e-3", "--max-nodes 0"}) {
+        EXPECT_EQ(run("count " + model + " " + ok).status, 0) << ok;
+    }
+}
+
 TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
     const std::string model = write("complete.json", aoplan::testing::complete_product(10));
     for (const std::string command : {"count", "graph", "plan"}) {
