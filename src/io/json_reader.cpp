@@ -1,5 +1,6 @@
 #include "io/json_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -8,12 +9,22 @@
 namespace aoplan::io {
 
 std::string read_file(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
+    // Read in blocks up to a bound, so that an endless input (/dev/zero, a stuck pipe) or a huge
+    // one fails with a message instead of eating the memory.
+    std::string text;
+    std::vector<char> block(1 << 16);
+    while (in) {
+        in.read(block.data(), static_cast<std::streamsize>(block.size()));
+        text.append(block.data(), static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_input_bytes)
+            throw InputError(path, "", fmt::format("larger than {} MiB: not a model, resources, state or matrix file", max_input_bytes >> 20));
+    }
     if (in.bad()) throw InputError(path, "", "cannot read the file");
-    return text.str();
+    return text;
 }
 
 std::string line_column(const std::string& text, std::size_t byte) {

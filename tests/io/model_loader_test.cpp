@@ -1,6 +1,8 @@
 // Every class of bad input of DESIGN §2 gets an InputError naming the file, the place and
 // the problem; and what is valid loads to what it says.
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "aoplan/errors.hpp"
@@ -135,6 +137,25 @@ TEST(ModelLoader, NumbersBeyondADoubleAreInputErrors) {
         ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()), "r.json: line 2, column 2: the number 2e308 is too large");
+    }
+}
+
+TEST(ModelLoader, DirectoriesAndEndlessFilesAreInputErrors) {
+    const std::string dir = ::testing::TempDir();
+    try {
+        (void)load_model(dir);
+        ADD_FAILURE() << "accepted a directory";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), dir);
+        EXPECT_NE(std::string(e.what()).find("is a directory, not a file"), std::string::npos) << e.what();
+    }
+    // An endless input stops at the bound (256 MiB) instead of being read forever.
+    if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+    try {
+        (void)load_resources("/dev/zero");
+        ADD_FAILURE() << "read /dev/zero to its end";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "/dev/zero: larger than 256 MiB: not a model, resources, state or matrix file");
     }
 }
 
