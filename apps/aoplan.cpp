@@ -514,6 +514,26 @@ int run_graph(const Options& o) {
 
 }  // namespace
 
+// Runs one command, mapping the library's typed errors to exit statuses (DESIGN §5).
+template <class F>
+int run_command(F&& command) {
+    try {
+        return command();
+    } catch (const InputError& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return bad_input;
+    } catch (const LimitExceeded& e) {
+        cli::end_progress();
+        std::cerr << "error: " << cli::describe(e);
+        return status_of(e);
+    } catch (const std::bad_alloc&) {
+        cli::end_progress();
+        std::cerr << "error: out of memory: the graph is too large for this machine (a lower --max-memory stops the "
+                     "command sooner, saying how far it got)\n";
+        return stopped_at_limit;
+    }
+}
+
 int main(int argc, char** argv) {
     CLI::App app{"aoplan: assembly, disassembly and repair plans from AND/OR graphs"};
     app.require_subcommand(1);
@@ -656,26 +676,21 @@ int main(int argc, char** argv) {
     }
 
     cli::catch_interrupts();
-    try {
-        if (int rc = run_import(); rc >= 0) return rc;
+    const int rc = run_command([&] {
+        if (int import_rc = run_import(); import_rc >= 0) return import_rc;
         if (*count) return run_count(o);
         if (*plan) return run_plan(o);
         if (*replace) return run_replace(o);
         if (*replan) return run_replan(o);
         if (*graph) return run_graph(o);
         if (*check) return run_check(o);
-    } catch (const InputError& e) {
-        std::cerr << "error: " << e.what() << '\n';
         return bad_input;
-    } catch (const LimitExceeded& e) {
-        cli::end_progress();
-        std::cerr << "error: " << cli::describe(e);
-        return status_of(e);
-    } catch (const std::bad_alloc&) {
-        cli::end_progress();
-        std::cerr << "error: out of memory: the graph is too large for this machine (a lower --max-memory stops the "
-                     "command sooner, saying how far it got)\n";
-        return stopped_at_limit;
+    });
+    // Every write error is an error: a full disk or a closed reader must not end with success.
+    std::cout.flush();
+    if (!std::cout) {
+        std::cerr << "error: the output could not be written (standard output: a full disk, or a reader that is gone)\n";
+        return bad_input;
     }
-    return bad_input;
+    return rc;
 }

@@ -25,6 +25,18 @@ using aoplan::testing::slurp;
 
 class Cli : public aoplan::testing::CliFixture {};
 
+// A write error is an error: output that could not be written never ends with status 0.
+TEST_F(Cli, WriteErrorsOnStandardOutputAreErrors) {
+    if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+    for (const std::string& args : {std::string("count ") + example("satellite.json"),
+                                    std::string("plan ") + example("four-part.json") + " --jsonl",
+                                    std::string("replace ") + example("satellite.json") + " --part M"}) {
+        const int raw = std::system((std::string(AOPLAN_CLI) + " " + args + " >/dev/full 2>" + path("err")).c_str());
+        EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2) << args;
+        EXPECT_NE(slurp(path("err")).find("the output could not be written"), std::string::npos) << args;
+    }
+}
+
 TEST_F(Cli, CountJsonHasTheContractFields) {
     const Outcome r = run("count " + example("four-part.json") + " --json");
     ASSERT_EQ(r.status, 0) << r.err;

@@ -74,6 +74,27 @@ TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
     r = run("import-meshes " + odd + " " + (dir / "cube.obj").string() + " -o " + path("m.json"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("the file name is not UTF-8, and it names the part: rename the file"), std::string::npos) << r.err;
+    // PLY files that crash, abort or bloat the mesh library: read in a child process, checked by
+    // its validation step, and the header's counts held against the file's size.
+    const struct {
+        const char* file;
+        const char* words;
+    } meshes[] = {
+        {"ply_face_index_negative.ply", "Validation failed"},
+        {"ply_face_index_out_of_range.ply", "Validation failed"},
+        {"ply_postprocess_segv.ply", "Validation failed"},
+        {"ply_reader_segv.ply", "the mesh library crashed reading this file"},
+        {"ply_triangulate_abort.ply", "the mesh library crashed reading this file"},
+        {"ply_vertex_count_bomb.ply", "the PLY header declares 1000000001 elements, more than the file's 202 bytes hold"},
+    };
+    for (const auto& m : meshes) {
+        const std::string file = (dir / m.file).string();
+        r = run("import-meshes " + file + " " + (dir / "cube.obj").string() + " -o " + path("m.json"));
+        EXPECT_EQ(r.status, 2) << m.file;
+        EXPECT_NE(r.err.find("error: " + file + ": "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(m.words), std::string::npos) << m.file << ": " << r.err;
+        EXPECT_FALSE(fs::exists(path("m.json")));
+    }
 }
 
 TEST_F(ImportCli, MeshesFromADirectory) {
