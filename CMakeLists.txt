@@ -97,7 +97,7 @@ if(AOPLAN_SANITIZE)
   target_compile_options(aoplan_import PRIVATE -O2)
 endif()
 
-add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp apps/line_stream.cpp)
+add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp apps/line_stream.cpp apps/output_file.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
 target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
 

@@ -2,6 +2,8 @@
 // writes results. Exit status: 0 success, 1 no feasible plan, 2 bad input or usage, 3 stopped
 // at a limit before the answer was known, 130 interrupted (Ctrl-C).
 
+#include <sys/wait.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -38,6 +40,7 @@
 #include "import_commands.hpp"
 #include "limits.hpp"
 #include "line_stream.hpp"
+#include "output_file.hpp"
 
 namespace {
 
@@ -117,45 +120,42 @@ PartIndex part_named(const Model& model, const std::string& id, const std::strin
 
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
 
-// Writes to -o FILE, or standard output.
-class Output {
-public:
-    explicit Output(const std::string& path) {
-        if (path.empty() || path == "-") return;
-        file_ = std::make_unique<std::ofstream>(path, std::ios::binary);
-        if (!*file_) throw InputError(path, "", "cannot write the file");
+// SVG through Graphviz's dot, fed on a pipe; dot writes the file (the temporary one, until the
+// drawing is complete) or standard output.
+void write_svg(const std::string& dot_text, cli::OutputFile& out) {
+    std::string command = "dot -Tsvg";
+    if (!out.to_stdout()) {
+        std::string quoted = "'";
+        for (char c : out.write_path()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        command += fmt::format(" -o {}'", quoted);
     }
-    std::ostream& stream() { return file_ ? *file_ : std::cout; }
-
-private:
-    std::unique_ptr<std::ofstream> file_;
-};
-
-// SVG through Graphviz's dot, fed on a pipe.
-void write_svg(const std::string& dot_text, const std::string& path) {
-    std::string quoted = "'";
-    for (char c : path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    quoted += "'";
-    const std::string command = path.empty() || path == "-" ? "dot -Tsvg" : "dot -Tsvg -o " + quoted;
+    std::cout.flush();  // what came before the drawing stays before it
     FILE* pipe = popen(command.c_str(), "w");
     if (!pipe) throw InputError("command line", "--format svg", "cannot run Graphviz's dot");
-    std::fwrite(dot_text.data(), 1, dot_text.size(), pipe);
+    const bool fed = std::fwrite(dot_text.data(), 1, dot_text.size(), pipe) == dot_text.size();
     const int status = pclose(pipe);
-    if (status != 0)
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)  // the shell's "command not found"
         throw InputError("command line", "--format svg",
-                         "Graphviz's dot failed (is the graphviz package installed?); use --format dot to get the DOT text");
+                         "cannot run Graphviz's dot (is the graphviz package installed?); --format dot gives the DOT text");
+    if (status != 0 || !fed)
+        throw InputError(out.to_stdout() ? std::string("standard output") : out.target(), "",
+                         "Graphviz's dot could not draw or write the drawing (its message is above)");
+    out.commit();
 }
 
-void write_drawing(const Model& model, const Drawing& drawing, const std::string& path, bool svg) {
+void write_drawing(const Model& model, const Drawing& drawing, cli::OutputFile& out, bool svg) {
     std::ostringstream dot;
     write_dot(dot, model, drawing);
     if (svg) {
-        write_svg(dot.str(), path);
+        write_svg(dot.str(), out);
         return;
     }
-    Output out(path);
     out.stream() << dot.str();
+    out.commit();
 }
+
+// The files a command reads, which its -o or --draw may not name.
+std::vector<std::string> inputs_of(const Options& o) { return {o.model, o.resources, o.state}; }
 
 // Ranked plans (--best, --top K) in the shapes of DESIGN §9. `part` is null for full plans.
 template <class Plan>
@@ -197,15 +197,16 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
 }
 
 // The plan's trees over the AND/OR graph: the whole graph only while it stays readable.
-void draw_plan(const Loaded& l, const RepairPlan& plan, const std::string& path) {
+void draw_plan(const Loaded& l, const RepairPlan& plan, cli::OutputFile& out) {
     AndOrGraph graph(l.feasibility, Mode::assembly);
     if (l.model.part_count() <= 8) graph.expand_all();
     Drawing drawing = graph.node_count() > 1 ? drawing_of(graph, "") : Drawing{};
     drawing.title = fmt::format("replace {} in {}", l.model.label(plan.faulty, ", "), title_of(l.model));
     highlight(drawing, plan.disassembly, "disassembly", "firebrick");
     highlight(drawing, plan.reassembly, "reassembly", "royalblue");
+    const std::string& path = out.target();
     const bool svg = path.size() < 4 || path.substr(path.size() - 4) != ".dot";
-    write_drawing(l.model, drawing, path, svg);
+    write_drawing(l.model, drawing, out, svg);
 }
 
 int run_check(const Options& o) {
@@ -303,10 +304,15 @@ int rank_full_plans(const Options& o, const Loaded& l) {
 
 // Listing plans: the first Ctrl-C, or the time limit, stops the list with what was listed (the
 // graph's own polls stop it only while nodes are still being expanded). `--limit N` is no
-// limit of this kind: it is what was asked for, and ends the list with success.
-void stop_at_limits(const Feasibility& feasibility, std::size_t listed) {
+// limit of this kind: it is what was asked for, and ends the list with success. Nor does a
+// list go on once standard output fails (a full disk, or a reader that is gone while SIGPIPE
+// is ignored): nobody would see the rest.
+void stop_at_limits(const Feasibility& feasibility, std::size_t listed, bool output_ok) {
     const GraphSettings& settings = feasibility.graph_settings();
     auto plans = [&] { return fmt::format("{} plan{}", listed, listed == 1 ? "" : "s"); };
+    if (!output_ok)
+        throw InputError("standard output", "",
+                         fmt::format("could not be written after {} (a full disk, or a reader that is gone); the list stops here", plans()));
     if (settings.stop.interrupted())
         throw LimitExceeded(LimitExceeded::Kind::interrupted, "interrupted after " + plans(), 0, 0, 0);
     if (settings.stop.out_of_time())
@@ -321,7 +327,7 @@ std::size_t stream_full_plans(const Options& o, const Model& model, const AndOrG
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_at_limits(graph.feasibility(), listed);
+        stop_at_limits(graph.feasibility(), listed, out.good());
         auto tree = trees.next();
         if (!tree) break;
         out.add([&](std::string& buffer) { lines.append_line(buffer, *tree); });
@@ -343,7 +349,7 @@ int run_plan(const Options& o) {
     std::size_t listed = 0;
     if (format == Format::jsonl) listed = stream_full_plans(o, l.model, graph, trees);
     while (format != Format::jsonl && o.within_limit(listed)) {
-        stop_at_limits(l.feasibility, listed);
+        stop_at_limits(l.feasibility, listed, out.good());
         auto tree = trees.next();
         if (!tree) break;
         const AssemblyPlan plan{graph.mode(), task_steps(*tree, graph)};
@@ -401,7 +407,7 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
     while (o.within_limit(listed)) {
-        stop_at_limits(l.feasibility, listed);
+        stop_at_limits(l.feasibility, listed, out.good());
         if (!o.draw.empty()) {  // the first plan is kept whole, for the drawing
             auto plan = repair.next_plan();
             if (!plan) break;
@@ -419,6 +425,9 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
 
 int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) {
     const std::string part = l.model.label(request.faulty, ",");
+    // Opened first, so that a --draw naming an input is refused before the search.
+    std::optional<cli::OutputFile> drawing;
+    if (!o.draw.empty()) drawing.emplace(o.draw, inputs_of(o));
 
     if (o.count) {
         ReplacePart repair(l.feasibility, request);
@@ -463,7 +472,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         }
         const nlohmann::json faulty = faulty_json(l.model, request.faulty);
         const int status = write_ranked(o, l.model, &faulty, plans, proven);
-        if (!o.draw.empty()) draw_plan(l, plans.front().plan, o.draw);
+        if (drawing) draw_plan(l, plans.front().plan, *drawing);
         return status;
     }
     const Format format = o.format();
@@ -473,7 +482,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     std::optional<RepairPlan> first;
     if (format == Format::jsonl) listed = stream_repair_plans(o, l, repair, first);
     while (format != Format::jsonl && o.within_limit(listed)) {
-        stop_at_limits(l.feasibility, listed);
+        stop_at_limits(l.feasibility, listed, out.good());
         auto plan = repair.next_plan();
         if (!plan) break;
         ++listed;
@@ -491,24 +500,25 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
         return no_plan;
     }
-    if (!o.draw.empty() && first) draw_plan(l, *first, o.draw);
+    if (drawing && first) draw_plan(l, *first, *drawing);
     return 0;
 }
 
 int run_graph(const Options& o) {
     Loaded l(o);
+    cli::OutputFile out(o.output, inputs_of(o));
     check_memory_estimate(l.feasibility, o.parsed_mode(), graph_node_bytes, graph_hyperarc_bytes);
     AndOrGraph graph(l.feasibility, o.parsed_mode());
     graph.expand_all();
     cli::end_progress();
     if (o.graph_format == "json") {
-        Output out(o.output);
         write_graph_json(out.stream(), graph);
+        out.commit();
         return 0;
     }
     const Drawing drawing =
         drawing_of(graph, fmt::format("AND/OR graph of {} ({})", title_of(l.model), to_string(graph.mode())));
-    write_drawing(l.model, drawing, o.output, o.graph_format == "svg");
+    write_drawing(l.model, drawing, out, o.graph_format == "svg");
     return 0;
 }
 
@@ -689,7 +699,8 @@ int main(int argc, char** argv) {
     // Every write error is an error: a full disk or a closed reader must not end with success.
     std::cout.flush();
     if (!std::cout) {
-        std::cerr << "error: the output could not be written (standard output: a full disk, or a reader that is gone)\n";
+        if (rc != bad_input)  // else the command has said so already
+            std::cerr << "error: the output could not be written (standard output: a full disk, or a reader that is gone)\n";
         return bad_input;
     }
     return rc;

@@ -1,7 +1,6 @@
 #include "import_commands.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +16,7 @@
 #include "aoplan/import/model_writer.hpp"
 #include "aoplan/import/pose_file.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "output_file.hpp"
 
 namespace {
 
@@ -42,17 +42,12 @@ bool to_stdout(const std::string& path) { return path == "-"; }
 
 // Writes the model, after checking that it loads back (it always should: a failure is a bug,
 // reported as such rather than leaving a file that `aoplan check` refuses).
-void write_model(const Model& model, const std::string& path) {
+void write_model(const Model& model, const std::string& path, const std::vector<std::string>& inputs) {
     const std::string text = model_text(model);
     (void)parse_model(text, path);
-    if (to_stdout(path)) {
-        std::cout << text;
-        return;
-    }
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw InputError(path, "", "cannot write the file");
-    out << text;
-    if (!out) throw InputError(path, "", "cannot write the file");
+    cli::OutputFile out(path, inputs);
+    out.stream() << text;
+    out.commit();
 }
 
 // Summaries go to standard output, or to standard error when the model does.
@@ -70,7 +65,7 @@ int run_import_matrices(const ImportOptions& o) {
     s.convention = o.convention == "free" ? MatrixConvention::free : MatrixConvention::blocked;
     Model model = model_from_matrices(s);
     model.name = o.name;
-    write_model(model, o.output);
+    write_model(model, o.output, {o.liaisons, o.axes[0], o.axes[1], o.axes[2], o.names});
     std::string directions;
     for (const Direction& d : model.directions) directions += (directions.empty() ? "" : " ") + d.name;
     summary_stream(o.output) << fmt::format("{}: {} parts, {} contacts, {} blocking entries; directions {}\n",
@@ -98,7 +93,7 @@ int run_import_meshes(const ImportOptions& o) {
             if (!ec && !rel.empty()) p.mesh = rel.generic_string();
         }
     }
-    write_model(result.model, o.output);
+    write_model(result.model, o.output, files);
     const MeshImportReport& r = result.report;
     std::ostream& out = summary_stream(o.output);
     out << fmt::format("{}: {} parts, {} triangles", to_stdout(o.output) ? "model" : o.output, r.parts, r.triangles);

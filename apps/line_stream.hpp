@@ -46,6 +46,9 @@ public:
     // Writes what is buffered now.
     void flush();
 
+    // False once a write failed (a full disk, a reader that is gone): what follows is lost.
+    [[nodiscard]] bool good();
+
 private:
     void write_out();  // with mutex_ held
     void flush_periodically(const std::stop_token& stop);
@@ -55,6 +58,7 @@ private:
     std::mutex mutex_;
     std::condition_variable_any wake_;
     std::string buffer_;
+    bool failed_ = false;
     std::jthread flusher_;  // last: started when the rest is ready
 };
 
