@@ -87,11 +87,10 @@ struct Options {
         return time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline();
     }
 
-    // Graph building: the split generator and the limits. The changes search keeps its own
-    // deadline (it returns the best plan found), so its graphs get none.
+    // Graph building: the split generator and the limits. The changes search keeps the same
+    // deadline for its own steps, and when a graph stops at it, returns the best plan found.
     [[nodiscard]] GraphSettings graph_settings() const {
-        return cli::graph_settings(generator, max_nodes, time_limit, !(ranking() && criterion == "changes"), max_memory_mb,
-                                   threads);
+        return cli::graph_settings(generator, max_nodes, time_limit, max_memory_mb, threads);
     }
 
     [[nodiscard]] Format format() const { return jsonl ? Format::jsonl : json ? Format::json : Format::text; }

@@ -37,8 +37,8 @@ std::size_t physical_memory() {
 
 void catch_interrupts() { std::signal(SIGINT, on_interrupt); }
 
-GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit, bool deadline,
-                             double max_memory_mb, std::size_t threads) {
+GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit, double max_memory_mb,
+                             std::size_t threads) {
     GraphSettings s;
     s.threads = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
     s.generator = generator == "naive" ? SplitGenerator::naive
@@ -46,7 +46,7 @@ GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes
                                               : SplitGenerator::fast;
     s.max_nodes = max_nodes;
     s.time_limit = time_limit;
-    s.stop = TerminationCondition(deadline && time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline(),
+    s.stop = TerminationCondition(time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline(),
                                   &interrupted);
     s.memory_limit = max_memory_mb > 0 ? static_cast<std::size_t>(max_memory_mb * 1024 * 1024)
                                        : physical_memory() / 10 * 8;  // leave a fifth to the rest of the machine

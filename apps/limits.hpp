@@ -16,7 +16,7 @@ void catch_interrupts();
 // Settings for graph building from the command line's options. `time_limit` and `max_nodes`
 // are 0 for none; `threads` 0 for every core.
 [[nodiscard]] GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit,
-                                           bool deadline, double max_memory_mb, std::size_t threads);
+                                           double max_memory_mb, std::size_t threads);
 
 // Clears the progress line, if one was drawn.
 void end_progress();

@@ -1,6 +1,8 @@
 #include "aoplan/graph_counter.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -336,9 +338,59 @@ SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std:
     return e;
 }
 
+std::size_t loose_parts(const Feasibility& f) {
+    // The rules under which one part's removal depends only on that part: no gravity, no list
+    // of unstable sets, no task annotations or forbidden splits (DESIGN §3, §11).
+    const std::size_t n = f.part_count();
+    if (n < 3 || f.has_gravity() || f.has_unstable() || f.has_split_notes()) return 0;
+    PartSet fastened;
+    for (const PartSet& parts : f.attachment_parts()) fastened |= parts;
+    auto loose = [&](PartIndex q) {
+        if (fastened.contains(q) || (f.model().fixture && *f.model().fixture == q)) return false;
+        for (DirectionIndex d = 0; d < f.direction_count(); ++d)
+            if (f.blockers(d, q).empty()) return true;
+        return false;
+    };
+    // A spanning tree grown breadth-first from the part with the most neighbours: its inner
+    // parts stay connected whichever leaves are taken away, and every leaf touches one of them.
+    PartIndex hub = 0;
+    for (PartIndex i = 1; i < n; ++i)
+        if (f.neighbors(i).size() > f.neighbors(hub).size()) hub = i;
+    std::vector<int> children(n, 0);
+    PartSet reached = PartSet::single(hub);
+    std::vector<PartIndex> frontier{hub};
+    for (std::size_t next = 0; next < frontier.size(); ++next) {
+        const PartIndex at = frontier[next];
+        f.neighbors(at).for_each([&](PartIndex j) {
+            if (reached.contains(j)) return;
+            reached.insert(j);
+            ++children[at];
+            frontier.push_back(j);
+        });
+    }
+    if (reached.size() != n) return 0;  // the product is not in one piece
+    std::size_t count = 0;
+    for (PartIndex i = 0; i < n; ++i) count += i != hub && children[i] == 0 && loose(i) ? 1 : 0;
+    return count;
+}
+
 void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_t node_bytes, std::size_t arc_bytes) {
     const std::size_t limit = feasibility.graph_settings().memory_limit;
     if (limit == 0) return;
+    // Leaves of the tree that can each come off alone along a free direction, fastened to
+    // nothing: every combination of them removed is a node, so the graph has at least 2^k.
+    // Found in microseconds, where counting the root's tasks one by one would take minutes.
+    const std::size_t k = loose_parts(feasibility);
+    const double least_nodes = std::ldexp(1.0, static_cast<int>(std::min<std::size_t>(k, 1000)));
+    if (least_nodes * static_cast<double>(node_bytes) > static_cast<double>(limit))
+        throw LimitExceeded(LimitExceeded::Kind::memory,
+                            fmt::format("refused before building: {} parts can each come off alone, in any combination (each is "
+                                        "free of every other part along a direction and fastened to none), so the graph has "
+                                        "at least 2^{} = {:.3g} nodes and needs more than {:.3g} GB ({} bytes per node), over "
+                                        "the {:.2f} GB allowed",
+                                        k, k, least_nodes, least_nodes * static_cast<double>(node_bytes) / 1e9, node_bytes,
+                                        static_cast<double>(limit) / 1e9),
+                            0, 0, 0);
     const std::size_t per_task = 2 * node_bytes + arc_bytes;  // each task of the root has two halves of its own
     const std::size_t cap = limit / per_task + 1;
     const SizeEstimate e = estimate_full_graph(feasibility, mode, cap);

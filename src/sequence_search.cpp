@@ -121,7 +121,8 @@ public:
         std::vector<std::size_t> found;
         std::set<std::string> plans_found;
         while (!heap_.empty() && found.size() < k) {
-            if ((++states & 255) == 0 && deadline.passed()) {
+            ++states;
+            if (deadline.passed()) {  // each state: one expansion can take milliseconds
                 stopped = true;
                 break;
             }
@@ -134,7 +135,15 @@ public:
             }
             auto best = best_g_.find(key(s));
             if (best != best_g_.end() && best->second < s.g) continue;
-            expand(s, q.id);
+            try {
+                expand(s, q.id);
+            } catch (const LimitExceeded& e) {
+                // A graph reached the same deadline while it was expanded (the graph stays
+                // consistent): the plans found so far are the answer. Other limits stop the command.
+                if (e.kind() != LimitExceeded::Kind::time) throw;
+                stopped = true;
+                break;
+            }
         }
         return found;
     }
@@ -407,8 +416,9 @@ AssemblySequenceResult best_assembly_sequences(const Feasibility& feasibility, M
     Search search(feasibility, costs, nullptr, stage, mode);
     std::optional<RankedAssembly> incumbent;
     if (k == 1) {
-        TreeRanker by_time(space, [&](const PartSet& a, const PartSet& b) { return costs.task_time(a, b, mode); },
-                           Combine::sum);
+        // The stage's bound ranks by time already: its best tree is the time-optimal plan, and
+        // the search then reuses what it computed.
+        TreeRanker& by_time = stage.bound;
         if (!by_time.cost(graph.root(), 0)) return result;
         AssemblyPlan plan{mode, task_steps(by_time.tree(graph.root(), 0), graph)};
         incumbent = RankedAssembly{plan, evaluate(plan, Criterion::changes, costs)};

@@ -108,13 +108,52 @@ TEST_F(Limits, TimeLimitStopsCount) {
 }
 
 TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
-    const std::string model = write("complete.json", aoplan::testing::complete_product(30));
+    // The complete 30-part product with one attachment over all its parts: no part is loose, so
+    // the estimate counts the whole product's tasks, up to what 2 MB would hold.
+    nlohmann::json fastened = nlohmann::json::parse(aoplan::testing::complete_product(30));
+    fastened["attachments"] = {{{"id", "band"}, {"type", "strap"}, {"parts", nlohmann::json::array()}}};
+    for (const auto& part : fastened["parts"]) fastened["attachments"][0]["parts"].push_back(part["id"]);
+    const std::string model = write("fastened.json", fastened.dump());
     for (const std::string command : {"count", "graph"}) {
         const Outcome r = run(command + " " + model + " --max-memory 2");
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("refused before building: the whole product alone has more than"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("GB allowed"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
+    }
+}
+
+TEST_F(Limits, MemoryEstimateOfAHugeProductIsAtOnce) {
+    // 300 parts all in contact, each free along every direction: 299 of them come off in any
+    // combination, so the graph has at least 2^299 nodes. Counting the whole product's tasks
+    // one by one, up to the default limit, took minutes; the bound is found at once (the time
+    // is mostly reading the 44,850 contacts).
+    const std::string model = write("complete300.json", aoplan::testing::complete_product(300));
+    for (const std::string command : {"count ", "graph "}) {
+        const auto started = std::chrono::steady_clock::now();
+        const Outcome r = run(command + model);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        EXPECT_EQ(r.status, 3) << r.err;
+        EXPECT_EQ(r.err.rfind("error: refused before building: 299 parts can each come off alone, in any combination", 0), 0u)
+            << r.err;
+        EXPECT_NE(r.err.find("at least 2^299 = 1.02e+90 nodes"), std::string::npos) << r.err;
+        EXPECT_LT(seconds, 10.0);
+    }
+}
+
+TEST_F(Limits, ChangesRankingStopsWithinItsTimeLimit) {
+    // The complete 16-part product: its graph alone (43 million hyperarcs) takes seconds to
+    // build, so a changes search must stop inside the graph, not after it. The incumbent (the
+    // time-optimal plan) needs the whole graph too, so there is no plan yet: status 3.
+    const std::string model = write("complete16.json", aoplan::testing::complete_product(16));
+    for (const std::string& command : {"plan " + model, "replace " + model + " --part p3"}) {
+        SCOPED_TRACE(command);
+        const auto started = std::chrono::steady_clock::now();
+        const Outcome r = run(command + " --best --criterion changes --time-limit 0.5");
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        EXPECT_EQ(r.status, 3) << r.err;
+        EXPECT_EQ(r.err.rfind("error: the time limit was reached after ", 0), 0u) << r.err;
+        EXPECT_LT(seconds, 0.5 * 1.5 + 0.3);  // with the process's start and the model's loading
     }
 }
 
@@ -253,7 +292,9 @@ TEST_F(Limits, ChangesRankingCutShortBeforeAPlanIsALimitNotNoPlan) {
         EXPECT_EQ(nlohmann::json::parse(found.out)["plans"].size(), 2u);
         const Outcome cut = run(command + " --top 2 --criterion changes --time-limit 0.000001");
         EXPECT_EQ(cut.status, 3) << cut.err;
-        EXPECT_EQ(cut.err, "error: the time limit was reached before the search found a plan: raise --time-limit (0 for no limit)\n");
+        // Stopped in the search, or in one of its graphs, which share its deadline.
+        EXPECT_EQ(cut.err.rfind("error: the time limit was reached ", 0), 0u) << cut.err;
+        EXPECT_NE(cut.err.find("raise --time-limit (0 for no limit)\n"), std::string::npos) << cut.err;
         EXPECT_EQ(cut.out, "");
     }
 }

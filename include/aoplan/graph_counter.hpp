@@ -49,6 +49,13 @@ struct SizeEstimate {
 };
 [[nodiscard]] SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap);
 
+// The number k of parts that can each come off alone whatever else has come off: leaves of a
+// spanning tree of the contacts, fastened to nothing, not the fixture, each free of every other
+// part along some direction, in a model without gravity, unstable sets or task annotations.
+// Every set of them can be removed, so the full graph has at least 2^k nodes. 0 when the
+// rules do not allow the argument.
+[[nodiscard]] std::size_t loose_parts(const Feasibility& feasibility);
+
 // Throws LimitExceeded (memory) when the graph cannot fit the settings' memory limit at
 // `node_bytes` per node and `arc_bytes` per hyperarc; does nothing without a memory limit.
 void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_t node_bytes, std::size_t arc_bytes);

@@ -194,6 +194,15 @@ MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& o
     }
     report.tolerance_chosen = !options.tolerance;
     report.tolerance = options.tolerance ? *options.tolerance : default_tolerance(report.size);
+    // Coordinates in doubles resolve about 1e-16 of the size; contacts and sweeps need room
+    // above that. Below a billionth of the size a tolerance means nothing, and its rasters
+    // would only grow coarser again at great cost.
+    if (report.size > 0 && report.tolerance < min_relative_tolerance * report.size)
+        throw InputError("command line", "--tolerance",
+                         fmt::format("the tolerance {:.6g} is below a billionth of the model's size ({:.6g}, the diagonal of "
+                                     "its bounding box): give {:.3g} or more (the default is {:.6g})",
+                                     report.tolerance, report.size, min_relative_tolerance * report.size,
+                                     default_tolerance(report.size)));
     const double tol = report.tolerance;
 
     const std::size_t n = meshes.size();

@@ -152,9 +152,12 @@ SweepVerdict SweepRaster::test(std::size_t a, std::size_t b, const SweepSettings
         return w;
     };
     Eigen::AlignedBox2d grown = grow((reach + 1) * g.spacing);
-    const double needed = (grown.sizes().x() / g.spacing + 1) * (grown.sizes().y() / g.spacing + 1);
-    if (needed > static_cast<double>(settings.max_rays)) {
-        g.spacing *= std::sqrt(needed / static_cast<double>(settings.max_rays));
+    // Coarser until the grid fits: the margin grows with the spacing, so a thin window (parts
+    // side by side) needs several rounds; each at least squares the gap's root away.
+    for (;;) {
+        const double needed = (grown.sizes().x() / g.spacing + 1) * (grown.sizes().y() / g.spacing + 1);
+        if (needed <= static_cast<double>(settings.max_rays)) break;
+        g.spacing *= std::max(std::sqrt(needed / static_cast<double>(settings.max_rays)), 1.01);
         grown = grow((reach + 1) * g.spacing);
     }
     g.nu = static_cast<std::size_t>(std::floor(grown.sizes().x() / g.spacing)) + 1;
@@ -174,7 +177,7 @@ SweepVerdict SweepRaster::test(std::size_t a, std::size_t b, const SweepSettings
         }
     const double tol = settings.tolerance;
     // a along -d runs into b exactly when b along +d runs into a.
-    return {runs_into(da, db, g, tol), runs_into(db, da, g, tol)};
+    return {runs_into(da, db, g, tol), runs_into(db, da, g, tol), g.rays()};
 }
 
 }  // namespace aoplan::import

@@ -5,6 +5,7 @@
 
 #include "aoplan/errors.hpp"
 #include "aoplan/import/mesh_import.hpp"
+#include "aoplan/import/sweep_raster.hpp"
 #include "import/geometry.hpp"
 
 namespace {
@@ -132,6 +133,47 @@ TEST(MeshImport, ToleranceDecidesContact) {
     EXPECT_TRUE(r.report.tolerance_chosen);
     EXPECT_DOUBLE_EQ(r.report.tolerance, import::default_tolerance(r.report.size));
     EXPECT_EQ(r.report.contacts, 1u);
+}
+
+TEST(MeshImport, TinyTolerancesAreBoundedOrRefused) {
+    // Three cubes side by side: seen along y, a and b project onto squares that share only an
+    // edge, a window of width zero. A tiny tolerance there once asked for a grid of 10^152 rays
+    // (the margin grows with the spacing); now the grid is coarsened until it fits max_rays.
+    auto cubes = [] {
+        return std::vector{part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 0, 0), V(2, 1, 1)}}),
+                           part("c", {{V(2, 0, 0), V(3, 1, 1)}})};
+    };
+    import::MeshImportOptions o;
+    o.max_rays = std::size_t{1} << 12;
+    const auto coarse = import::import_meshes(cubes(), o);
+    o.tolerance = 1e-8;
+    const auto fine = import::import_meshes(cubes(), o);
+    EXPECT_EQ(fine.report.contacts, 2u);
+    for (const std::string d : {"+x", "-x", "+y", "-y", "+z", "-z"}) {
+        EXPECT_EQ(blocked(fine.model, "a", "c", d), d == "+x") << d;
+        EXPECT_EQ(blocked(fine.model, "a", "b", d), blocked(coarse.model, "a", "b", d)) << d;
+    }
+    // The grid itself, seen along y, stays within its rays.
+    const std::vector<import::TriangleMesh> meshes{cubes()[0].mesh, cubes()[1].mesh};
+    const import::SweepRaster along_y(meshes, V(0, 1, 0));
+    for (double tolerance : {1e-2, 1e-5, 1e-8}) {
+        const import::SweepVerdict v = along_y.test(0, 1, {tolerance, std::size_t{1} << 12});
+        EXPECT_LE(v.rays, std::size_t{1} << 12) << tolerance;
+        EXPECT_GT(v.rays, std::size_t{1} << 8) << tolerance;  // not coarser than it must be
+        EXPECT_FALSE(v.forward || v.backward) << tolerance;   // side by side: sliding along y is free
+    }
+    // Below a billionth of the size (the diagonal, sqrt(11)), a tolerance means nothing.
+    o.tolerance = 1e-300;
+    try {
+        (void)import::import_meshes(cubes(), o);
+        ADD_FAILURE() << "a tolerance of 1e-300 was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("command line: --tolerance: the tolerance 1e-300 is below a billionth of the "
+                                              "model's size (3.31662",
+                                              0),
+                  0u)
+            << e.what();
+    }
 }
 
 TEST(MeshImport, DegenerateTrianglesAreDropped) {

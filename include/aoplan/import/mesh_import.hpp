@@ -78,6 +78,8 @@ struct MeshImport {
 
 // The tolerance used when none is given: 0.2% of the diagonal of the model's bounding box.
 [[nodiscard]] double default_tolerance(double size);
+// The least tolerance, as a fraction of the model's size: below it import_meshes refuses.
+inline constexpr double min_relative_tolerance = 1e-9;
 
 // Meshes already in memory (part ids must be distinct and non-empty).
 [[nodiscard]] MeshImport import_meshes(std::vector<PartMesh> parts, const MeshImportOptions& options);

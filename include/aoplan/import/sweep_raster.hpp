@@ -30,6 +30,7 @@ struct SweepSettings {
 struct SweepVerdict {
     bool forward = false;   // a translated along +d collides with b
     bool backward = false;  // a translated along -d collides with b
+    std::size_t rays = 0;   // the rays of the grid it was decided on (at most max_rays)
 };
 
 // All parts seen along one direction: their vertices in a frame (u, v, s) with s along it.
