@@ -141,6 +141,27 @@ TEST_F(Limits, MemoryEstimateOfAHugeProductIsAtOnce) {
     }
 }
 
+TEST_F(Limits, EveryTimeLimitHoldsWithinHalfAgain) {
+    // Each command that can run long, on products that take far longer than 1 s: status 3 within
+    // 1.5 s (and a fifth of a second for the process to start and read its model).
+    const std::string complete = write("complete20.json", aoplan::testing::complete_product(20));
+    const std::string chain = write("chain30.json", aoplan::testing::chain_product(30));
+    for (const std::string& args :
+         {"count " + complete, "count " + complete + " --threads 1", "plan " + complete, "plan " + complete + " --best",
+          "plan " + complete + " --top 3 --criterion makespan", "replace " + complete + " --part p3",
+          "replace " + complete + " --part p3 --top 1000", "replace " + complete + " --part p3 --best --criterion changes",
+          "replace " + chain + " --part p15 --count",
+          "graph " + complete + " --format json -o " + path("graph.json")}) {
+        SCOPED_TRACE(args);
+        const auto started = std::chrono::steady_clock::now();
+        const Outcome r = run_piped(args + " --time-limit 1", "wc -c");
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        EXPECT_EQ(r.status, 3) << r.err;
+        EXPECT_NE(r.err.find("the time limit was reached"), std::string::npos) << r.err;
+        EXPECT_LT(seconds, 1.5 + 0.2);
+    }
+}
+
 TEST_F(Limits, ChangesRankingStopsWithinItsTimeLimit) {
     // The complete 16-part product: its graph alone (43 million hyperarcs) takes seconds to
     // build, so a changes search must stop inside the graph, not after it. The incumbent (the
