@@ -75,6 +75,7 @@ struct Options {
     std::string criterion = "time";
     bool best = false;
     long long top = 0;
+    bool force = false;  // graph: draw however large
     double time_limit = 0;  // seconds; 0: none
     std::string generator = "fast";
     std::size_t max_nodes = 0;  // 0: none
@@ -195,14 +196,35 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
     return 0;
 }
 
+// The whole AND/OR graph, when it has at most max_drawn_hyperarcs; built under a node cap (a
+// graph with that many hyperarcs has at most that many nodes besides its single parts), so
+// that a large product is found out at once.
+std::optional<Drawing> drawable_graph(const Feasibility& feasibility, Mode mode, std::string title) {
+    Feasibility capped = feasibility;
+    GraphSettings settings = feasibility.graph_settings();
+    const std::size_t cap = max_drawn_hyperarcs + feasibility.part_count() + 1;
+    const bool own_cap = settings.max_nodes == 0 || settings.max_nodes > cap;
+    if (own_cap) settings.max_nodes = cap;
+    capped.set_graph_settings(settings);
+    AndOrGraph graph(capped, mode);
+    try {
+        graph.expand_all();
+    } catch (const LimitExceeded& e) {
+        if (e.kind() == LimitExceeded::Kind::nodes && own_cap) return std::nullopt;
+        throw;
+    }
+    if (graph.hyperarc_count() > max_drawn_hyperarcs) return std::nullopt;
+    return drawing_of(graph, std::move(title));
+}
+
 // The plan's trees over the AND/OR graph: the whole graph only while it stays readable.
 void draw_plan(const Loaded& l, const RepairPlan& plan, cli::OutputFile& out) {
-    AndOrGraph graph(l.feasibility, Mode::assembly);
-    if (l.model.part_count() <= 8) graph.expand_all();
-    Drawing drawing = graph.node_count() > 1 ? drawing_of(graph, "") : Drawing{};
+    Drawing drawing = drawable_graph(l.feasibility, Mode::assembly, "").value_or(Drawing{});
     drawing.title = fmt::format("replace {} in {}", l.model.label(plan.faulty, ", "), title_of(l.model));
-    highlight(drawing, plan.disassembly, "disassembly", "firebrick");
-    highlight(drawing, plan.reassembly, "reassembly", "royalblue");
+    // Numbered as in the work order: the disassembly, the replacements, the reassembly.
+    highlight(drawing, l.model, plan.disassembly, 1, "disassembly", "firebrick");
+    highlight(drawing, l.model, plan.reassembly, plan.disassembly.size() + plan.replacements.size() + 1, "reassembly",
+              "royalblue");
     const std::string& path = out.target();
     const bool svg = path.size() < 4 || path.substr(path.size() - 4) != ".dot";
     write_drawing(l.model, drawing, out, svg);
@@ -506,6 +528,18 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
 int run_graph(const Options& o) {
     Loaded l(o);
     cli::OutputFile out(o.output, inputs_of(o));
+    const std::string title = fmt::format("AND/OR graph of {} ({})", title_of(l.model), to_string(o.parsed_mode()));
+    if (o.graph_format != "json" && !o.force) {
+        std::optional<Drawing> drawing = drawable_graph(l.feasibility, o.parsed_mode(), title);
+        if (!drawing)
+            throw InputError("command line", "--format " + o.graph_format,
+                             fmt::format("the graph has more than {} hyperarcs: Graphviz would take minutes to lay it out, and "
+                                         "nobody could read the drawing. Draw one plan over it instead (replace --part ID --draw "
+                                         "FILE), count it (count), export it (--format json), or draw it anyway (--force)",
+                                         max_drawn_hyperarcs));
+        write_drawing(l.model, *drawing, out, o.graph_format == "svg");
+        return 0;
+    }
     check_memory_estimate(l.feasibility, o.parsed_mode(), graph_node_bytes, graph_hyperarc_bytes);
     AndOrGraph graph(l.feasibility, o.parsed_mode());
     graph.expand_all();
@@ -515,8 +549,7 @@ int run_graph(const Options& o) {
         out.commit();
         return 0;
     }
-    const Drawing drawing =
-        drawing_of(graph, fmt::format("AND/OR graph of {} ({})", title_of(l.model), to_string(graph.mode())));
+    const Drawing drawing = drawing_of(graph, title);
     write_drawing(l.model, drawing, out, o.graph_format == "svg");
     return 0;
 }
@@ -667,6 +700,7 @@ int main(int argc, char** argv) {
     resources_opt(graph);
     graph->add_option("--format", o.graph_format, "dot, json or svg")->check(CLI::IsMember({"dot", "json", "svg"}));
     graph->add_option("-o,--output", o.output, "output file (default: standard output)");
+    graph->add_flag("--force", o.force, "draw the whole graph however large (Graphviz may take minutes)");
     limit_opts(graph, true);
 
     auto* check = app.add_subcommand("check", "validate a model and summarise it");

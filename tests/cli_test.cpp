@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -247,6 +248,63 @@ TEST_F(Cli, SvgThroughGraphviz) {
     const std::string drawn = slurp(plan);
     EXPECT_NE(drawn.find("firebrick"), std::string::npos);
     EXPECT_NE(drawn.find("royalblue"), std::string::npos);
+}
+
+TEST_F(Cli, PlanDrawingsNumberTheStepsOfTheWorkOrder) {
+    // Every step of the work order (text) appears beside its junction in the drawing, with the
+    // same number and direction: "N. Separate {..} from {..}: move {..} along D" -> "N. D".
+    for (const std::string& args : {"replace " + example("satellite.json") + " --part M --best",
+                                    "replace " + example("laptop.json") + " --part fan --best",
+                                    "replace " + example("sparse40.json") + " --part p30 --best"}) {
+        SCOPED_TRACE(args);
+        const Outcome r = run(args + " --draw " + path("plan.dot"));
+        ASSERT_EQ(r.status, 0) << r.err;
+        const std::string dot = slurp(path("plan.dot"));
+        const std::regex step(R"(\n +([0-9]+)\. [^\n]*?: move \{[^}]*\} along ([^ .]+)[ .])");
+        std::size_t steps = 0;
+        for (std::sregex_iterator it(r.out.begin(), r.out.end(), step), end; it != end; ++it, ++steps)
+        {
+            std::string note = ">";  // appended: g++ 12 warns falsely (-Wrestrict) on ">" + std::string
+            note += (*it)[1].str();
+            note += ". ";
+            note += (*it)[2].str();
+            EXPECT_NE(dot.find(note), std::string::npos) << (*it)[0].str();
+        }
+        EXPECT_GE(steps, 2u);
+    }
+    // Fasteners and tools, as the text says them.
+    const Outcome satellite = run("replace " + example("satellite.json") + " --part M --best --draw " + path("plan.dot"));
+    ASSERT_EQ(satellite.status, 0) << satellite.err;
+    EXPECT_NE(slurp(path("plan.dot")).find("1. +z; screws-P; screwdriver, gripper_opening 300, torque 1.5"), std::string::npos);
+    EXPECT_NE(slurp(path("plan.dot")).find("4. -z; bolts-M; hex-4, torque 4.5"), std::string::npos);
+}
+
+TEST_F(Cli, WholeGraphDrawingsStopWhereGraphvizWouldTakeMinutes) {
+    // The 12-part chain's graph has 286 hyperarcs (C(13,3)): drawn. The 14-part chain's 455
+    // are refused at once, with advice, unless --force; a plan over it is drawn without the graph.
+    const std::string chain12 = write("chain12.json", aoplan::testing::chain_product(12));
+    const std::string chain14 = write("chain14.json", aoplan::testing::chain_product(14));
+    Outcome r = run("graph " + chain12 + " -o " + path("g12.dot"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string g12 = slurp(path("g12.dot"));
+    EXPECT_NE(g12.find("h285 [shape=point"), std::string::npos);
+    EXPECT_EQ(g12.find("h286 [shape=point"), std::string::npos);
+    for (const std::string format : {"dot", "svg"}) {
+        r = run("graph " + chain14 + " --format " + format + " -o " + path("g14." + format));
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find("the graph has more than 300 hyperarcs"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("g14." + format)));
+    }
+    r = run("graph " + chain14 + " --force -o " + path("g14.dot"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(slurp(path("g14.dot")).find("h454 [shape=point"), std::string::npos);
+    r = run("replace " + chain14 + " --part p5 --best --draw " + path("plan14.dot"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string plan = slurp(path("plan14.dot"));
+    // Only the plan's own two tasks (p0-p4 off, then p5, and back the same ways): two junctions.
+    EXPECT_NE(plan.find("h1 [shape=point"), std::string::npos);
+    EXPECT_EQ(plan.find("h2 [shape=point"), std::string::npos);
 }
 
 TEST_F(Cli, BestAndTopInTheShapesOfDesignNine) {

@@ -14,31 +14,65 @@ Drawing drawing_of(const AndOrGraph& graph, std::string title) {
     for (NodeId n = 0; n < graph.node_count(); ++n) d.nodes.push_back(graph.parts(n));
     for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
         const Hyperarc& h = graph.hyperarc(k);
-        d.arcs.push_back({graph.parts(h.parent), graph.parts(h.first), graph.parts(h.second), 0});
+        d.arcs.push_back({graph.parts(h.parent), graph.parts(h.first), graph.parts(h.second), 0, {}});
     }
     return d;
 }
 
-void highlight(Drawing& drawing, const std::vector<TaskStep>& tasks, std::string label, std::string color) {
+namespace {
+
+// "3. +z; bolts-M; hex-4, torque 5": the step's number, direction, fasteners and tools.
+std::string step_note(const Model& model, const TaskStep& step, std::size_t number) {
+    const TaskDetails& t = step.details;
+    std::string note = fmt::format("{}.", number);
+    if (!t.directions.empty()) note += fmt::format(" {}", model.directions[t.directions[0]].name);
+    if (!t.attachments.empty()) {
+        std::string names;
+        for (auto k : t.attachments) names += (names.empty() ? "" : ", ") + model.attachments[k].id;
+        note += fmt::format("; {}", names);
+    }
+    if (!t.requirement.empty()) note += fmt::format("; {}", describe(t.requirement));
+    return note;
+}
+
+// Text inside a Graphviz HTML-like label.
+std::string html_escaped(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+void highlight(Drawing& drawing, const Model& model, const std::vector<TaskStep>& tasks, std::size_t first_step,
+               std::string label, std::string color) {
     const unsigned bit = 1u << drawing.trees.size();
     drawing.trees.push_back({std::move(label), std::move(color)});
     std::unordered_set<PartSet> nodes(drawing.nodes.begin(), drawing.nodes.end());
     auto add_node = [&](const PartSet& s) {
         if (nodes.insert(s).second) drawing.nodes.push_back(s);
     };
+    std::size_t number = first_step;
     for (const TaskStep& step : tasks) {
         const PartSet& moving = step.details.moving;
         const PartSet& fixed = step.details.fixed;
         add_node(step.node);
         add_node(moving);
         add_node(fixed);
-        bool found = false;
+        Drawing::Arc* arc = nullptr;
         for (Drawing::Arc& a : drawing.arcs)
-            if (a.parent == step.node && (a.first == moving || a.second == moving)) {
-                a.trees |= bit;
-                found = true;
-            }
-        if (!found) drawing.arcs.push_back({step.node, fixed, moving, bit});
+            if (a.parent == step.node && (a.first == moving || a.second == moving)) arc = &a;
+        if (!arc) arc = &drawing.arcs.emplace_back(Drawing::Arc{step.node, fixed, moving, 0, {}});
+        arc->trees |= bit;
+        arc->notes.emplace_back(drawing.trees.size() - 1, step_note(model, step, number++));
     }
 }
 
@@ -73,8 +107,14 @@ void write_dot(std::ostream& out, const Model& model, const Drawing& drawing) {
         if (color.empty()) color = "gray40";
         const std::string width = lit ? "2.5" : "1";
         // The junction point joins the two halves of one task: the hyperarc of the paper.
-        out << fmt::format("  h{} [shape=point, width={}, color={}, label=\"\"];\n", k, lit ? "0.12" : "0.06",
-                           quote(color.substr(0, color.find(':'))));
+        // Each step's note in its tree's colour.
+        std::string notes;
+        for (const auto& [tree, text] : a.notes)
+            notes += fmt::format("{}<font color=\"{}\">{}</font>", notes.empty() ? "" : "<br/>", drawing.trees[tree].color,
+                                 html_escaped(text));
+        out << fmt::format("  h{} [shape=point, width={}, color={}, label=\"\"{}];\n", k, lit ? "0.12" : "0.06",
+                           quote(color.substr(0, color.find(':'))),
+                           notes.empty() ? std::string() : fmt::format(", xlabel=<{}>, fontname=\"Helvetica\", fontsize=10", notes));
         out << fmt::format("  n{} -> h{} [color={}, penwidth={}];\n", id.at(a.parent), k, quote(color), width);
         out << fmt::format("  h{} -> n{} [color={}, penwidth={}, arrowhead=normal, arrowsize=0.6];\n", k,
                            id.at(a.first), quote(color), width);
