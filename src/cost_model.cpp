@@ -47,33 +47,71 @@ double CostModel::replacement_cost(const Replacement& r, Criterion c) const {
 
 namespace {
 
-// The longest chain of dependent tasks. Disassembly: each task waits for the one that made its
-// subassembly. Assembly: each waits for the tasks that made both its inputs.
-double critical_path(const std::vector<TaskStep>& steps, const std::vector<double>& times, Mode mode) {
-    std::map<PartSet, double> done;  // when a subassembly is ready
-    double longest = 0;
+// Start and end of each task: a disassembly task waits for the one that made its subassembly,
+// an assembly task for the tasks that made both its inputs; all start no earlier than `from`.
+std::vector<ScheduledTask> timed(const std::vector<TaskStep>& steps, const std::vector<double>& times, Mode mode,
+                                 double from) {
+    std::map<PartSet, double> ready;  // when a subassembly is ready
+    std::vector<ScheduledTask> out;
     for (std::size_t k = 0; k < steps.size(); ++k) {
         const TaskDetails& t = steps[k].details;
-        double start = 0;
+        double start = from;
         if (mode == Mode::disassembly) {
-            auto it = done.find(steps[k].node);
-            if (it != done.end()) start = it->second;
+            auto it = ready.find(steps[k].node);
+            if (it != ready.end()) start = it->second;
         } else {
             for (const PartSet* input : {&t.moving, &t.fixed}) {
-                auto it = done.find(*input);
-                if (it != done.end()) start = std::max(start, it->second);
+                auto it = ready.find(*input);
+                if (it != ready.end()) start = std::max(start, it->second);
             }
         }
         const double end = start + times[k];
         if (mode == Mode::disassembly) {
-            done[t.moving] = end;
-            done[t.fixed] = end;
+            ready[t.moving] = end;
+            ready[t.fixed] = end;
         } else {
-            done[steps[k].node] = end;
+            ready[steps[k].node] = end;
         }
-        longest = std::max(longest, end);
+        out.push_back({start, end, 0});
     }
-    return longest;
+    return out;
+}
+
+double latest_end(const std::vector<ScheduledTask>& tasks, double from) {
+    for (const ScheduledTask& t : tasks) from = std::max(from, t.end);
+    return from;
+}
+
+Schedule schedule_of(const RepairPlan& plan, const PlanCost& cost) {
+    Schedule s;
+    s.disassembly = timed(plan.disassembly, cost.disassembly_times, Mode::disassembly, 0);
+    double at = latest_end(s.disassembly, 0);
+    for (double c : cost.replacement_costs) {
+        s.replacements.push_back({at, at + c, 0});
+        at += c;
+    }
+    s.reassembly = timed(plan.reassembly, cost.reassembly_times, Mode::assembly, at);
+    s.makespan = latest_end(s.reassembly, at);
+    // Lanes: tasks by start time (ties in the plan's order), each on the lane free longest.
+    std::vector<ScheduledTask*> all;
+    for (auto* part : {&s.disassembly, &s.replacements, &s.reassembly})
+        for (ScheduledTask& t : *part) all.push_back(&t);
+    std::stable_sort(all.begin(), all.end(), [](const ScheduledTask* a, const ScheduledTask* b) { return a->start < b->start; });
+    std::vector<double> free_at;  // per lane
+    for (ScheduledTask* t : all) {
+        if (t->end == t->start && !free_at.empty()) {  // takes no time: no lane of its own
+            t->lane = static_cast<std::size_t>(std::min_element(free_at.begin(), free_at.end()) - free_at.begin());
+            continue;
+        }
+        std::size_t lane = free_at.size();
+        for (std::size_t k = 0; k < free_at.size(); ++k)
+            if (free_at[k] <= t->start && (lane == free_at.size() || free_at[k] < free_at[lane])) lane = k;
+        if (lane == free_at.size()) free_at.push_back(0);
+        free_at[lane] = t->end;
+        t->lane = lane;
+    }
+    s.lanes = free_at.size();
+    return s;
 }
 
 struct Sequence {
@@ -115,8 +153,8 @@ PlanCost evaluate(const RepairPlan& plan, Criterion criterion, const CostModel& 
     out.reassembly_times = times_of(plan.reassembly, costs, timing);
     for (const Replacement& r : plan.replacements) out.replacement_costs.push_back(costs.replacement_cost(r, timing));
     const double replacing = sum(out.replacement_costs);
-    out.critical_path = critical_path(plan.disassembly, out.disassembly_times, Mode::disassembly) + replacing +
-                        critical_path(plan.reassembly, out.reassembly_times, Mode::assembly);
+    out.schedule = schedule_of(plan, out);
+    out.critical_path = out.schedule.makespan;
     switch (criterion) {
         case Criterion::tasks:
         case Criterion::time: out.total = sum(out.disassembly_times) + replacing + sum(out.reassembly_times); break;

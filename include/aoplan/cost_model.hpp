@@ -53,6 +53,24 @@ private:
 };
 
 // A plan's cost, broken down for people.
+// When each task of a plan is done if independent subassemblies are worked on at once (the
+// `makespan` reading of DESIGN §9): a disassembly task starts when the task that made its
+// subassembly ends, the replacements follow the whole disassembly one after another, and a
+// reassembly task starts when both its inputs are ready. Lanes: each task on one of as few
+// workers as the overlaps need (a new lane only when every lane is busy at the task's start).
+struct ScheduledTask {
+    double start = 0;
+    double end = 0;
+    std::size_t lane = 0;
+};
+struct Schedule {
+    std::vector<ScheduledTask> disassembly;  // in the plan's order
+    std::vector<ScheduledTask> replacements;
+    std::vector<ScheduledTask> reassembly;
+    std::size_t lanes = 0;
+    double makespan = 0;
+};
+
 struct PlanCost {
     Criterion criterion = Criterion::time;
     double total = 0;
@@ -62,6 +80,7 @@ struct PlanCost {
     std::size_t tool_changes = 0;  // counted under `changes` only
     std::size_t direction_changes = 0;
     double critical_path = 0;  // the makespan of the plan, whatever the criterion
+    Schedule schedule;         // its tasks' start and end times (the critical path is its makespan)
 };
 
 // Costs a plan as it stands: its tasks in their order, each moving along its first listed

@@ -54,13 +54,27 @@ json to_json(const Model& model, const AssemblyPlan& plan) {
     return {{"mode", to_string(plan.mode)}, {"tasks", tasks_json(model, plan.tasks)}};
 }
 
+json to_json(const Schedule& s) {
+    auto tasks = [](const std::vector<ScheduledTask>& v) {
+        json out = json::array();
+        for (const ScheduledTask& t : v) out.push_back({{"start", t.start}, {"end", t.end}, {"lane", t.lane + 1}});
+        return out;
+    };
+    return {{"makespan", s.makespan},
+            {"lanes", s.lanes},
+            {"disassembly", tasks(s.disassembly)},
+            {"replacement", tasks(s.replacements)},
+            {"reassembly", tasks(s.reassembly)}};
+}
+
 json to_json(const PlanCost& c) {
     json out = {{"criterion", to_string(c.criterion)},
                 {"total", c.total},
                 {"disassembly", c.disassembly_times},
                 {"replacement", c.replacement_costs},
                 {"reassembly", c.reassembly_times},
-                {"critical_path", c.critical_path}};
+                {"critical_path", c.critical_path},
+                {"schedule", to_json(c.schedule)}};
     if (c.criterion == Criterion::changes) {
         out["tool_changes"] = c.tool_changes;
         out["direction_changes"] = c.direction_changes;

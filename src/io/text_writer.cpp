@@ -108,6 +108,25 @@ std::string times(const std::vector<double>& v) {
 }
 }  // namespace
 
+namespace {
+
+// The steps of each lane with their times, numbered as in the work order: the makespan is the
+// last end, not the sum of the times above.
+void write_schedule(std::ostream& out, const Schedule& s) {
+    out << fmt::format("    schedule: independent subassemblies worked on at once, {} lane{}:\n", s.lanes,
+                       s.lanes == 1 ? "" : "s");
+    std::vector<std::string> lanes(s.lanes);
+    std::size_t number = 0;
+    for (const auto* part : {&s.disassembly, &s.replacements, &s.reassembly})
+        for (const ScheduledTask& t : *part) {
+            std::string& lane = lanes[t.lane];
+            lane += fmt::format("{}{}. {:g}-{:g} s", lane.empty() ? "" : ", ", ++number, t.start, t.end);
+        }
+    for (std::size_t k = 0; k < lanes.size(); ++k) out << fmt::format("      lane {}: {}\n", k + 1, lanes[k]);
+}
+
+}  // namespace
+
 void write_text(std::ostream& out, const PlanCost& cost, const Costs& costs, bool proven_optimal) {
     const bool counting = cost.criterion == Criterion::tasks;
     const char* unit = counting ? (cost.total == 1 ? " task" : " tasks") : " s";
@@ -119,8 +138,7 @@ void write_text(std::ostream& out, const PlanCost& cost, const Costs& costs, boo
     if (cost.criterion == Criterion::changes)
         out << fmt::format("    tool changes: {} x {:g} s; direction changes: {} x {:g} s\n", cost.tool_changes,
                            costs.tool_change, cost.direction_changes, costs.direction_change);
-    if (cost.criterion == Criterion::makespan)
-        out << "    (the critical path: independent subassemblies are worked on in parallel)\n";
+    if (cost.criterion == Criterion::makespan) write_schedule(out, cost.schedule);
 }
 
 }  // namespace aoplan

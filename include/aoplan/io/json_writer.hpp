@@ -22,7 +22,8 @@ namespace aoplan {
 [[nodiscard]] nlohmann::json faulty_json(const Model& model, const PartSet& faulty);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const RepairPlan& plan);
 [[nodiscard]] nlohmann::json to_json(const Model& model, const AssemblyPlan& plan);
-[[nodiscard]] nlohmann::json to_json(const PlanCost& cost);
+[[nodiscard]] nlohmann::json to_json(const PlanCost& cost);  // with its schedule
+[[nodiscard]] nlohmann::json to_json(const Schedule& schedule);
 
 // One flat JSON object of string and exact integer fields, in the given order.
 using JsonField = std::pair<std::string, std::string>;  // value already JSON text
