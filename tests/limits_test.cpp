@@ -114,7 +114,7 @@ TEST_F(Limits, MemoryEstimateRefusesAHopelessRun) {
     fastened["attachments"] = {{{"id", "band"}, {"type", "strap"}, {"parts", nlohmann::json::array()}}};
     for (const auto& part : fastened["parts"]) fastened["attachments"][0]["parts"].push_back(part["id"]);
     const std::string model = write("fastened.json", fastened.dump());
-    for (const std::string command : {"count", "graph"}) {
+    for (const std::string command : {"count", "graph --format json"}) {
         const Outcome r = run(command + " " + model + " --max-memory 2");
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("refused before building: the whole product alone has more than"), std::string::npos) << r.err;
@@ -129,7 +129,7 @@ TEST_F(Limits, MemoryEstimateOfAHugeProductIsAtOnce) {
     // one by one, up to the default limit, took minutes; the bound is found at once (the time
     // is mostly reading the 44,850 contacts).
     const std::string model = write("complete300.json", aoplan::testing::complete_product(300));
-    for (const std::string command : {"count ", "graph "}) {
+    for (const std::string command : {"count ", "graph --format json "}) {
         const auto started = std::chrono::steady_clock::now();
         const Outcome r = run(command + model);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -69,7 +69,7 @@ TEST_F(OutputFile, AFullDiskLeavesTheOldFileAndNothingElse) {
     };
     const std::vector<Case> cases = {
         {"graph " + model + " --format json -o " + old_file, old_file},
-        {"graph " + model + " --format dot -o " + old_file, old_file},
+        {"graph " + model + " --format dot --force -o " + old_file, old_file},
         {"graph " + model + " --format json -o " + path("disk/new.json"), path("disk/new.json")},
         {"replace " + model + " --part p0 --limit 1 --draw " + path("disk/new.dot"), path("disk/new.dot")},
         {"import-matrices --liaisons " + write("liaisons.csv", "0,1\n1,0\n") + " --convention blocked -o " + old_file, old_file},
