@@ -423,7 +423,7 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
 }
 
 int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) {
-    const std::string part = l.model.label(request.faulty, ",");
+    const std::string part = l.model.brief_label(request.faulty, ",");
     // Opened first, so that a --draw naming an input is refused before the search.
     std::optional<cli::OutputFile> drawing;
     if (!o.draw.empty()) drawing.emplace(o.draw, inputs_of(o));

@@ -28,10 +28,10 @@ std::string explain_no_solution(SearchSpace& space, NodeId root, std::size_t max
             ++dead_ends;
             const auto splits = graph.admissible_splits(n);
             if (splits.empty()) {
-                out += fmt::format("  {{{}}} cannot be split into two connected, stable subassemblies\n", model.label(n == root ? graph.parts(n) : graph.parts(n)));
+                out += fmt::format("  {} cannot be split into two connected, stable subassemblies\n", model.braced(graph.parts(n)));
                 continue;
             }
-            out += fmt::format("  at {{{}}} no {} task is feasible:\n", model.label(graph.parts(n)), to_string(mode));
+            out += fmt::format("  at {} no {} task is feasible:\n", model.braced(graph.parts(n)), to_string(mode));
             std::size_t shown = 0;
             for (const Split& s : splits) {
                 if (shown++ == max_splits) {
@@ -39,7 +39,7 @@ std::string explain_no_solution(SearchSpace& space, NodeId root, std::size_t max
                     break;
                 }
                 const TaskDetails t = feasibility.details(s.first, s.second, mode);
-                out += fmt::format("    {{{}}} from {{{}}}: {}\n", model.label(t.moving), model.label(t.fixed),
+                out += fmt::format("    {} from {}: {}\n", model.braced(t.moving), model.braced(t.fixed),
                                    feasibility.explain(s.first, s.second, mode));
             }
             continue;

@@ -209,12 +209,12 @@ std::string Feasibility::explain(const PartSet& a, const PartSet& b, Mode mode) 
         case VerdictKind::not_admissible: return "not two subassemblies";
         case VerdictKind::unstable: {
             const PartSet& side = stable(a) ? b : a;
-            return fmt::format("{{{}}} would fall out of {{{}}}", model_.label(falling(side)), model_.label(side));
+            return fmt::format("{} would fall out of {}", model_.braced(falling(side)), model_.braced(side));
         }
         case VerdictKind::covered: {
             const Attachment& at = model_.attachments[v.attachment];
             return fmt::format("it must {} {}, which is covered by {}", assembling ? "fasten" : "release", at.id,
-                               model_.label(at.covered_by & (a | b), ", "));
+                               model_.brief_label(at.covered_by & (a | b), ", "));
         }
         case VerdictKind::annotated_infeasible:
             return fmt::format("the model declares it infeasible ({})", annotation(a, b)->place);
@@ -235,7 +235,10 @@ std::string Feasibility::explain(const PartSet& a, const PartSet& b, Mode mode) 
         case VerdictKind::permanent: {
             const Attachment& at = model_.attachments[v.attachment];
             if (at.seized) return fmt::format("it must release {}, which is seized", at.id);
-            return fmt::format("it would break the permanent {} {}", at.type.empty() ? "attachment" : at.type, at.id);
+            if (at.type.empty()) return fmt::format("it would break the permanent attachment {}", at.id);
+            // "the permanent glue glue" when the id says the type already.
+            return names_its_type(at) ? fmt::format("it would break the permanent {}", at.id)
+                                      : fmt::format("it would break the permanent {} {}", at.type, at.id);
         }
         case VerdictKind::resources: {
             if (v.attachment == Verdict::npos) {

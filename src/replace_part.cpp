@@ -189,7 +189,7 @@ std::string ReplacePart::stock_shortage(const Disassembly& d) const {
     const auto opts = options(d);
     for (std::size_t i = 0; i < d.held.size(); ++i)
         if (opts[i].empty())
-            return fmt::format("{{{}}} must be replaced{} and there is no spare for it", model.label(d.held[i]),
+            return fmt::format("{} must be replaced{} and there is no spare for it", model.braced(d.held[i]),
                                (d.held[i] & request_.faulty).empty() ? " (the disassembly destroys it)" : "");
     // Every choice overdraws some entry: name what the first one takes from it.
     const std::vector<ReplacementKind> choice = all_choices(d).front();
@@ -203,8 +203,8 @@ std::string ReplacePart::stock_shortage(const Disassembly& d) const {
             bool uses = false;
             (d.held[i] - request_.faulty - request_.extra_spares).for_each([&](PartIndex p) { uses = uses || model.stock_of(p) == k; });
             if (!uses) continue;
-            add(choice[i] == ReplacementKind::rebuilt_from_spares ? fmt::format("rebuilding {{{}}} from spares", model.label(d.held[i]))
-                                                                 : "replacing " + model.label(d.held[i]));
+            add(choice[i] == ReplacementKind::rebuilt_from_spares ? fmt::format("rebuilding {} from spares", model.braced(d.held[i]))
+                                                                 : "replacing " + model.brief_label(d.held[i]));
         }
         for (std::size_t a = 0; a < model.attachments.size(); ++a)
             if (model.stock_of_attachment(a) == k && released(d, a)) add("making " + model.attachments[a].id + " again");
@@ -477,7 +477,7 @@ void ReplacePart::start_reassembly() {
 
 std::string ReplacePart::why_no_plan() {
     const Model& model = feasibility_.model();
-    const std::string parts = model.label(request_.faulty, ", ");
+    const std::string parts = model.brief_label(request_.faulty, ", ");
     for (NodeId r : roots_)
         if (!disassembly_space_.solvable(r))
             return fmt::format("no disassembly frees {}{}:\n{}", parts,
@@ -491,7 +491,7 @@ std::string ReplacePart::why_no_plan() {
     if (possible.empty()) return fmt::format("{} can be freed, but {}\n", parts, stock_shortage(d));
     Reassembly r(feasibility_, reassembly_pieces(d, possible.front()));
     std::string pieces;
-    for (const PartSet& p : r.graph.pieces().all()) pieces += fmt::format(" {{{}}}", model.label(p));
+    for (const PartSet& p : r.graph.pieces().all()) pieces += fmt::format(" {}", model.braced(p));
     return fmt::format(
         "{} can be freed, but the product cannot be put back together; for example from the pieces{}:\n{}", parts,
         pieces, explain_no_solution(r.space, r.graph.root()));

@@ -134,7 +134,20 @@ struct Model {
     // The stock entry a single-use attachment made again draws from (its type's), or none.
     [[nodiscard]] std::optional<std::size_t> stock_of_attachment(std::size_t k) const;
     [[nodiscard]] std::string label(const PartSet& s, const char* separator = " ") const;
+    // The same for text a person reads, where a set of 40 parts would hide the rest of the line:
+    // past `brief_parts` parts, the first few, "…", the last two and the count, e.g.
+    // "{p0 p1 p2 p3 p4 p5 … p38 p39} (38 parts)" (braced) or "p0, p1, …, p39 (38 parts)".
+    // Machine-read output (JSON, DOT) always has every id.
+    static constexpr std::size_t brief_parts = 12;
+    [[nodiscard]] std::string brief_label(const PartSet& s, const char* separator = " ") const;
+    [[nodiscard]] std::string braced(const PartSet& s) const;
     [[nodiscard]] std::vector<std::string> ids(const PartSet& s) const;
+    // Every part id, in index order: the candidates of "did you mean" hints.
+    [[nodiscard]] std::vector<std::string> part_ids() const;
 };
+
+// Whether the attachment's id already says its type: "thread" of type thread, "lens-glue" of
+// glue, "screws-P" of screw. Text then shows the id alone, not "thread (thread)".
+[[nodiscard]] bool names_its_type(const Attachment& a);
 
 }  // namespace aoplan

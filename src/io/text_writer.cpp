@@ -6,12 +6,11 @@
 namespace aoplan {
 namespace {
 
-// Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "{" + std::string + "}".
-std::string braces(const Model& model, const PartSet& s) {
-    std::string out = "{";
-    out += model.label(s);
-    out += '}';
-    return out;
+std::string braces(const Model& model, const PartSet& s) { return model.braced(s); }
+
+// "screws-P (screw)" would say the kind twice.
+std::string attachment_text(const Attachment& a) {
+    return names_its_type(a) ? a.id : fmt::format("{} ({})", a.id, a.type);
 }
 
 void write_task(std::ostream& out, const Model& model, const TaskStep& step, std::size_t number) {
@@ -39,7 +38,7 @@ void write_task(std::ostream& out, const Model& model, const TaskStep& step, std
         std::string names;
         for (auto k : t.attachments) {
             const Attachment& a = model.attachments[k];
-            names += (names.empty() ? "" : ", ") + a.id + (a.type.empty() ? "" : " (" + a.type + ")");
+            names += (names.empty() ? "" : ", ") + attachment_text(a);
             if (a.single_use) names += assembling ? " with a new one" : " (single use)";
         }
         line += fmt::format(" {} {}.", assembling ? "Fasten" : "Release", names);
@@ -53,8 +52,10 @@ void write_task(std::ostream& out, const Model& model, const TaskStep& step, std
 void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number) {
     std::string parts;
     plan.faulty.for_each([&](PartIndex i) {
-        parts += (parts.empty() ? "" : ", ") + model.parts[i].id;
-        if (!model.parts[i].name.empty()) parts += " (" + model.parts[i].name + ")";
+        const Part& p = model.parts[i];
+        parts += (parts.empty() ? "" : ", ") + p.id;
+        // "replace 01 (01)" when the name is the id, as in imported models.
+        if (!p.name.empty() && p.name != p.id) parts += fmt::format(" ({})", p.name);
     });
     out << fmt::format("Plan {}: replace {}\n", number, parts);
     std::size_t step = 0;
@@ -68,17 +69,17 @@ void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, s
         switch (r.kind) {
             case ReplacementKind::spare_part:
                 if (r.piece.is_subset_of(plan.faulty))
-                    out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.label(r.piece));
+                    out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.brief_label(r.piece));
                 else  // a consumable part the disassembly destroyed (DESIGN §12)
                     out << fmt::format("  {:>3}. Replace {} with a new one from stock (consumed by the disassembly).\n", ++step,
-                                       model.label(r.piece));
+                                       model.brief_label(r.piece));
                 break;
             case ReplacementKind::spare_module:
                 out << fmt::format("  {:>3}. Replace the module {} with the spare module.\n", ++step, piece);
                 break;
             case ReplacementKind::rebuilt_from_spares:
                 out << fmt::format("  {:>3}. Set {} aside; put in spares of {} (assembled below).\n", ++step, piece,
-                                   model.label(r.piece, ", "));
+                                   model.brief_label(r.piece, ", "));
                 break;
         }
     }
