@@ -302,9 +302,10 @@ TEST(CostReferenceCriteria, ChangesPreferAPlanThatTimeDoesNot) {
 
 // The four-part stack used for directions: p1 leaves p0 along +x; {p2 p3} leaves {p0 p1}
 // along +z (p2 leaves p1 along +z); p3 leaves p2 along `p3_free`. A direction change costs 10 s.
-std::string stack(const std::string& p3_free, const std::string& more = "") {
+// `p1_free` (a JSON list) replaces p1's +x.
+std::string stack(const std::string& p3_free, const std::string& more = "", const std::string& p1_free = R"(["+x"])") {
     return R"({"parts": [{"id": "p0"}, {"id": "p1"}, {"id": "p2"}, {"id": "p3"}],
-        "contacts": [{"parts": ["p1", "p0"], "free": ["+x"]}, {"parts": ["p2", "p1"], "free": ["+z"]},
+        "contacts": [{"parts": ["p1", "p0"], "free": )" + p1_free + R"(}, {"parts": ["p2", "p1"], "free": ["+z"]},
                      {"parts": ["p3", "p2"], "free": [")" +
            p3_free + R"("]}], "costs": {"direction_change": 10})" + more + "}";
 }
@@ -346,10 +347,9 @@ TEST(CostReferenceCriteria, ATaskWithoutDirectionNeverCountsAChange) {
     // p3 leaves p2 along +y. With p1 free along +x: +z +x +y or +z +y +x, 2 changes either way.
     const Tree t{arc(0b1111, 0b0011, 0b1100), arc(0b0011, 0b0001, 0b0010), arc(0b1100, 0b0100, 0b1000)};
     EXPECT_EQ(plan_cost(parse(stack("+y")), t, Mode::disassembly, Criterion::changes), 3 + 20);
-    // Now p1 is also blocked by p0 along +x, and p0 | p1 is declared feasible: that task has no
-    // direction. Order top, {p0 p1}, {p2 p3}: +z, none, +y: no change is counted.
-    const Model m = parse(stack("+y", R"(, "blocking": [{"part": "p1", "by": "p0", "directions": ["+x"]}],
-        "tasks": [{"split": [["p0"], ["p1"]], "feasible": true}])"));
+    // Now p1 may not leave p0 along any direction, and p0 | p1 is declared feasible: that task
+    // has no direction. Order top, {p0 p1}, {p2 p3}: +z, none, +y: no change is counted.
+    const Model m = parse(stack("+y", R"(, "tasks": [{"split": [["p0"], ["p1"]], "feasible": true}])", "[]"));
     const Hyperarc left = arc(0b0011, 0b0001, 0b0010);
     EXPECT_TRUE(moving_directions(m, Mode::disassembly, left).empty());
     EXPECT_TRUE(moving_directions(m, Mode::assembly, left).empty());

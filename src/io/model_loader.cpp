@@ -1,6 +1,9 @@
 #include "aoplan/io/model_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -33,6 +36,7 @@ public:
         parts();
         contacts();
         blocking();
+        contradictions();
         attachments();
         tasks();
         unstable();
@@ -203,6 +207,45 @@ private:
         }
     }
 
+    // A contact's `free` list says along which directions its first part may leave the second;
+    // a blocking entry that says the opposite is a contradiction, which the loader would
+    // otherwise settle silently (blocked wins). Read from either side: "a" blocked by "b" along d
+    // is "b" blocked by "a" along -d (DESIGN §2). Blocking entries never contradict each other
+    // (they only add), and a blocking entry along a direction that the contact blocks anyway is
+    // merely redundant.
+    void contradictions() const {
+        std::map<std::pair<PartIndex, PartIndex>, std::size_t> contact_of;
+        for (std::size_t k = 0; k < model_.contacts.size(); ++k)
+            if (model_.contacts[k].free) contact_of[{model_.contacts[k].first, model_.contacts[k].second}] = k;
+        if (contact_of.empty()) return;
+        auto free_at = [&](std::size_t contact, DirectionIndex d) -> std::optional<std::size_t> {
+            const auto& free = *model_.contacts[contact].free;
+            for (std::size_t i = 0; i < free.size(); ++i)
+                if (free[i] == d) return i;
+            return std::nullopt;
+        };
+        auto id = [&](PartIndex p) { return model_.parts[p].id; };
+        auto name = [&](DirectionIndex d) { return model_.directions[d].name; };
+        for (std::size_t k = 0; k < model_.blocking.size(); ++k) {
+            const Blocking& b = model_.blocking[k];
+            for (std::size_t m = 0; m < b.directions.size(); ++m) {
+                const DirectionIndex d = b.directions[m];
+                const std::string at = fmt::format("/blocking/{}/directions/{}", k, m);
+                const std::string said = fmt::format("\"{}\" blocked by \"{}\" along {}", id(b.part), id(b.by), name(d));
+                if (auto c = contact_of.find({b.part, b.by}); c != contact_of.end())
+                    if (auto i = free_at(c->second, d))
+                        in_.fail(at, fmt::format("{} contradicts /contacts/{}/free/{}, where \"{}\" may leave \"{}\" along {}",
+                                                 said, c->second, *i, id(b.part), id(b.by), name(d)));
+                if (auto c = contact_of.find({b.by, b.part}); c != contact_of.end())
+                    if (auto i = free_at(c->second, model_.opposite[d]))
+                        in_.fail(at, fmt::format("{} contradicts /contacts/{}/free/{}, where \"{}\" may leave \"{}\" along {} "
+                                                 "(and so \"{}\" may leave \"{}\" along {})",
+                                                 said, c->second, *i, id(b.by), id(b.part), name(model_.opposite[d]),
+                                                 id(b.part), id(b.by), name(d)));
+            }
+        }
+    }
+
     void attachments() {
         if (!doc_.contains("attachments")) return;
         const json& as = in_.require_array(doc_["attachments"], "/attachments");
@@ -268,6 +311,8 @@ private:
             PartSet s = part_list(us[k], at, 1);
             if (s.size() == 1) in_.fail(at, "a single part is always a subassembly; it cannot be unstable");
             if (s == all) in_.fail(at, "the whole product cannot be unstable");
+            if (auto same = std::find(model_.unstable.begin(), model_.unstable.end(), s); same != model_.unstable.end())
+                in_.fail(at, fmt::format("the same subassembly as /unstable/{}: list each once", same - model_.unstable.begin()));
             model_.unstable.push_back(std::move(s));
         }
     }
@@ -342,6 +387,9 @@ private:
             const std::string at = "/spare_modules/" + std::to_string(k);
             PartSet s = part_list(ms[k], at, 1);
             if (s.size() == 1) in_.fail(at, "a spare module of one part is a spare part: list it in \"spares\"");
+            const auto& modules = model_.spare_modules;
+            if (auto same = std::find(modules.begin(), modules.end(), s); same != modules.end())
+                in_.fail(at, fmt::format("the same module as /spare_modules/{}: list each once", same - modules.begin()));
             model_.spare_modules.push_back(std::move(s));
         }
     }

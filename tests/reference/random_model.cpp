@@ -1,6 +1,7 @@
 #include "random_model.hpp"
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -209,10 +210,17 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
         for (std::size_t j = i + 1; j < n; ++j)
             if (pairs.count({i, j}) == 0 && r.coin(o.extra_contact_probability)) pairs.insert({i, j});
     std::vector<std::string> contacts;
+    // (i, j) -> the directions along which i may leave j, for the contacts that say.
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::string>> free_of;
     for (auto [i, j] : pairs) {
         if (r.coin(0.5)) std::swap(i, j);
         std::string c = "{\"parts\": [" + quoted(part_id(i)) + ", " + quoted(part_id(j)) + "]";
-        if (r.coin(o.free_probability)) c += ", \"free\": " + string_list(direction_subset(r, 0.35, o.allow_empty_free));
+        if (r.coin(o.free_probability)) {
+            const std::vector<std::string> free = direction_subset(r, 0.35, o.allow_empty_free);
+            c += ", \"free\": " + string_list(free);
+            free_of[{i, j}] = free;
+            for (const std::string& d : free) free_of[{j, i}].push_back((d[0] == '+' ? "-" : "+") + d.substr(1));
+        }
         contacts.push_back(c + "}");
     }
     keys.emplace_back("contacts", join(contacts, "    "));
@@ -225,8 +233,16 @@ std::string random_model_json(std::uint64_t seed, const RandomModelOptions& o) {
         const std::size_t part = r.between(0, n - 1);
         const std::size_t by = (part + r.between(1, n - 1)) % n;
         if (!blocking_pairs.insert({part, by}).second) continue;
+        // Never along a direction a contact of the pair leaves free: the loader refuses that
+        // contradiction. Filtered after drawing, so the rest of the model is drawn as before.
+        std::vector<std::string> directions = direction_subset(r, 0.3, false);
+        if (auto f = free_of.find({part, by}); f != free_of.end())
+            std::erase_if(directions, [&](const std::string& d) {
+                return std::find(f->second.begin(), f->second.end(), d) != f->second.end();
+            });
+        if (directions.empty()) continue;
         blocking.push_back("{\"part\": " + quoted(part_id(part)) + ", \"by\": " + quoted(part_id(by)) +
-                           ", \"directions\": " + string_list(direction_subset(r, 0.3, false)) + "}");
+                           ", \"directions\": " + string_list(directions) + "}");
     }
     if (!blocking.empty() || r.coin(0.3)) keys.emplace_back("blocking", join(blocking, "    "));
 
