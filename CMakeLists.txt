@@ -57,6 +57,7 @@ add_library(aoplan
   src/sequence_search.cpp
   src/solution_tree.cpp
   src/split_enumerator.cpp
+  src/suggest.cpp
   src/tree_counter.cpp
   src/tree_enumerator.cpp
   src/tree_ranker.cpp

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/io/model_loader.hpp"
+#include "aoplan/suggest.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan {
@@ -32,7 +34,11 @@ public:
                 const std::string id = in_.require_string(list[k], at);
                 const auto& as = model_.attachments;
                 auto it = std::find_if(as.begin(), as.end(), [&](const Attachment& a) { return a.id == id; });
-                if (it == as.end()) in_.fail(at, "unknown attachment \"" + id + "\"");
+                if (it == as.end()) {
+                    std::vector<std::string> ids;
+                    for (const Attachment& a : as) ids.push_back(a.id);
+                    in_.fail(at, fmt::format("unknown attachment \"{}\"{}", id, did_you_mean(id, ids)));
+                }
                 s.seized.push_back(static_cast<std::size_t>(it - as.begin()));
             }
         }
@@ -53,7 +59,10 @@ private:
         for (std::size_t k = 0; k < j.size(); ++k) {
             const std::string place = at + "/" + std::to_string(k);
             const auto p = model_.find_part(in_.require_string(j[k], place));
-            if (!p) in_.fail(place, "unknown part \"" + j[k].get<std::string>() + "\"");
+            if (!p) {
+                const std::string id = j[k].get<std::string>();
+                in_.fail(place, fmt::format("unknown part \"{}\"{}", id, did_you_mean(id, model_.part_ids())));
+            }
             if (out.contains(*p)) in_.fail(place, "part \"" + model_.parts[*p].id + "\" listed twice");
             out.insert(*p);
         }

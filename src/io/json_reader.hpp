@@ -5,6 +5,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "aoplan/errors.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/requirement.hpp"
+#include "aoplan/suggest.hpp"
 
 namespace aoplan::io {
 
@@ -49,7 +51,10 @@ public:
             if (!known) {
                 std::string keys;
                 for (const char* k : allowed) keys += (keys.empty() ? "" : ", ") + std::string(k);
-                fail(at + "/" + escape_pointer_token(it.key()), "unknown key \"" + it.key() + "\" (allowed: " + keys + ")");
+                // A near key is almost always the one meant ("contact"); else the whole list.
+                std::string hint = did_you_mean(it.key(), std::vector<std::string>(allowed.begin(), allowed.end()));
+                if (hint.empty()) hint = fmt::format(" (allowed: {})", keys);
+                fail(at + "/" + escape_pointer_token(it.key()), fmt::format("unknown key \"{}\"{}", it.key(), hint));
             }
         }
     }

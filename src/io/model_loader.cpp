@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/suggest.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan {
@@ -126,7 +127,7 @@ private:
     PartIndex part(const json& j, const std::string& at) const {
         const std::string id = in_.require_string(j, at);
         auto it = index_.find(id);
-        if (it == index_.end()) in_.fail(at, "unknown part \"" + id + "\"");
+        if (it == index_.end()) in_.fail(at, fmt::format("unknown part \"{}\"{}", id, did_you_mean(id, model_.part_ids())));
         return it->second;
     }
 
@@ -146,7 +147,11 @@ private:
     DirectionIndex direction(const json& j, const std::string& at) const {
         const std::string name = in_.require_string(j, at);
         auto d = model_.find_direction(name);
-        if (!d) in_.fail(at, "unknown direction \"" + name + "\"");
+        if (!d) {
+            std::vector<std::string> names;
+            for (const Direction& e : model_.directions) names.push_back(e.name);
+            in_.fail(at, fmt::format("unknown direction \"{}\"{}", name, did_you_mean(name, names)));
+        }
         return *d;
     }
 
@@ -333,9 +338,19 @@ private:
             for (const Attachment& a : model_.attachments) is_attachment_type = is_attachment_type || (a.single_use && a.type == name);
         if (int(is_part) + int(is_type) + int(is_attachment_type) > 1)
             in_.fail(at, "\"" + name + "\" names more than one of a part id, a part type and a single-use attachment type: rename one of them");
-        if (!is_part && !is_type && !is_attachment_type)
-            in_.fail(at, "unknown " + std::string(attachment_types ? "part, part type or single-use attachment type" : "part or part type") +
-                             " \"" + name + "\"");
+        if (!is_part && !is_type && !is_attachment_type) {
+            std::vector<std::string> names = model_.part_ids();
+            for (const Part& p : model_.parts)
+                if (!p.type.empty()) names.push_back(p.type);
+            if (attachment_types)
+                for (const Attachment& a : model_.attachments)
+                    if (a.single_use && !a.type.empty()) names.push_back(a.type);
+            std::sort(names.begin(), names.end());
+            names.erase(std::unique(names.begin(), names.end()), names.end());
+            in_.fail(at, fmt::format("unknown {} \"{}\"{}",
+                                     attachment_types ? "part, part type or single-use attachment type" : "part or part type",
+                                     name, did_you_mean(name, names)));
+        }
         return {name, is_part ? StockKind::part : is_type ? StockKind::part_type : StockKind::attachment_type, 1};
     }
 
