@@ -121,7 +121,7 @@ RepairState parse_state(const std::string& text, const std::string& file, const 
 }
 
 RepairState load_state(const std::string& path, const Model& model) {
-    return parse_state(io::read_file(path), path, model);
+    return parse_state(io::read_file(path), input_name(path), model);
 }
 
 Model model_now(const Model& model, const RepairState& state) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/io/model_loader.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan::import {
@@ -174,7 +175,7 @@ CsvMatrix parse_csv_matrix(const std::string& text, const std::string& file) {
     return m;
 }
 
-CsvMatrix read_csv_matrix(const std::string& path) { return parse_csv_matrix(io::read_file(path), path); }
+CsvMatrix read_csv_matrix(const std::string& path) { return parse_csv_matrix(io::read_file(path), input_name(path)); }
 
 std::string csv_text(std::size_t size, const std::vector<std::uint8_t>& cells, const std::vector<std::string>& labels) {
     auto field = [](const std::string& s) {

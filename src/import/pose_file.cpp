@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "aoplan/io/model_loader.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan::import {
@@ -51,7 +52,7 @@ PoseFile parse_pose_file(const std::string& text, const std::string& file) {
     return out;
 }
 
-PoseFile read_pose_file(const std::string& path) { return parse_pose_file(io::read_file(path), path); }
+PoseFile read_pose_file(const std::string& path) { return parse_pose_file(io::read_file(path), input_name(path)); }
 
 std::vector<PoseFile> directory_pose_files(const std::vector<std::string>& paths) {
     std::vector<PoseFile> out;

@@ -1,30 +1,48 @@
 #include "io/json_reader.hpp"
 
+#include "aoplan/io/model_loader.hpp"
+
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <vector>
 
+namespace aoplan {
+
+std::string input_name(const std::string& path) { return path == "-" ? std::string("standard input") : path; }
+
+}  // namespace aoplan
+
 namespace aoplan::io {
 
-std::string read_file(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the file");
-    // Read in blocks up to a bound, so that an endless input (/dev/zero, a stuck pipe) or a huge
-    // one fails with a message instead of eating the memory.
+namespace {
+
+// Reads in blocks up to a bound, so that an endless input (/dev/zero, a stuck pipe) or a huge
+// one fails with a message instead of eating the memory.
+std::string read_bounded(std::istream& in, const std::string& name) {
     std::string text;
     std::vector<char> block(1 << 16);
     while (in) {
         in.read(block.data(), static_cast<std::streamsize>(block.size()));
         text.append(block.data(), static_cast<std::size_t>(in.gcount()));
         if (text.size() > max_input_bytes)
-            throw InputError(path, "", fmt::format("larger than {} MiB: not a model, resources, state or matrix file", max_input_bytes >> 20));
+            throw InputError(name, "", fmt::format("larger than {} MiB: not a model, resources, state or matrix file", max_input_bytes >> 20));
     }
-    if (in.bad()) throw InputError(path, "", "cannot read the file");
+    if (in.bad()) throw InputError(name, "", "cannot read the file");
     return text;
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path) {
+    if (path == "-") return read_bounded(std::cin, input_name(path));
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open the file");
+    return read_bounded(in, path);
 }
 
 std::string line_column(const std::string& text, std::size_t byte) {

@@ -22,7 +22,8 @@ using json = nlohmann::json;
 // Text input files (models, resources, states, CSV matrices, names, poses) are refused past this
 // size: the largest real ones are a few MiB.
 inline constexpr std::size_t max_input_bytes = std::size_t{256} << 20;
-// The whole file; an InputError for a directory, an unreadable file or one past max_input_bytes.
+// The whole file, or standard input for "-"; an InputError for a directory, an unreadable file or
+// one past max_input_bytes.
 [[nodiscard]] std::string read_file(const std::string& path);
 [[nodiscard]] std::string escape_pointer_token(const std::string& key);
 // The offset of the first byte that is not part of well-formed UTF-8, or npos: names become

@@ -433,13 +433,13 @@ Model parse_model(const std::string& text, const std::string& file) {
     return ModelParser(doc, file).parse();
 }
 
-Model load_model(const std::string& path) { return parse_model(read_file(path), path); }
+Model load_model(const std::string& path) { return parse_model(read_file(path), input_name(path)); }
 
 Resources parse_resources(const std::string& text, const std::string& file) {
     const json doc = parse_json(text, file);
     return Reader(file).requirement(doc, "");
 }
 
-Resources load_resources(const std::string& path) { return parse_resources(read_file(path), path); }
+Resources load_resources(const std::string& path) { return parse_resources(read_file(path), input_name(path)); }
 
 }  // namespace aoplan

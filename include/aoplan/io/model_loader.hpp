@@ -8,6 +8,10 @@
 
 namespace aoplan {
 
+// "standard input" for the path "-", else the path: how messages name an input. Every loader
+// reads standard input for "-", within the same 256 MiB bound as a file.
+[[nodiscard]] std::string input_name(const std::string& path);
+
 [[nodiscard]] Model load_model(const std::string& path);
 // `file` is only used in messages.
 [[nodiscard]] Model parse_model(const std::string& text, const std::string& file);
