@@ -98,8 +98,11 @@ if(AOPLAN_SANITIZE)
   target_compile_options(aoplan_import PRIVATE -O2)
 endif()
 
-add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp apps/line_stream.cpp apps/output_file.cpp)
+add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp apps/line_stream.cpp apps/output_file.cpp
+               apps/suggest.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
+# `aoplan --version` prints the project's version: one number to change, in project() above.
+target_compile_definitions(aoplan_cli PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
 
 if(AOPLAN_BUILD_TESTS)

@@ -37,10 +37,12 @@
 #include "aoplan/tree_counter.hpp"
 #include "aoplan/tree_enumerator.hpp"
 #include "aoplan/graph_counter.hpp"
+#include "aoplan/suggest.hpp"
 #include "import_commands.hpp"
 #include "limits.hpp"
 #include "line_stream.hpp"
 #include "output_file.hpp"
+#include "suggest.hpp"
 
 namespace {
 
@@ -113,8 +115,24 @@ struct Loaded {
 
 PartIndex part_named(const Model& model, const std::string& id, const std::string& option) {
     auto p = model.find_part(id);
-    if (!p) throw InputError("command line", option, fmt::format("unknown part \"{}\" (the model has {})", id, model.label(model.all_parts(), ", ")));
-    return *p;
+    if (p) return *p;
+    std::string hint = did_you_mean(id, model.part_ids());
+    if (hint.empty())
+        hint = model.part_count() > Model::brief_parts
+                   ? fmt::format(" (the model has {} parts: {})", model.part_count(), model.brief_label(model.all_parts(), ", "))
+                   : fmt::format(" (the model has {})", model.label(model.all_parts(), ", "));
+    throw InputError("command line", option, fmt::format("unknown part \"{}\"{}", id, hint));
+}
+
+// Standard input can be read once: two inputs named "-" would leave the second empty.
+void one_standard_input(const Options& o) {
+    std::vector<std::string> named;
+    if (o.model == "-") named.push_back("MODEL");
+    if (o.resources == "-") named.push_back("--resources");
+    if (o.state == "-") named.push_back("--state");
+    if (named.size() > 1)
+        throw InputError("command line", "", fmt::format("{} and {} both read standard input (\"-\"): give one of them a file",
+                                                         named[0], named[1]));
 }
 
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
@@ -213,13 +231,13 @@ int run_check(const Options& o) {
     const Model& m = l.model;
     std::size_t permanent = 0;
     for (const Attachment& a : m.attachments) permanent += a.permanent ? 1 : 0;
-    std::cout << fmt::format("{}: {} is valid\n", o.model, title_of(m));
-    std::cout << fmt::format("  parts: {} ({})\n", m.part_count(), m.label(m.all_parts(), ", "));
+    std::cout << fmt::format("{}: {} is valid\n", input_name(o.model), title_of(m));
+    std::cout << fmt::format("  parts: {} ({})\n", m.part_count(), m.brief_label(m.all_parts(), ", "));
     std::cout << fmt::format("  directions: {}\n", m.directions.size());
     std::cout << fmt::format("  connections: {} contacts, {} blocking entries\n", m.contacts.size(), m.blocking.size());
     std::cout << fmt::format("  attachments: {} ({} permanent)\n", m.attachments.size(), permanent);
     std::cout << fmt::format("  task annotations: {}, unstable subassemblies: {}\n", m.tasks.size(), m.unstable.size());
-    std::cout << fmt::format("  spares: {}; spare modules: {}\n", m.spares.empty() ? "none" : m.label(m.spares, ", "),
+    std::cout << fmt::format("  spares: {}; spare modules: {}\n", m.spares.empty() ? "none" : m.brief_label(m.spares, ", "),
                              m.spare_modules.size());
     bool plain_stock = true;
     std::string stock;
@@ -232,7 +250,7 @@ int run_check(const Options& o) {
         std::cout << fmt::format("  set-up: gravity {}, fixture {}\n", m.gravity ? m.directions[*m.gravity].name : "none",
                                  m.fixture ? m.parts[*m.fixture].id : "none");
     std::cout << fmt::format("  resources: {}\n", m.resources ? describe(*m.resources) : std::string("none"));
-    for (const Warning& w : model_warnings(l.feasibility)) std::cerr << fmt::format("warning: {}: {}: {}\n", o.model, w.place, w.message);
+    for (const Warning& w : model_warnings(l.feasibility)) std::cerr << fmt::format("warning: {}: {}: {}\n", input_name(o.model), w.place, w.message);
     return 0;
 }
 
@@ -544,8 +562,14 @@ int run_command(F&& command) {
 }
 
 int main(int argc, char** argv) {
-    CLI::App app{"aoplan: assembly, disassembly and repair plans from AND/OR graphs"};
+    // Named here, or CLI11 shows argv[0] (the build path) in the usage.
+    CLI::App app{"aoplan: assembly, disassembly and repair plans from AND/OR graphs", "aoplan"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "aoplan " AOPLAN_VERSION, "print the version and exit");
+    // Usage errors read like every other error.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return fmt::format("error: {}\nRun with --help for more information.\n", e.what());
+    });
     Options o;
 
     // Limits must be numbers that mean something: CLI11's range checks let "nan" through, and
@@ -591,9 +615,10 @@ int main(int argc, char** argv) {
     auto resources_opt = [&](CLI::App* c) {
         c->add_option("--resources", o.resources, "resources file (default: the model's resources)");
     };
+    std::vector<const CLI::Option*> criteria;  // --criterion of each command: it needs --best or --top
     auto ranking_opts = [&](CLI::App* c) {
-        c->add_option("--criterion", o.criterion, "tasks, time, makespan or changes (default: time)")
-            ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
+        criteria.push_back(c->add_option("--criterion", o.criterion, "tasks, time, makespan or changes (default: time)")
+                               ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"})));
         auto* best = c->add_flag("--best", o.best, "the plan of least cost, and its cost");
         c->add_option("--top", o.top, "the K cheapest plans, in order")->check(CLI::PositiveNumber)->excludes(best);
         c->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 3")
@@ -616,6 +641,21 @@ int main(int argc, char** argv) {
         auto* j = c->add_flag("--json", o.json, "one JSON document");
         if (lines) c->add_flag("--jsonl", o.jsonl, "one JSON plan per line, streamed")->excludes(j);
     };
+    // Options that one another would silently ignore are refused together, naming both
+    // ("--count excludes --limit"): a count lists nothing, a ranking has its own length, and
+    // ranked plans have no stream form. Called once a command has all its options.
+    auto refuse_conflicts = [](CLI::App* c) {
+        auto pair = [c](const char* a, const char* b) {
+            CLI::Option* first = c->get_option_no_throw(a);
+            CLI::Option* second = c->get_option_no_throw(b);
+            if (first && second) first->excludes(second);
+        };
+        for (const char* other : {"--limit", "--draw", "--best", "--top", "--criterion", "--jsonl"}) pair("--count", other);
+        for (const char* ranking : {"--best", "--top"}) {
+            pair(ranking, "--limit");
+            pair(ranking, "--jsonl");
+        }
+    };
 
     auto* count = app.add_subcommand("count", "count nodes, hyperarcs, solution trees and sequences");
     model_arg(count);
@@ -632,6 +672,7 @@ int main(int argc, char** argv) {
     ranking_opts(plan);
     limit_opts(plan, false);
     output_format(plan, true);
+    refuse_conflicts(plan);
 
     auto* replace = app.add_subcommand("replace", "plan the replacement of a faulty part (REPLACE-PART)");
     model_arg(replace);
@@ -647,6 +688,7 @@ int main(int argc, char** argv) {
     ranking_opts(replace);
     limit_opts(replace, false);
     output_format(replace, true);
+    refuse_conflicts(replace);
 
     auto* replan = app.add_subcommand("replan", "continue a repair from where the work stands (a state file)");
     model_arg(replan);
@@ -660,6 +702,7 @@ int main(int argc, char** argv) {
     ranking_opts(replan);
     limit_opts(replan, false);
     output_format(replan, true);
+    refuse_conflicts(replan);
 
     auto* graph = app.add_subcommand("graph", "draw or export the AND/OR graph");
     model_arg(graph);
@@ -673,20 +716,38 @@ int main(int argc, char** argv) {
     model_arg(check);
 
     auto run_import = add_import_commands(app);
+    // `aoplan` alone: the usage, on standard output as git does (it is what was asked for), but
+    // with the status of a usage error, since no command ran.
+    if (argc <= 1) {
+        std::cout << app.help();
+        return bad_input;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
+        if (const auto word = cli::unknown_word(app, argc, argv)) {
+            std::cerr << fmt::format("error: {}\nRun with --help for more information.\n", *word);
+            return bad_input;
+        }
         app.exit(e);
         return bad_input;
     }
+    for (const CLI::Option* c : criteria)
+        if (c->count() > 0 && !o.ranking()) {
+            std::cerr << "error: --criterion ranks plans: give --best or --top K with it\n";
+            return bad_input;
+        }
 
     cli::catch_interrupts();
     const int rc = run_command([&] {
         if (int import_rc = run_import(); import_rc >= 0) return import_rc;
+        one_standard_input(o);
         if (*count) return run_count(o);
         if (*plan) return run_plan(o);
         if (*replace) return run_replace(o);
