@@ -24,8 +24,10 @@ aoplan_test(tree_counter_test tree_counter_test.cpp)
 target_link_libraries(tree_counter_test PRIVATE aoplan_reference)
 aoplan_test(replace_part_test replace_part_test.cpp)
 aoplan_test(model_loader_test io/model_loader_test.cpp)
+aoplan_test(suggest_test suggest_test.cpp)
 aoplan_test(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")  # what --version prints
 add_dependencies(cli_test aoplan_cli)
 
 # The brute-force reference: plain subset loops written from DESIGN §3-§4 (and §9 costs, §11 set-up, §12 stock and

@@ -23,7 +23,15 @@ namespace fs = std::filesystem;
 using aoplan::testing::Outcome;
 using aoplan::testing::slurp;
 
-class Cli : public aoplan::testing::CliFixture {};
+class Cli : public aoplan::testing::CliFixture {
+protected:
+    // `aoplan ARGS` is refused as bad input or usage (status 2), with `words` in the message.
+    void expect_refused(const std::string& args, const std::string& words) {
+        const Outcome r = run(args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_NE(r.err.find(words), std::string::npos) << args << "\n" << r.err;
+    }
+};
 
 // A write error is an error: output that could not be written never ends with status 0.
 TEST_F(Cli, WriteErrorsOnStandardOutputAreErrors) {
@@ -306,6 +314,179 @@ TEST_F(Cli, SeveralFaultyParts) {
     EXPECT_EQ(j["part"], nlohmann::json::parse(R"(["a", "d"])"));
     const Outcome again = run("replace " + example("four-part.json") + " --part a --part d --count --json");
     EXPECT_EQ(again.out, r.out);
+}
+
+// Issue 11, "the CLI habits users expect": each was seen failing by a new user.
+
+TEST_F(Cli, MistypedCommandsOptionsAndPartsSuggestTheNearest) {
+    const std::string satellite = example("satellite.json");
+    Outcome r = run("repalce " + satellite + " --part M");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("error: unknown command \"repalce\" (did you mean \"replace\"?)\n", 0), 0u) << r.err;
+    // CLI11 alone would say "--part is required": the typo is the news.
+    r = run("replace " + satellite + " --prat M");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("error: unknown option \"--prat\" (did you mean \"--part\"?)\n", 0), 0u) << r.err;
+    expect_refused("replace " + satellite + " --part M --mod", "unknown option \"--mod\" (did you mean \"--modules\"?)");
+    expect_refused("replace " + satellite + " --part m", "--part: unknown part \"m\" (did you mean \"M\"?)");
+    expect_refused("replace " + satellite + " --part M --spares a,B", "--spares: unknown part \"a\" (did you mean \"A\"?)");
+    // Nothing near: the parts the model has, abbreviated when there are many.
+    expect_refused("replace " + satellite + " --part Q", "unknown part \"Q\" (the model has F, P, M, A, B)");
+    expect_refused("replace " + example("sparse40.json") + " --part q",
+                   "unknown part \"q\" (the model has 40 parts: p0, p1, p2, p3, p4, p5, \u2026, p38, p39)");
+    // State files and models get the same hints.
+    const std::string state = write("state.json", R"({"faulty": ["m"]})");
+    expect_refused("replan " + satellite + " --state " + state, state + ": /faulty/0: unknown part \"m\" (did you mean \"M\"?)");
+    const std::string model = write("m.json", R"({"parts": [{"id": "F"}, {"id": "M"}], "contacts": [{"parts": ["f", "M"]}]})");
+    expect_refused("check " + model, model + ": /contacts/0/parts/0: unknown part \"f\" (did you mean \"F\"?)");
+}
+
+TEST_F(Cli, VersionAndUsage) {
+    Outcome r = run("--version");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out, std::string("aoplan ") + AOPLAN_VERSION + "\n");
+    // Alone: the usage on standard output (what was asked for), with the status of a usage error.
+    r = run("");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.out.find("Usage: aoplan [OPTIONS] SUBCOMMAND"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("replace"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "");
+    // The usage names the program, not the path it was run by.
+    r = run("replace --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("Usage: aoplan replace [OPTIONS] MODEL"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find(AOPLAN_CLI), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, DashReadsTheModelFromStandardInput) {
+    const std::string four = example("four-part.json");
+    Outcome r = run("count - --json <" + four);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, run("count " + four + " --json").out);
+    r = run("check - <" + four);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("standard input: four-part product", 0), 0u) << r.out;
+    const std::string bad = write("bad.json", R"({"parts": [{"id": "A"}], "contacts": [{"parts": ["A", "Q"]}]})");
+    r = run("count - <" + bad);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "error: standard input: /contacts/0/parts/1: unknown part \"Q\"\n");
+    r = run("replace " + example("satellite.json") + " --part M --count --resources - <" + example("satellite-weak-robot.json"));
+    EXPECT_EQ(r.status, 1) << r.err;  // the weak robot: bolts-M needs torque 5
+    EXPECT_NE(r.err.find("torque 5 > 3 available"), std::string::npos) << r.err;
+    // Standard input is read once.
+    r = run("count - --resources - <" + four);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("MODEL and --resources both read standard input"), std::string::npos) << r.err;
+    r = run("replan - --state - <" + four);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("MODEL and --state both read standard input"), std::string::npos) << r.err;
+    // The bound on files holds for standard input too.
+    if (fs::exists("/dev/zero")) {
+        r = run("count - </dev/zero");
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("standard input: larger than 256 MiB"), std::string::npos) << r.err;
+    }
+    r = run("count " + dir_.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(dir_.string() + ": is a directory, not a file"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, OptionsThatWouldBeIgnoredTogetherAreRefused) {
+    const std::string replace = "replace " + example("satellite.json") + " --part M ";
+    const std::vector<std::pair<std::string, std::vector<std::string>>> conflicts{
+        {replace + "--count --jsonl", {"--count", "--jsonl"}},
+        {replace + "--count --best", {"--count", "--best"}},
+        {replace + "--count --top 2", {"--count", "--top"}},
+        {replace + "--count --limit 2", {"--count", "--limit"}},
+        {replace + "--count --draw " + path("d.dot"), {"--count", "--draw"}},
+        {replace + "--count --criterion tasks", {"--count", "--criterion"}},
+        {replace + "--best --limit 2", {"--best", "--limit"}},
+        {replace + "--top 2 --limit 1", {"--top", "--limit"}},
+        {replace + "--best --jsonl", {"--best", "--jsonl"}},
+        {replace + "--top 2 --jsonl", {"--top", "--jsonl"}},
+        {"plan " + example("four-part.json") + " --best --limit 2", {"--best", "--limit"}},
+        {"plan " + example("four-part.json") + " --top 2 --jsonl", {"--top", "--jsonl"}},
+        {"replan " + example("satellite.json") + " --state " + path("s.json") + " --count --jsonl", {"--count", "--jsonl"}},
+    };
+    for (const auto& [args, names] : conflicts) {
+        SCOPED_TRACE(args);
+        const Outcome r = run(args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.out, "");
+        for (const std::string& n : names) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+    }
+    // --criterion ranks: alone it would be ignored.
+    Outcome r = run("plan " + example("four-part.json") + " --criterion changes --limit 1");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--criterion ranks plans: give --best or --top K"), std::string::npos) << r.err;
+    // What goes together still does.
+    for (const std::string& args : {replace + "--count --json", replace + "--best --json --criterion tasks",
+                                    replace + "--top 2 --json", replace + "--jsonl --limit 2",
+                                    replace + "--best --draw " + path("best.dot"), replace + "--count --modules"}) {
+        SCOPED_TRACE(args);
+        r = run(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+    }
+}
+
+// DESIGN §2: a contact's `free` list says where its first part may go; a blocking entry that
+// says it may not is a contradiction, and every command refuses the model, naming both places.
+TEST_F(Cli, ContradictoryModelsAreRefusedNamingBothPlaces) {
+    const std::string m = write("m.json", R"({"parts": [{"id": "a"}, {"id": "b"}],
+        "contacts": [{"parts": ["a", "b"], "free": ["+z"]}],
+        "blocking": [{"part": "a", "by": "b", "directions": ["+z"]}]})");
+    for (const char* command : {"check ", "count ", "replace --part a "}) {
+        SCOPED_TRACE(command);
+        const Outcome r = run(command + m);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.out, "");
+        EXPECT_NE(r.err.find(m + ": /blocking/0/directions/0: \"a\" blocked by \"b\" along +z contradicts /contacts/0/free/0"),
+                  std::string::npos) << r.err;
+    }
+    // Read from the other side: b blocked by a along -z is a blocked by b along +z.
+    const std::string other = write("o.json", R"({"parts": [{"id": "a"}, {"id": "b"}],
+        "contacts": [{"parts": ["a", "b"], "free": ["+z"]}],
+        "blocking": [{"part": "b", "by": "a", "directions": ["+x", "-z"]}]})");
+    const Outcome r = run("check " + other);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("/blocking/0/directions/1: \"b\" blocked by \"a\" along -z contradicts /contacts/0/free/0"),
+              std::string::npos) << r.err;
+}
+
+TEST_F(Cli, TextOutputSaysThingsOnce) {
+    // The flashlight's glue is called glue, its thread thread.
+    Outcome r = run("replace " + example("flashlight.json") + " --part lens");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("it would break the permanent glue\n"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("glue glue"), std::string::npos) << r.err;
+    r = run("replace " + example("flashlight.json") + " --part bat2 --limit 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Release thread."), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("(thread)"), std::string::npos) << r.out;
+    // An attachment whose id does not say its kind keeps it.
+    r = run("replace " + example("laptop.json") + " --part fan --best");
+    EXPECT_NE(r.out.find("plug-fan (connector)"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("screws-fan (screw)"), std::string::npos) << r.out;
+    // Imported parts are named by their ids: "replace 01 (01)" said it twice.
+    const std::string m = write("m.json", R"({"parts": [{"id": "01", "name": "01"}, {"id": "02", "name": "the leg"}],
+        "contacts": [{"parts": ["01", "02"]}], "spares": ["02"]})");
+    r = run("replace " + m + " --part 01 --part 02 --limit 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("Plan 1: replace 01, 02 (the leg)\n", 0), 0u) << r.out;
+}
+
+TEST_F(Cli, LongPartListsAreAbbreviatedInTextOnly) {
+    Outcome r = run("replace " + example("sparse40.json") + " --part p0 --limit 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("1. Separate {p0} from {p1 p2 p3 p4 p5 p6 \u2026 p38 p39} (39 parts): move {p0} along"),
+              std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("p20"), std::string::npos) << r.out;
+    r = run("replace " + example("sparse40.json") + " --part p0 --limit 1 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["plans"][0]["disassembly"][0]["fixed"].size(), 39u);
+    r = run("check " + example("sparse40.json"));
+    EXPECT_NE(r.out.find("  parts: 40 (p0, p1, p2, p3, p4, p5, \u2026, p38, p39)\n"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -213,6 +213,44 @@ TEST(ModelLoader, CostsAndTimes) {
                  {"/tasks/0/time/assembly", "expected a number"});
 }
 
+// A contact's `free` list and a blocking entry that deny each other are refused, read from
+// either side (a blocked by b along d is b blocked by a along -d), naming both places.
+TEST(ModelLoader, ContradictionsBetweenContactsAndBlockingAreInputErrors) {
+    const std::string contact = R"("contacts": [{"parts": ["B", "C"]}, {"parts": ["A", "B"], "free": ["-x", "+z"]}], )";
+    expect_error(model(contact + R"("blocking": [{"part": "A", "by": "B", "directions": ["+y", "+z"]}])"),
+                 {"/blocking/0/directions/1",
+                  "\"A\" blocked by \"B\" along +z contradicts /contacts/1/free/1, where \"A\" may leave \"B\" along +z"});
+    expect_error(model(contact + R"("blocking": [{"part": "C", "by": "A", "directions": ["+y"]},
+                                                 {"part": "B", "by": "A", "directions": ["+x"]}])"),
+                 {"/blocking/1/directions/0",
+                  "\"B\" blocked by \"A\" along +x contradicts /contacts/1/free/0, where \"A\" may leave \"B\" along -x "
+                  "(and so \"B\" may leave \"A\" along +x)"});
+    // What the contact blocks anyway, the other way round, or a contact without `free`: no contradiction.
+    for (const char* blocking : {R"([{"part": "A", "by": "B", "directions": ["+x", "-z"]}])",
+                                 R"([{"part": "B", "by": "A", "directions": ["+z", "-x"]}])",
+                                 R"([{"part": "B", "by": "C", "directions": ["+z"]}, {"part": "C", "by": "B", "directions": ["+z"]}])"}) {
+        SCOPED_TRACE(blocking);
+        EXPECT_NO_THROW((void)parse_model(model(contact + "\"blocking\": " + blocking), "m.json"));
+    }
+}
+
+TEST(ModelLoader, TheSameSubassemblyTwiceIsAnInputError) {
+    expect_error(model(R"("contacts": [{"parts": ["A", "B"]}, {"parts": ["B", "C"]}], "unstable": [["A", "B"], ["B", "A"]])"),
+                 {"/unstable/1", "the same subassembly as /unstable/0"});
+    expect_error(model(R"("contacts": [{"parts": ["A", "B"]}], "spare_modules": [["A", "B"], ["B", "A"]])"),
+                 {"/spare_modules/1", "the same module as /spare_modules/0"});
+}
+
+// Unknown names come with the nearest known ones: ignoring case first, then a typo away.
+TEST(ModelLoader, UnknownNamesSuggestTheNearest) {
+    expect_error(model(R"("contacts": [{"parts": ["a", "B"]}])"), {"/contacts/0/parts/0", "unknown part \"a\" (did you mean \"A\"?)"});
+    expect_error(model(R"("contacts": [{"parts": ["Q", "B"]}])"), {"/contacts/0/parts/0", "unknown part \"Q\""});
+    expect_error(model(R"("gravity": "+Z")"), {"/gravity", "unknown direction \"+Z\" (did you mean \"+z\"?)"});
+    expect_error(model(R"("contact": [])"), {"/contact", "unknown key \"contact\" (did you mean \"contacts\"?)"});
+    expect_error(model(R"("colour": "red")"), {"/colour", "unknown key \"colour\" (allowed: name, directions"});
+    expect_error(model(R"("spares": ["b"])"), {"/spares/0", "unknown part or part type \"b\" (did you mean \"B\"?)"});
+}
+
 TEST(ModelLoader, ResourcesFiles) {
     const Resources r = parse_resources(R"({"torque": 3, "tools": ["a", "b"]})", "r.json");
     EXPECT_EQ(r.quantities.at("torque"), 3.0);
