@@ -5,6 +5,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "aoplan/errors.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/requirement.hpp"
+#include "aoplan/suggest.hpp"
 
 namespace aoplan::io {
 
@@ -20,7 +22,8 @@ using json = nlohmann::json;
 // Text input files (models, resources, states, CSV matrices, names, poses) are refused past this
 // size: the largest real ones are a few MiB.
 inline constexpr std::size_t max_input_bytes = std::size_t{256} << 20;
-// The whole file; an InputError for a directory, an unreadable file or one past max_input_bytes.
+// The whole file, or standard input for "-"; an InputError for a directory, an unreadable file or
+// one past max_input_bytes.
 [[nodiscard]] std::string read_file(const std::string& path);
 [[nodiscard]] std::string escape_pointer_token(const std::string& key);
 // The offset of the first byte that is not part of well-formed UTF-8, or npos: names become
@@ -49,7 +52,10 @@ public:
             if (!known) {
                 std::string keys;
                 for (const char* k : allowed) keys += (keys.empty() ? "" : ", ") + std::string(k);
-                fail(at + "/" + escape_pointer_token(it.key()), "unknown key \"" + it.key() + "\" (allowed: " + keys + ")");
+                // A near key is almost always the one meant ("contact"); else the whole list.
+                std::string hint = did_you_mean(it.key(), std::vector<std::string>(allowed.begin(), allowed.end()));
+                if (hint.empty()) hint = fmt::format(" (allowed: {})", keys);
+                fail(at + "/" + escape_pointer_token(it.key()), fmt::format("unknown key \"{}\"{}", it.key(), hint));
             }
         }
     }

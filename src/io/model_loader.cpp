@@ -1,6 +1,9 @@
 #include "aoplan/io/model_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -9,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/suggest.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan {
@@ -33,6 +37,7 @@ public:
         parts();
         contacts();
         blocking();
+        contradictions();
         attachments();
         tasks();
         unstable();
@@ -122,7 +127,7 @@ private:
     PartIndex part(const json& j, const std::string& at) const {
         const std::string id = in_.require_string(j, at);
         auto it = index_.find(id);
-        if (it == index_.end()) in_.fail(at, "unknown part \"" + id + "\"");
+        if (it == index_.end()) in_.fail(at, fmt::format("unknown part \"{}\"{}", id, did_you_mean(id, model_.part_ids())));
         return it->second;
     }
 
@@ -142,7 +147,11 @@ private:
     DirectionIndex direction(const json& j, const std::string& at) const {
         const std::string name = in_.require_string(j, at);
         auto d = model_.find_direction(name);
-        if (!d) in_.fail(at, "unknown direction \"" + name + "\"");
+        if (!d) {
+            std::vector<std::string> names;
+            for (const Direction& e : model_.directions) names.push_back(e.name);
+            in_.fail(at, fmt::format("unknown direction \"{}\"{}", name, did_you_mean(name, names)));
+        }
         return *d;
     }
 
@@ -200,6 +209,45 @@ private:
             b.directions = direction_list(bs[k]["directions"], at + "/directions");
             if (b.directions.empty()) in_.fail(at + "/directions", "no directions");
             model_.blocking.push_back(std::move(b));
+        }
+    }
+
+    // A contact's `free` list says along which directions its first part may leave the second;
+    // a blocking entry that says the opposite is a contradiction, which the loader would
+    // otherwise settle silently (blocked wins). Read from either side: "a" blocked by "b" along d
+    // is "b" blocked by "a" along -d (DESIGN §2). Blocking entries never contradict each other
+    // (they only add), and a blocking entry along a direction that the contact blocks anyway is
+    // merely redundant.
+    void contradictions() const {
+        std::map<std::pair<PartIndex, PartIndex>, std::size_t> contact_of;
+        for (std::size_t k = 0; k < model_.contacts.size(); ++k)
+            if (model_.contacts[k].free) contact_of[{model_.contacts[k].first, model_.contacts[k].second}] = k;
+        if (contact_of.empty()) return;
+        auto free_at = [&](std::size_t contact, DirectionIndex d) -> std::optional<std::size_t> {
+            const auto& free = *model_.contacts[contact].free;
+            for (std::size_t i = 0; i < free.size(); ++i)
+                if (free[i] == d) return i;
+            return std::nullopt;
+        };
+        auto id = [&](PartIndex p) { return model_.parts[p].id; };
+        auto name = [&](DirectionIndex d) { return model_.directions[d].name; };
+        for (std::size_t k = 0; k < model_.blocking.size(); ++k) {
+            const Blocking& b = model_.blocking[k];
+            for (std::size_t m = 0; m < b.directions.size(); ++m) {
+                const DirectionIndex d = b.directions[m];
+                const std::string at = fmt::format("/blocking/{}/directions/{}", k, m);
+                const std::string said = fmt::format("\"{}\" blocked by \"{}\" along {}", id(b.part), id(b.by), name(d));
+                if (auto c = contact_of.find({b.part, b.by}); c != contact_of.end())
+                    if (auto i = free_at(c->second, d))
+                        in_.fail(at, fmt::format("{} contradicts /contacts/{}/free/{}, where \"{}\" may leave \"{}\" along {}",
+                                                 said, c->second, *i, id(b.part), id(b.by), name(d)));
+                if (auto c = contact_of.find({b.by, b.part}); c != contact_of.end())
+                    if (auto i = free_at(c->second, model_.opposite[d]))
+                        in_.fail(at, fmt::format("{} contradicts /contacts/{}/free/{}, where \"{}\" may leave \"{}\" along {} "
+                                                 "(and so \"{}\" may leave \"{}\" along {})",
+                                                 said, c->second, *i, id(b.by), id(b.part), name(model_.opposite[d]),
+                                                 id(b.part), id(b.by), name(d)));
+            }
         }
     }
 
@@ -268,6 +316,8 @@ private:
             PartSet s = part_list(us[k], at, 1);
             if (s.size() == 1) in_.fail(at, "a single part is always a subassembly; it cannot be unstable");
             if (s == all) in_.fail(at, "the whole product cannot be unstable");
+            if (auto same = std::find(model_.unstable.begin(), model_.unstable.end(), s); same != model_.unstable.end())
+                in_.fail(at, fmt::format("the same subassembly as /unstable/{}: list each once", same - model_.unstable.begin()));
             model_.unstable.push_back(std::move(s));
         }
     }
@@ -288,9 +338,19 @@ private:
             for (const Attachment& a : model_.attachments) is_attachment_type = is_attachment_type || (a.single_use && a.type == name);
         if (int(is_part) + int(is_type) + int(is_attachment_type) > 1)
             in_.fail(at, "\"" + name + "\" names more than one of a part id, a part type and a single-use attachment type: rename one of them");
-        if (!is_part && !is_type && !is_attachment_type)
-            in_.fail(at, "unknown " + std::string(attachment_types ? "part, part type or single-use attachment type" : "part or part type") +
-                             " \"" + name + "\"");
+        if (!is_part && !is_type && !is_attachment_type) {
+            std::vector<std::string> names = model_.part_ids();
+            for (const Part& p : model_.parts)
+                if (!p.type.empty()) names.push_back(p.type);
+            if (attachment_types)
+                for (const Attachment& a : model_.attachments)
+                    if (a.single_use && !a.type.empty()) names.push_back(a.type);
+            std::sort(names.begin(), names.end());
+            names.erase(std::unique(names.begin(), names.end()), names.end());
+            in_.fail(at, fmt::format("unknown {} \"{}\"{}",
+                                     attachment_types ? "part, part type or single-use attachment type" : "part or part type",
+                                     name, did_you_mean(name, names)));
+        }
         return {name, is_part ? StockKind::part : is_type ? StockKind::part_type : StockKind::attachment_type, 1};
     }
 
@@ -342,6 +402,9 @@ private:
             const std::string at = "/spare_modules/" + std::to_string(k);
             PartSet s = part_list(ms[k], at, 1);
             if (s.size() == 1) in_.fail(at, "a spare module of one part is a spare part: list it in \"spares\"");
+            const auto& modules = model_.spare_modules;
+            if (auto same = std::find(modules.begin(), modules.end(), s); same != modules.end())
+                in_.fail(at, fmt::format("the same module as /spare_modules/{}: list each once", same - modules.begin()));
             model_.spare_modules.push_back(std::move(s));
         }
     }
@@ -370,13 +433,13 @@ Model parse_model(const std::string& text, const std::string& file) {
     return ModelParser(doc, file).parse();
 }
 
-Model load_model(const std::string& path) { return parse_model(read_file(path), path); }
+Model load_model(const std::string& path) { return parse_model(read_file(path), input_name(path)); }
 
 Resources parse_resources(const std::string& text, const std::string& file) {
     const json doc = parse_json(text, file);
     return Reader(file).requirement(doc, "");
 }
 
-Resources load_resources(const std::string& path) { return parse_resources(read_file(path), path); }
+Resources load_resources(const std::string& path) { return parse_resources(read_file(path), input_name(path)); }
 
 }  // namespace aoplan
