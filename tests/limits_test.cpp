@@ -50,10 +50,13 @@ TEST_F(Limits, MeaninglessLimitValuesAreRefused) {
         EXPECT_NE(r.err.find(c.message), std::string::npos) << c.option << ": " << r.err;
         EXPECT_TRUE(r.out.empty()) << c.option;
     }
-    // The bounds themselves are fine.
-    for (const char* ok : {"--threads 256", "--threads 0", "--time-limit 0", "--time-limit 1e-3", "--max-nodes 0"}) {
+    // The bounds themselves are fine (a small limit is a limit: 3 if a loaded machine reaches it).
+    for (const char* ok : {"--threads 256", "--threads 0", "--time-limit 0", "--max-nodes 0"}) {
         EXPECT_EQ(run("count " + model + " " + ok).status, 0) << ok;
     }
+    const Outcome small = run("count " + model + " --time-limit 1e-3");
+    EXPECT_TRUE(small.status == 0 || (small.status == 3 && small.err.find("the time limit was reached") != std::string::npos))
+        << small.err;
 }
 
 TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
