@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/suggest.hpp"
 #include "aoplan/import/direction_set.hpp"
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/surface_distance.hpp"
@@ -45,11 +46,14 @@ bool boxes_can_meet(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, 
 // The direction named by --gravity; throws InputError for a name not in the set.
 DirectionIndex gravity_direction(const std::vector<Direction>& directions, const std::string& name) {
     std::string names;
+    std::vector<std::string> all;
     for (DirectionIndex d = 0; d < directions.size(); ++d) {
         if (directions[d].name == name) return d;
         names += (names.empty() ? "" : " ") + directions[d].name;
+        all.push_back(directions[d].name);
     }
-    throw InputError("command line", "--gravity", fmt::format("unknown direction \"{}\" (the directions are {})", name, names));
+    throw InputError("command line", "--gravity",
+                     fmt::format("unknown direction \"{}\"{} (the directions are {})", name, did_you_mean(name, all), names));
 }
 
 // Throws InputError unless --fixture names one of the ids, or is "largest".
@@ -57,9 +61,11 @@ void check_fixture_name(const std::vector<std::string>& ids, const std::string& 
     if (name == "largest" || std::find(ids.begin(), ids.end(), name) != ids.end()) return;
     std::string list;
     for (const std::string& id : ids) list += (list.empty() ? "" : " ") + id;
+    std::vector<std::string> names = ids;
+    names.emplace_back("largest");
     throw InputError("command line", "--fixture",
-                     fmt::format("unknown part \"{}\" (the parts are {}, or \"largest\"; a part's id is its mesh file's name "
-                                 "without the extension)", name, list));
+                     fmt::format("unknown part \"{}\"{} (the parts are {}, or \"largest\"; a part's id is its mesh file's name "
+                                 "without the extension)", name, did_you_mean(name, names), list));
 }
 
 // The part named by --fixture: an id, or "largest" (the largest bounding box by volume, the

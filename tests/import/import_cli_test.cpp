@@ -173,6 +173,13 @@ TEST_F(ImportCli, MeshesWithGravityAndFixture) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--fixture: unknown part \"base.obj\" (the parts are base top, or \"largest\""), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(path("m.json")));
+    // Near misses get the nearest name.
+    r = run("import-meshes " + path("parts") + " --gravity -Z -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--gravity: unknown direction \"-Z\" (did you mean \"-z\"?)"), std::string::npos) << r.err;
+    r = run("import-meshes " + path("parts") + " --fixture Base -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--fixture: unknown part \"Base\" (did you mean \"base\"?)"), std::string::npos) << r.err;
 }
 
 TEST_F(ImportCli, OverlappingMeshesWarnOnStandardError) {
