@@ -136,6 +136,14 @@ void one_standard_input(const Options& o) {
                                                          named[0], named[1]));
 }
 
+// What every --json document starts with: the version that wrote it and the $id of its schema
+// (schemas/; docs/DECISIONS.md, "JSON outputs and schemas"). --jsonl lines carry neither: each is
+// an element of the document's "plans", and repeating them on millions of lines would only
+// slow the stream.
+std::vector<JsonField> envelope(const char* schema) {
+    return {json_string("aoplan_version", AOPLAN_VERSION), json_string("schema", schema)};
+}
+
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
 
 // SVG through Graphviz's dot, fed on a pipe; dot writes the file (the temporary one, until the
@@ -188,6 +196,8 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
     const Criterion c = *parse_criterion(o.criterion);
     if (o.json) {
         nlohmann::json doc = nlohmann::json::object();
+        doc["aoplan_version"] = AOPLAN_VERSION;
+        doc["schema"] = o.best ? schema_id::best : schema_id::top;
         if (part) doc["part"] = *part;
         doc["criterion"] = to_string(c);
         doc["proven_optimal"] = proven_optimal;
@@ -248,11 +258,59 @@ void draw_plan(const Loaded& l, const RepairPlan& plan, cli::OutputFile& out) {
     write_drawing(l.model, drawing, out, svg);
 }
 
+const char* stock_kind_name(StockKind k) {
+    switch (k) {
+        case StockKind::part: return "part";
+        case StockKind::part_type: return "part_type";
+        case StockKind::attachment_type: return "attachment_type";
+    }
+    return "";
+}
+
+// `check --json`: what the text summary says, in full (every part, every stock entry).
+std::string check_json(const Options& o, const Model& m, std::size_t permanent, const std::vector<Warning>& warnings) {
+    using nlohmann::json;
+    json directions = json::array();
+    for (const Direction& d : m.directions) directions.push_back({{"name", d.name}, {"vector", d.vector}});
+    json stock = json::array();
+    for (const StockItem& item : m.stock) stock.push_back({{"name", item.name}, {"kind", stock_kind_name(item.kind)}, {"count", item.count}});
+    json found = json::array();
+    for (const Warning& w : warnings) found.push_back({{"place", w.place}, {"message", w.message}});
+    json doc = {{"aoplan_version", AOPLAN_VERSION},
+                {"schema", schema_id::check},
+                {"file", input_name(o.model)},
+                {"valid", true},
+                {"name", m.name},
+                {"parts", m.part_ids()},
+                {"directions", directions},
+                {"contacts", m.contacts.size()},
+                {"blocking", m.blocking.size()},
+                {"attachments", m.attachments.size()},
+                {"permanent_attachments", permanent},
+                {"tasks", m.tasks.size()},
+                {"unstable", m.unstable.size()},
+                {"spares", m.ids(m.spares)},
+                {"spare_modules", m.spare_modules.size()},
+                {"stock", stock},
+                {"gravity", m.gravity ? json(m.directions[*m.gravity].name) : json(nullptr)},
+                {"fixture", m.fixture ? json(m.parts[*m.fixture].id) : json(nullptr)},
+                {"resources", m.resources ? to_json(*m.resources) : json(nullptr)},
+                {"warnings", found}};
+    return doc.dump();
+}
+
 int run_check(const Options& o) {
     Loaded l(o);
     const Model& m = l.model;
     std::size_t permanent = 0;
     for (const Attachment& a : m.attachments) permanent += a.permanent ? 1 : 0;
+    const std::vector<Warning> warnings = model_warnings(l.feasibility);
+    // Standard error says the same whatever the format: the warnings are for people there.
+    for (const Warning& w : warnings) std::cerr << fmt::format("warning: {}: {}: {}\n", input_name(o.model), w.place, w.message);
+    if (o.json) {
+        std::cout << check_json(o, m, permanent, warnings) << '\n';
+        return 0;
+    }
     std::cout << fmt::format("{}: {} is valid\n", input_name(o.model), title_of(m));
     std::cout << fmt::format("  parts: {} ({})\n", m.part_count(), m.brief_label(m.all_parts(), ", "));
     std::cout << fmt::format("  directions: {}\n", m.directions.size());
@@ -272,7 +330,6 @@ int run_check(const Options& o) {
         std::cout << fmt::format("  set-up: gravity {}, fixture {}\n", m.gravity ? m.directions[*m.gravity].name : "none",
                                  m.fixture ? m.parts[*m.fixture].id : "none");
     std::cout << fmt::format("  resources: {}\n", m.resources ? describe(*m.resources) : std::string("none"));
-    for (const Warning& w : model_warnings(l.feasibility)) std::cerr << fmt::format("warning: {}: {}: {}\n", input_name(o.model), w.place, w.message);
     return 0;
 }
 
@@ -282,10 +339,11 @@ int run_count(const Options& o) {
     const GraphCounts counts = count_full_graph(l.feasibility, o.parsed_mode());
     cli::end_progress();
     if (o.json) {
-        std::cout << json_object({json_string("mode", o.mode), json_count("nodes", counts.nodes),
-                                  json_count("hyperarcs", counts.hyperarcs), json_count("trees", counts.trees),
-                                  json_count("sequences", counts.sequences)})
-                  << '\n';
+        std::vector<JsonField> fields = envelope(schema_id::count);
+        fields.insert(fields.end(), {json_string("mode", o.mode), json_count("nodes", counts.nodes),
+                                     json_count("hyperarcs", counts.hyperarcs), json_count("trees", counts.trees),
+                                     json_count("sequences", counts.sequences)});
+        std::cout << json_object(fields) << '\n';
     } else {
         std::cout << fmt::format("mode: {}\nnodes: {}\nhyperarcs: {}\ntrees: {}\nsequences: {}\n", o.mode,
                                  counts.nodes, counts.hyperarcs, counts.trees.get_str(), counts.sequences.get_str());
@@ -384,7 +442,11 @@ int run_plan(const Options& o) {
     TreeEnumerator trees(space, graph.root());
     const Format format = o.format();
     std::ostream& out = std::cout;
-    if (format == Format::json) out << "{\"mode\": \"" << o.mode << "\", \"plans\": [";
+    if (format == Format::json) {
+        std::vector<JsonField> head = envelope(schema_id::plans);
+        head.push_back(json_string("mode", o.mode));
+        out << '{' << json_fields(head) << ",\"plans\":[";
+    }
     std::size_t listed = 0;
     if (format == Format::jsonl) listed = stream_full_plans(o, l.model, graph, trees);
     while (format != Format::jsonl && o.within_limit(listed)) {
@@ -397,7 +459,7 @@ int run_plan(const Options& o) {
             if (listed > 1) out << '\n';
             write_text(out, l.model, plan, listed);
         } else {
-            out << (listed > 1 ? ", " : "") << to_json(l.model, plan).dump();
+            out << (listed > 1 ? "," : "") << to_json(l.model, plan).dump();
         }
     }
     if (format == Format::json) out << "]}\n";
@@ -472,10 +534,13 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         ReplacePart repair(l.feasibility, request);
         const RepairCounts c = repair.count();
         cli::end_progress();
-        if (o.json)
-            std::cout << json_object({{"part", faulty_json(l.model, request.faulty).dump()}, json_count("disassembly_trees", c.disassembly_trees),
-                                      json_count("plans", c.plans), json_count("sequences", c.sequences)})
-                      << '\n';
+        if (o.json) {
+            std::vector<JsonField> fields = envelope(schema_id::repair_count);
+            fields.insert(fields.end(), {json_value("part", faulty_json(l.model, request.faulty)),
+                                         json_count("disassembly_trees", c.disassembly_trees), json_count("plans", c.plans),
+                                         json_count("sequences", c.sequences)});
+            std::cout << json_object(fields) << '\n';
+        }
         else
             std::cout << fmt::format("part: {}\ndisassembly trees: {}\nplans: {}\nsequences: {}\n", part,
                                      c.disassembly_trees.get_str(), c.plans.get_str(), c.sequences.get_str());
@@ -516,7 +581,11 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     }
     const Format format = o.format();
     std::ostream& out = std::cout;
-    if (format == Format::json) out << "{\"part\": " << faulty_json(l.model, request.faulty).dump() << ", \"plans\": [";
+    if (format == Format::json) {
+        std::vector<JsonField> head = envelope(schema_id::repair_plans);
+        head.push_back(json_value("part", faulty_json(l.model, request.faulty)));
+        out << '{' << json_fields(head) << ",\"plans\":[";
+    }
     std::size_t listed = 0;
     std::optional<RepairPlan> first;
     if (format == Format::jsonl) listed = stream_repair_plans(o, l, repair, first);
@@ -529,7 +598,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
             if (listed > 1) out << '\n';
             write_text(out, l.model, *plan, listed);
         } else {
-            out << (listed > 1 ? ", " : "") << to_json(l.model, *plan).dump();
+            out << (listed > 1 ? "," : "") << to_json(l.model, *plan).dump();
         }
         if (!first && !o.draw.empty()) first = std::move(plan);
     }
@@ -563,7 +632,7 @@ int run_graph(const Options& o) {
     graph.expand_all();
     cli::end_progress();
     if (o.graph_format == "json") {
-        write_graph_json(out.stream(), graph);
+        write_graph_json(out.stream(), graph, CostModel(l.feasibility), envelope(schema_id::graph));
         out.commit();
         return 0;
     }
@@ -748,6 +817,7 @@ int main(int argc, char** argv) {
 
     auto* check = app.add_subcommand("check", "validate a model and summarise it");
     model_arg(check);
+    output_format(check, false);
 
     auto run_import = add_import_commands(app);
     // `aoplan` alone: the usage, on standard output as git does (it is what was asked for), but

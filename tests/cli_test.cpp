@@ -49,7 +49,12 @@ TEST_F(Cli, WriteErrorsOnStandardOutputAreErrors) {
 TEST_F(Cli, CountJsonHasTheContractFields) {
     const Outcome r = run("count " + example("four-part.json") + " --json");
     ASSERT_EQ(r.status, 0) << r.err;
-    const auto j = nlohmann::json::parse(r.out);
+    auto j = nlohmann::json::parse(r.out);
+    // Every document names the version that wrote it and its schema (schemas/count.schema.json).
+    EXPECT_EQ(j["aoplan_version"], AOPLAN_VERSION);
+    EXPECT_EQ(j["schema"], "urn:aoplan:count:1");
+    j.erase("aoplan_version");
+    j.erase("schema");
     EXPECT_EQ(j, nlohmann::json::parse(R"({"mode": "assembly", "nodes": 12, "hyperarcs": 15, "trees": 8, "sequences": 10})"));
 }
 
@@ -57,14 +62,17 @@ TEST_F(Cli, CountsBeyondSixtyFourBitsAreExactJsonIntegers) {
     const std::string model = write("chain.json", aoplan::testing::chain_product(30));
     const Outcome r = run("count " + model + " --json --mode disassembly");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("\"sequences\": 8841761993739701954543616000000"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"sequences\":8841761993739701954543616000000"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, ReplaceCountJson) {
     const Outcome r = run("replace " + example("four-part.json") + " --part b --count --json");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(r.out),
-              nlohmann::json::parse(R"({"part": "b", "disassembly_trees": 8, "plans": 40, "sequences": 48})"));
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["schema"], "urn:aoplan:repair-count:1");
+    j.erase("aoplan_version");
+    j.erase("schema");
+    EXPECT_EQ(j, nlohmann::json::parse(R"({"part": "b", "disassembly_trees": 8, "plans": 40, "sequences": 48})"));
 }
 
 TEST_F(Cli, ReplaceJsonlStreamsOnePlanPerLineAndObeysLimit) {

@@ -69,7 +69,7 @@ TEST_F(Limits, MaxNodesStopsCountPlanAndGraph) {
     // Within the limit the answer is as before.
     const Outcome ok = run("count " + model + " --max-nodes 1023 --json");
     EXPECT_EQ(ok.status, 0) << ok.err;
-    EXPECT_NE(ok.out.find("\"nodes\": 1023"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("\"nodes\":1023"), std::string::npos) << ok.out;
 }
 
 TEST_F(Limits, MaxNodesStopsReplace) {
@@ -367,8 +367,8 @@ TEST_F(Limits, ThreadCountsGiveTheSameOutput) {
     const std::string complete = write("complete.json", aoplan::testing::complete_product(11));
     const std::string chain = write("chain.json", aoplan::testing::chain_product(70));
     const std::pair<std::string, std::string> cases[] = {
-        {"count " + complete + " --json", R"("nodes": 2047, "hyperarcs": 86526)"},
-        {"count " + chain + " --json --mode disassembly", R"("nodes": 2485, "hyperarcs": 57155)"}};
+        {"count " + complete + " --json", R"("nodes":2047,"hyperarcs":86526)"},
+        {"count " + chain + " --json --mode disassembly", R"("nodes":2485,"hyperarcs":57155)"}};
     for (const auto& [command, counts] : cases) {
         SCOPED_TRACE(command);
         std::string first;

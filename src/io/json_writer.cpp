@@ -4,15 +4,19 @@ namespace aoplan {
 
 using nlohmann::json;
 
+json to_json(const Requirement& r) {
+    json out = json::object();
+    if (!r.tools.empty()) out["tools"] = r.tools;
+    for (const auto& [name, value] : r.quantities) out[name] = value;
+    return out;
+}
+
 json to_json(const Model& model, const TaskStep& step) {
     const TaskDetails& t = step.details;
     json directions = json::array();
     for (auto d : t.directions) directions.push_back(model.directions[d].name);
     json attachments = json::array();
     for (auto k : t.attachments) attachments.push_back(model.attachments[k].id);
-    json needs = json::object();
-    if (!t.requirement.tools.empty()) needs["tools"] = t.requirement.tools;
-    for (const auto& [name, value] : t.requirement.quantities) needs[name] = value;
     return {{"mode", to_string(t.mode)},
             {"node", model.ids(step.node)},
             {"moving", model.ids(t.moving)},
@@ -20,7 +24,7 @@ json to_json(const Model& model, const TaskStep& step) {
             {"directions", directions},
             {"declared_feasible", t.declared_feasible},
             {t.mode == Mode::assembly ? "fastens" : "releases", attachments},
-            {"requires", needs}};
+            {"requires", to_json(t.requirement)}};
 }
 
 namespace {
@@ -84,23 +88,53 @@ json to_json(const PlanCost& c) {
 
 JsonField json_string(const std::string& key, const std::string& value) { return {key, json(value).dump()}; }
 JsonField json_count(const std::string& key, const Count& value) { return {key, value.get_str()}; }
+JsonField json_value(const std::string& key, const json& value) { return {key, value.dump()}; }
+
+std::string json_fields(const std::vector<JsonField>& fields) {
+    std::string out;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        if (k) out += ',';
+        out += json(fields[k].first).dump();
+        out += ':';
+        out += fields[k].second;
+    }
+    return out;
+}
 
 std::string json_object(const std::vector<JsonField>& fields) {
     std::string out = "{";
-    for (std::size_t k = 0; k < fields.size(); ++k)
-        out += (k ? ", " : "") + json(fields[k].first).dump() + ": " + fields[k].second;
-    return out + "}";
+    out += json_fields(fields);
+    out += '}';
+    return out;
 }
 
-void write_graph_json(std::ostream& out, const AndOrGraph& graph) {
+void write_graph_json(std::ostream& out, const AndOrGraph& graph, const CostModel& costs, const std::vector<JsonField>& head) {
     const Model& model = graph.model();
-    out << "{\"mode\": \"" << to_string(graph.mode()) << "\", \"nodes\": [";
+    const Mode mode = graph.mode();
+    std::vector<JsonField> fields = head;
+    fields.push_back(json_string("model", model.name));
+    fields.push_back(json_string("mode", to_string(mode)));
+    out << '{' << json_fields(fields) << ",\"nodes\":[";
     for (NodeId n = 0; n < graph.node_count(); ++n)
-        out << (n ? ", " : "") << json{{"id", n}, {"parts", model.ids(graph.parts(n))}}.dump();
-    out << "], \"hyperarcs\": [";
+        out << (n ? "," : "") << json{{"id", n}, {"parts", model.ids(graph.parts(n))}}.dump();
+    out << "],\"hyperarcs\":[";
     for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
         const Hyperarc& h = graph.hyperarc(k);
-        out << (k ? ", " : "") << json{{"parent", h.parent}, {"children", {h.first, h.second}}}.dump();
+        const PartSet& first = graph.parts(h.first);
+        const PartSet& second = graph.parts(h.second);
+        // The task a plan through this hyperarc lists, less its node (the parent's parts), with
+        // each direction's vector beside its name: a consumer need not read the model again.
+        const TaskStep step{graph.parts(h.parent), graph.feasibility().details(first, second, mode)};
+        json arc = to_json(model, step);
+        arc.erase("node");
+        json directions = json::array();
+        for (auto d : step.details.directions)
+            directions.push_back({{"name", model.directions[d].name}, {"vector", model.directions[d].vector}});
+        arc["directions"] = std::move(directions);
+        arc["parent"] = h.parent;
+        arc["children"] = {h.first, h.second};
+        arc["time"] = costs.task_time(first, second, mode);
+        out << (k ? "," : "") << arc.dump();
     }
     out << "]}\n";
 }

@@ -34,7 +34,7 @@ TEST_F(ImportCli, MatricesToAModelThePlannerUses) {
     // C is at the bottom and A on top: A lifts off first, or C drops off first.
     const Outcome c = run("count " + path("m.json") + " --mode disassembly --json");
     EXPECT_EQ(c.status, 0) << c.err;
-    EXPECT_NE(c.out.find("\"trees\": 2"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("\"trees\":2"), std::string::npos) << c.out;
 }
 
 TEST_F(ImportCli, MatrixErrorsExitTwo) {
