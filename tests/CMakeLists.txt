@@ -92,3 +92,16 @@ aoplan_test(graph_counter_test graph_counter_test.cpp)
 target_link_libraries(graph_counter_test PRIVATE aoplan_reference)
 aoplan_test(schedule_test schedule_test.cpp)
 target_link_libraries(schedule_test PRIVATE aoplan_reference)
+
+# The JSON Schemas of schemas/ against the loaders and every document and line the command line
+# writes (tests/schemas/validate.py). Debian's python3 with python3-jsonschema, named by path: a
+# python3 earlier on PATH (pyenv, a virtual environment) may lack it.
+set(AOPLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with jsonschema, for the schema tests")
+set(schema_test ${AOPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate.py)
+set(schema_dir ${PROJECT_SOURCE_DIR}/schemas)
+add_test(NAME schemas_are_complete COMMAND ${schema_test} schemas ${schema_dir} ${PROJECT_SOURCE_DIR})
+add_test(NAME schemas_hold_inputs COMMAND ${schema_test} inputs ${schema_dir} $<TARGET_FILE:aoplan_cli>
+         ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/../shared/data/models ${CMAKE_CURRENT_BINARY_DIR}/schemas_inputs)
+add_test(NAME schemas_hold_outputs COMMAND ${schema_test} outputs ${schema_dir} $<TARGET_FILE:aoplan_cli>
+         ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/schemas_outputs)
+set_tests_properties(schemas_are_complete schemas_hold_inputs schemas_hold_outputs PROPERTIES TIMEOUT 600)
