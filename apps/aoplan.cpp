@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -258,13 +259,11 @@ void draw_plan(const Loaded& l, const RepairPlan& plan, cli::OutputFile& out) {
     write_drawing(l.model, drawing, out, svg);
 }
 
+// The names of schemas/check.schema.json, in the order of StockKind.
 const char* stock_kind_name(StockKind k) {
-    switch (k) {
-        case StockKind::part: return "part";
-        case StockKind::part_type: return "part_type";
-        case StockKind::attachment_type: return "attachment_type";
-    }
-    return "";
+    static constexpr const char* names[] = {"part", "part_type", "attachment_type"};
+    static_assert(std::size(names) == static_cast<std::size_t>(StockKind::attachment_type) + 1);
+    return names[static_cast<std::size_t>(k)];
 }
 
 // `check --json`: what the text summary says, in full (every part, every stock entry).
