@@ -255,6 +255,10 @@ def test_schemas(schemas_dir, source_dir):
                 for v in node:
                     yield from refs(v)
         for ref in refs(schema):
+            if ref.startswith("#"):
+                # Relative to a urn: base, a fragment does not resolve in Python's jsonschema
+                # (urljoin knows no urn:), nor in other validators that use the same rules.
+                fail(f"{name}: $ref {ref} is relative: write urn:aoplan:KIND:1#...")
             try:
                 resolver.resolve(ref)
             except jsonschema.exceptions.RefResolutionError as e:
@@ -338,6 +342,25 @@ def test_inputs(schemas_dir, aoplan, examples_dir, shared_dir, scratch):
                 continue
             schemas.check(schema_id("model"), doc, path)
             checked += 1
+    # The JSON shown in the docs: models and state files are what the schemas say.
+    root = os.path.dirname(os.path.abspath(examples_dir))
+    pages = [os.path.join(root, "README.md"), os.path.join(examples_dir, "README.md")]
+    pages += [os.path.join(root, "docs", n) for n in sorted(os.listdir(os.path.join(root, "docs"))) if n.endswith(".md")]
+    shown = 0
+    for page in pages:
+        with open(page, encoding="utf-8") as f:
+            text = f.read()
+        for block in re.findall(r"(?:^|\n)```json\n(.*?)```", text, re.S):
+            try:
+                doc = json.loads(block)
+            except json.JSONDecodeError:
+                continue  # a fragment ("gravity": "-z", ...), not a file
+            kind = "state" if isinstance(doc, dict) and "faulty" in doc else "model" if isinstance(doc, dict) and "parts" in doc else None
+            if kind:
+                schemas.check(schema_id(kind), doc, f"{os.path.basename(page)}: a {kind} shown")
+                shown += 1
+    if shown == 0:
+        fail("no model or state file shown in the docs was found")
     random_loaded = 0
     for seed in range(150):
         model = random_model(seed)
@@ -373,7 +396,7 @@ def test_inputs(schemas_dir, aoplan, examples_dir, shared_dir, scratch):
                       ("a negative count", {**good, "nodes": -1})):
         if not schemas.errors(schema_id("count"), doc):
             fail(f"the count schema accepts {what}")
-    print(f"{checked} model and resources files, {random_loaded} random models, "
+    print(f"{checked} model and resources files, {shown} shown in the docs, {random_loaded} random models, "
           f"{len(BAD_MODELS) + len(BAD_STATES) + len(BAD_RESOURCES)} refused inputs")
 
 
@@ -470,6 +493,10 @@ class Outputs:
                           ["replace", path, "--json", "--limit", "10"] + part)
             self.lines_of(["replace", path, "--jsonl", "--limit", "5", "--modules"] + part, "repair-plan",
                           ["replace", path, "--json", "--limit", "5", "--modules"] + part)
+            # With --draw the lines are written from whole plans, another way through the writer.
+            drawing = ["--draw", os.path.join(self.cli.scratch, "plan.dot")]
+            self.lines_of(["replace", path, "--jsonl", "--limit", "5"] + part + drawing, "repair-plan",
+                          ["replace", path, "--json", "--limit", "5"] + part)
             for criterion in ("tasks", "time", "makespan", "changes"):
                 self.document(["replace", path, "--best", "--json", "--criterion", criterion] + part, "best")
             self.document(["replace", path, "--top", "3", "--json"] + part, "top")
