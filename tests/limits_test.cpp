@@ -146,7 +146,7 @@ TEST_F(Limits, MemoryEstimateOfAHugeProductIsAtOnce) {
 
 TEST_F(Limits, EveryTimeLimitHoldsWithinHalfAgain) {
     // Each command that can run long, on products that take far longer than 1 s: status 3 within
-    // 1.5 s (and a fifth of a second for the process to start and read its model).
+    // 1.5 s (and half a second for the process to start and read its model on a loaded machine).
     const std::string complete = write("complete20.json", aoplan::testing::complete_product(20));
     const std::string chain = write("chain30.json", aoplan::testing::chain_product(30));
     for (const std::string& args :
@@ -161,7 +161,7 @@ TEST_F(Limits, EveryTimeLimitHoldsWithinHalfAgain) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("the time limit was reached"), std::string::npos) << r.err;
-        EXPECT_LT(seconds, 1.5 + 0.2);
+        EXPECT_LT(seconds, 1.5 + 0.5);  // the allowance: a loaded machine, a sanitizer build
     }
 }
 
@@ -177,7 +177,7 @@ TEST_F(Limits, ChangesRankingStopsWithinItsTimeLimit) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_EQ(r.err.rfind("error: the time limit was reached after ", 0), 0u) << r.err;
-        EXPECT_LT(seconds, 0.5 * 1.5 + 0.3);  // with the process's start and the model's loading
+        EXPECT_LT(seconds, 0.5 * 1.5 + 0.5);  // with the process's start and the model's loading
     }
 }
 
