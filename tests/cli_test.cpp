@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -276,15 +275,22 @@ TEST_F(Cli, PlanDrawingsNumberTheStepsOfTheWorkOrder) {
         const Outcome r = run(args + " --draw " + path("plan.dot"));
         ASSERT_EQ(r.status, 0) << r.err;
         const std::string dot = slurp(path("plan.dot"));
-        const std::regex step(R"(\n +([0-9]+)\. [^\n]*?: move \{[^}]*\} along ([^ .]+)[ .])");
+        // Read line by line (std::regex makes g++ 12 warn falsely under the sanitizers).
+        std::istringstream lines(r.out);
         std::size_t steps = 0;
-        for (std::sregex_iterator it(r.out.begin(), r.out.end(), step), end; it != end; ++it, ++steps)
-        {
+        for (std::string line; std::getline(lines, line);) {
+            const std::size_t dot_at = line.find(". ");
+            const std::size_t along = line.find(" along ");
+            if (dot_at == std::string::npos || along == std::string::npos || line.find(": move {") == std::string::npos) continue;
+            const std::string number = line.substr(line.find_first_not_of(' '), dot_at - line.find_first_not_of(' '));
+            const std::size_t from = along + 7;
+            const std::string direction = line.substr(from, line.find_first_of(" .", from) - from);
             std::string note = ">";  // appended: g++ 12 warns falsely (-Wrestrict) on ">" + std::string
-            note += (*it)[1].str();
+            note += number;
             note += ". ";
-            note += (*it)[2].str();
-            EXPECT_NE(dot.find(note), std::string::npos) << (*it)[0].str();
+            note += direction;
+            EXPECT_NE(dot.find(note), std::string::npos) << line;
+            ++steps;
         }
         EXPECT_GE(steps, 2u);
     }
