@@ -83,7 +83,8 @@ std::size_t apply_poses(std::vector<PartMesh>& parts, const std::vector<PoseFile
     std::map<std::string, std::string> posed;  // part id -> the file that posed it
     for (const PoseFile& f : files)
         for (const auto& [id, pose] : f.poses) {
-            const auto part = std::find_if(parts.begin(), parts.end(), [&](const PartMesh& p) { return p.id == id; });
+            // Captured by an init-capture: clang 14 cannot capture a structured binding (P1091).
+            const auto part = std::find_if(parts.begin(), parts.end(), [&id = id](const PartMesh& p) { return p.id == id; });
             std::string at = "/";  // not "/" + ...: GCC 12 warns wrongly (-Wrestrict) on that
             at += io::escape_pointer_token(id);
             if (part == parts.end()) {
