@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
+#include "import/mesh_reader_detail.hpp"
 
 namespace aoplan::import {
 
@@ -58,25 +59,6 @@ TriangleMesh read_with_assimp(const std::string& path) {
     return out;
 }
 
-// A PLY header declares how many vertices and faces follow; each takes at least one byte, so a
-// header that declares more than the file holds is refused before assimp allocates for them.
-void check_ply_counts(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    std::uintmax_t declared = 0;
-    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
-        if (line.rfind("end_header", 0) == 0) break;
-        std::istringstream words(line);
-        std::string element, name;
-        std::uintmax_t count = 0;
-        if (words >> element >> name >> count && element == "element") declared += count;
-    }
-    std::error_code ec;
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec && declared > size)
-        throw InputError(path, "", fmt::format("the PLY header declares {} elements, more than the file's {} bytes hold", declared, size));
-}
-
 void write_all(int fd, const void* data, std::size_t n) {
     const char* p = static_cast<const char*>(data);
     while (n > 0) {
@@ -98,6 +80,56 @@ T take(const std::string& bytes, std::size_t& at) {
 
 }  // namespace
 
+namespace detail {
+
+void check_ply_counts(std::istream& in, std::uintmax_t size, const std::string& path) {
+    std::string line;
+    std::uintmax_t declared = 0;
+    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
+        if (line.rfind("end_header", 0) == 0) break;
+        std::istringstream words(line);
+        std::string element, name;
+        std::uintmax_t count = 0;
+        if (words >> element >> name >> count && element == "element") declared += count;
+    }
+    if (declared > size)
+        throw InputError(path, "", fmt::format("the PLY header declares {} elements, more than the file's {} bytes hold", declared, size));
+}
+
+TriangleMesh mesh_from_reply(const std::string& bytes, const std::string& path) {
+    if (bytes.empty()) throw InputError(path, "", "the mesh library failed reading this file: it is malformed");
+    if (bytes[0] == 0) {
+        // The child's InputError, whole: "FILE: PLACE: what", rebuilt with this file.
+        std::string what = bytes.substr(1);
+        const std::string prefix = path + ": ";
+        if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+        throw InputError(path, "", what);
+    }
+    TriangleMesh out;
+    try {
+        std::size_t at = 1;
+        const auto nv = take<std::uint64_t>(bytes, at);
+        if (nv > bytes.size() / 24) throw std::length_error("short");
+        out.vertices.reserve(nv);
+        for (std::uint64_t k = 0; k < nv; ++k) {
+            const double x = take<double>(bytes, at), y = take<double>(bytes, at), z = take<double>(bytes, at);
+            out.vertices.emplace_back(x, y, z);
+        }
+        const auto nt = take<std::uint64_t>(bytes, at);
+        if (nt > bytes.size() / 12) throw std::length_error("short");
+        out.triangles.reserve(nt);
+        for (std::uint64_t k = 0; k < nt; ++k) {
+            const auto a = take<std::uint32_t>(bytes, at), b = take<std::uint32_t>(bytes, at), c = take<std::uint32_t>(bytes, at);
+            out.triangles.push_back({a, b, c});
+        }
+    } catch (const std::length_error&) {
+        throw InputError(path, "", "the mesh reader stopped half-way");
+    }
+    return out;
+}
+
+}  // namespace detail
+
 // assimp is not safe on hostile files (a 28-byte PLY crashes its reader, another trips an
 // assertion), so the file is read in a child process: a crash there is an input error here.
 // The child sends the mesh back through a pipe: a byte 1 and the vertices and triangles, or a
@@ -107,7 +139,11 @@ TriangleMesh read_mesh(const std::string& path) {
     if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such mesh file");
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".ply") check_ply_counts(path);
+    if (ext == ".ply") {
+        std::ifstream header(path, std::ios::binary);
+        const std::uintmax_t size = fs::file_size(path, ec);
+        if (!ec) detail::check_ply_counts(header, size, path);
+    }
     int fds[2];
     if (::pipe(fds) != 0) throw InputError(path, "", "cannot start reading the mesh (no pipe)");
     std::fflush(nullptr);
@@ -161,34 +197,7 @@ TriangleMesh read_mesh(const std::string& path) {
                                        ? fmt::format("the mesh library crashed reading this file (signal {}): it is malformed",
                                                      WTERMSIG(status))
                                        : std::string("the mesh library failed reading this file: it is malformed"));
-    if (bytes[0] == 0) {
-        // The child's InputError, whole: "FILE: PLACE: what", rebuilt with this file.
-        std::string what = bytes.substr(1);
-        const std::string prefix = path + ": ";
-        if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-        throw InputError(path, "", what);
-    }
-    TriangleMesh out;
-    try {
-        std::size_t at = 1;
-        const auto nv = take<std::uint64_t>(bytes, at);
-        if (nv > bytes.size() / 24) throw std::length_error("short");
-        out.vertices.reserve(nv);
-        for (std::uint64_t k = 0; k < nv; ++k) {
-            const double x = take<double>(bytes, at), y = take<double>(bytes, at), z = take<double>(bytes, at);
-            out.vertices.emplace_back(x, y, z);
-        }
-        const auto nt = take<std::uint64_t>(bytes, at);
-        if (nt > bytes.size() / 12) throw std::length_error("short");
-        out.triangles.reserve(nt);
-        for (std::uint64_t k = 0; k < nt; ++k) {
-            const auto a = take<std::uint32_t>(bytes, at), b = take<std::uint32_t>(bytes, at), c = take<std::uint32_t>(bytes, at);
-            out.triangles.push_back({a, b, c});
-        }
-    } catch (const std::length_error&) {
-        throw InputError(path, "", "the mesh reader stopped half-way");
-    }
-    return out;
+    return detail::mesh_from_reply(bytes, path);
 }
 
 bool is_mesh_file(const std::string& path) {
