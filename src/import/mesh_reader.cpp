@@ -105,6 +105,7 @@ TriangleMesh mesh_from_reply(const std::string& bytes, const std::string& path) 
         if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
         throw InputError(path, "", what);
     }
+    if (bytes[0] != 1) throw InputError(path, "", "the mesh reader sent a reply that is neither a mesh nor an error");
     TriangleMesh out;
     try {
         std::size_t at = 1;
@@ -125,6 +126,13 @@ TriangleMesh mesh_from_reply(const std::string& bytes, const std::string& path) 
     } catch (const std::length_error&) {
         throw InputError(path, "", "the mesh reader stopped half-way");
     }
+    // The child's assimp validates the indices, but every user of the mesh indexes its vertices
+    // with them unchecked: a reply that is not what the child meant to send must stop here.
+    for (std::size_t k = 0; k < out.triangles.size(); ++k)
+        for (const std::uint32_t v : out.triangles[k])
+            if (v >= out.vertices.size())
+                throw InputError(path, "", fmt::format("the mesh reader sent triangle {} with vertex {}, but only {} vertices", k + 1,
+                                                       v, out.vertices.size()));
     return out;
 }
 
