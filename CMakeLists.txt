@@ -29,6 +29,19 @@ if(AOPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer harnesses (tests/fuzz, docs/FUZZING.md): clang only. Everything is instrumented for
+# coverage and the sanitizers; only the harnesses link libFuzzer's own main (tests/fuzz).
+option(AOPLAN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang++ only)" OFF)
+if(AOPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AOPLAN_FUZZ needs clang++ (CXX=clang++ cmake ...): libFuzzer is part of clang")
+  endif()
+  if(AOPLAN_SANITIZE)
+    message(FATAL_ERROR "AOPLAN_FUZZ already builds with ASan and UBSan: leave AOPLAN_SANITIZE off")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
@@ -101,7 +114,12 @@ add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.c
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
 target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
 
-if(AOPLAN_BUILD_TESTS)
+if(AOPLAN_FUZZ)
+  # The fuzz build is for the harnesses alone: the test suite runs in the normal builds, where
+  # the harnesses replay their corpus (tests/fuzz/CMakeLists.txt).
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(AOPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -83,3 +83,6 @@ target_link_libraries(limits_test PRIVATE nlohmann_json::nlohmann_json)
 aoplan_test(threads_test threads_test.cpp)
 target_link_libraries(threads_test PRIVATE aoplan_reference)
 aoplan_test(paper_solve_assembly_test paper_solve_assembly_test.cpp ${PROJECT_SOURCE_DIR}/bench/paper_solve_assembly.cpp)
+
+# The fuzz harnesses replay their regression corpus (tests/fuzz; docs/FUZZING.md).
+add_subdirectory(fuzz)
