@@ -82,16 +82,24 @@ T take(const std::string& bytes, std::size_t& at) {
 
 namespace detail {
 
-void check_ply_counts(std::istream& in, std::uintmax_t size, const std::string& path) {
+void check_ply_header(std::istream& in, std::uintmax_t size, const std::string& path) {
     std::string line;
     std::uintmax_t declared = 0;
-    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
-        if (line.rfind("end_header", 0) == 0) break;
+    bool ended = false;
+    for (int lines = 0; lines < max_ply_header_lines && std::getline(in, line); ++lines) {
+        if (line.rfind("end_header", 0) == 0) {
+            ended = true;
+            break;
+        }
         std::istringstream words(line);
         std::string element, name;
         std::uintmax_t count = 0;
         if (words >> element >> name >> count && element == "element") declared += count;
     }
+    // assimp's PLY reader loops without end on a header that never ends (found by fuzzing: 28
+    // bytes kept the child busy until its 120 s alarm).
+    if (!ended)
+        throw InputError(path, "header", fmt::format("no end_header line in the first {} lines: not a PLY file", max_ply_header_lines));
     if (declared > size)
         throw InputError(path, "", fmt::format("the PLY header declares {} elements, more than the file's {} bytes hold", declared, size));
 }
@@ -150,7 +158,7 @@ TriangleMesh read_mesh(const std::string& path) {
     if (ext == ".ply") {
         std::ifstream header(path, std::ios::binary);
         const std::uintmax_t size = fs::file_size(path, ec);
-        if (!ec) detail::check_ply_counts(header, size, path);
+        if (!ec) detail::check_ply_header(header, size, path);
     }
     int fds[2];
     if (::pipe(fds) != 0) throw InputError(path, "", "cannot start reading the mesh (no pipe)");

@@ -11,10 +11,14 @@
 
 namespace aoplan::import::detail {
 
-// A PLY header declares how many vertices and faces follow; each takes at least one byte, so a
-// header (read from `in`) that declares more than the file's `size` bytes is refused, with an
-// InputError naming `path`, before assimp allocates for them.
-void check_ply_counts(std::istream& in, std::uintmax_t size, const std::string& path);
+// PLY headers longer than this are refused (real ones are a dozen lines and a few comments).
+inline constexpr int max_ply_header_lines = 1000;
+
+// The PLY header (read from `in`), before assimp sees the file: it must end (an end_header
+// line), and it declares how many vertices and faces follow; each takes at least one byte, so
+// a header that declares more than the file's `size` bytes is refused before assimp allocates
+// for them. Either is an InputError naming `path`.
+void check_ply_header(std::istream& in, std::uintmax_t size, const std::string& path);
 
 // The mesh from the reading child's reply: a byte 1 and the vertices and triangles, or a byte
 // 0 and the message of the child's input error (rethrown here). A short or inconsistent reply

@@ -24,8 +24,9 @@ function(aoplan_fuzz_harness name)
     target_compile_definitions(${target} PRIVATE AOPLAN_FUZZ_STATE_MODEL="${PROJECT_SOURCE_DIR}/examples/satellite.json")
   endif()
   if(name STREQUAL "mesh")
-    # The replay reads each input whole as well, through assimp's child process.
-    set_tests_properties(fuzz_corpus_${name} PROPERTIES ENVIRONMENT AOPLAN_FUZZ_MESH_CHILD=1)
+    # The replay reads each input whole as well, through assimp's child process. It takes a
+    # second; the timeout catches a reader that hangs again (the child's alarm is 120 s).
+    set_tests_properties(fuzz_corpus_${name} PROPERTIES ENVIRONMENT AOPLAN_FUZZ_MESH_CHILD=1 TIMEOUT 60)
   endif()
   if(name STREQUAL "csv" OR name STREQUAL "mesh")
     target_link_libraries(${target} PRIVATE aoplan_import)

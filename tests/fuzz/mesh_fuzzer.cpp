@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string bytes = aoplan::fuzz::text_of(data, size);
     aoplan::fuzz::expect_input_errors([&] {
         std::istringstream header(bytes);
-        aoplan::import::detail::check_ply_counts(header, bytes.size(), "fuzz.ply");
+        aoplan::import::detail::check_ply_header(header, bytes.size(), "fuzz.ply");
     });
     aoplan::fuzz::expect_input_errors([&] { check_mesh(aoplan::import::detail::mesh_from_reply(bytes, "fuzz.ply")); });
     if (through_child()) {

@@ -75,7 +75,7 @@ TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("the file name is not UTF-8, and it names the part: rename the file"), std::string::npos) << r.err;
     // PLY files that crash, abort or bloat the mesh library: read in a child process, checked by
-    // its validation step, and the header's counts held against the file's size.
+    // its validation step, and the header held to an end and its counts against the file's size.
     const struct {
         const char* file;
         const char* words;
@@ -83,7 +83,7 @@ TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
         {"ply_face_index_negative.ply", "Validation failed"},
         {"ply_face_index_out_of_range.ply", "Validation failed"},
         {"ply_postprocess_segv.ply", "Validation failed"},
-        {"ply_reader_segv.ply", "the mesh library crashed reading this file"},
+        {"ply_reader_segv.ply", "header: no end_header line in the first 1000 lines: not a PLY file"},
         {"ply_triangulate_abort.ply", "the mesh library crashed reading this file"},
         {"ply_vertex_count_bomb.ply", "the PLY header declares 1000000001 elements, more than the file's 202 bytes hold"},
     };
@@ -93,6 +93,22 @@ TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
         EXPECT_EQ(r.status, 2) << m.file;
         EXPECT_NE(r.err.find("error: " + file + ": "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(m.words), std::string::npos) << m.file << ": " << r.err;
+        EXPECT_FALSE(fs::exists(path("m.json")));
+    }
+}
+
+// Found by fuzzing (docs/FUZZING.md): assimp's PLY reader loops without end on a header with no
+// end_header line, so that 28 bytes held the command for the child's 120 s alarm. The header is
+// refused before the child starts; the message says so (through the child it would say
+// "crashed reading this file (signal 14)").
+TEST_F(ImportCli, PlyHeaderWithoutEndExitsTwo) {
+    const std::string cube = write("cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    for (const std::string& header : {std::string("ply\nformat ascii 1.0\nelement vertex 1\n"),
+                                      std::string("ply\nformat binary_lit\xFF\xFF\xFF\x03\x00\x17\x00", 28)}) {
+        const std::string ply = write("open.ply", header);
+        const Outcome r = run("import-meshes " + ply + " " + cube + " -o " + path("m.json"));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err, "error: " + ply + ": header: no end_header line in the first 1000 lines: not a PLY file\n");
         EXPECT_FALSE(fs::exists(path("m.json")));
     }
 }
