@@ -87,7 +87,8 @@ void check_ply_header(std::istream& in, std::uintmax_t size, const std::string& 
     std::uintmax_t declared = 0;
     bool ended = false;
     for (int lines = 0; lines < max_ply_header_lines && std::getline(in, line); ++lines) {
-        if (line.rfind("end_header", 0) == 0) {
+        // The word alone on its line ("end_headerX" is no end for assimp either).
+        if (line.rfind("end_header", 0) == 0 && line.find_first_not_of(" \t\r", 10) == std::string::npos) {
             ended = true;
             break;
         }
@@ -97,7 +98,7 @@ void check_ply_header(std::istream& in, std::uintmax_t size, const std::string& 
         if (words >> element >> name >> count && element == "element") declared += count;
     }
     // assimp's PLY reader loops without end on a header that never ends (found by fuzzing: 28
-    // bytes kept the child busy until its 120 s alarm).
+    // bytes, or an "end_headerend_header" line, kept the child busy until its 120 s alarm).
     if (!ended)
         throw InputError(path, "header", fmt::format("no end_header line in the first {} lines: not a PLY file", max_ply_header_lines));
     if (declared > size)

@@ -98,13 +98,15 @@ TEST_F(ImportCli, EarlierCrashInputsExitTwoNamingThePlace) {
 }
 
 // Found by fuzzing (docs/FUZZING.md): assimp's PLY reader loops without end on a header with no
-// end_header line, so that 28 bytes held the command for the child's 120 s alarm. The header is
+// end_header line (or one glued to more text), so that 28 bytes held the command for the
+// child's 120 s alarm. The header is
 // refused before the child starts; the message says so (through the child it would say
 // "crashed reading this file (signal 14)").
 TEST_F(ImportCli, PlyHeaderWithoutEndExitsTwo) {
     const std::string cube = write("cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     for (const std::string& header : {std::string("ply\nformat ascii 1.0\nelement vertex 1\n"),
-                                      std::string("ply\nformat binary_lit\xFF\xFF\xFF\x03\x00\x17\x00", 28)}) {
+                                      std::string("ply\nformat binary_lit\xFF\xFF\xFF\x03\x00\x17\x00", 28),
+                                      std::string("ply\nformat ascii 1.0\nelement vertex 3\nend_headerend_header\n0 0 0\n")}) {
         const std::string ply = write("open.ply", header);
         const Outcome r = run("import-meshes " + ply + " " + cube + " -o " + path("m.json"));
         EXPECT_EQ(r.status, 2);
