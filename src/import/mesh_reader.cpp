@@ -95,7 +95,9 @@ void check_ply_header(std::istream& in, std::uintmax_t size, const std::string& 
         std::istringstream words(line);
         std::string element, name;
         std::uintmax_t count = 0;
-        if (words >> element >> name >> count && element == "element") declared += count;
+        // Saturating: two counts near 2^64 must not wrap around to a small total.
+        if (words >> element >> name >> count && element == "element")
+            declared = count > UINTMAX_MAX - declared ? UINTMAX_MAX : declared + count;
     }
     // assimp's PLY reader loops without end on a header that never ends (found by fuzzing: 28
     // bytes, or an "end_headerend_header" line, kept the child busy until its 120 s alarm).

@@ -115,6 +115,19 @@ TEST_F(ImportCli, PlyHeaderWithoutEndExitsTwo) {
     }
 }
 
+// The header's counts are added without wrapping around: two near 2^64 are not a small total
+// that lets assimp allocate for them.
+TEST_F(ImportCli, PlyCountsThatWrapAroundExitTwo) {
+    const std::string cube = write("cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::string ply = write("wrap.ply", "ply\nformat ascii 1.0\nelement vertex 18446744073709551615\nproperty float x\n"
+                                              "element face 2\nproperty list uchar int vertex_indices\nend_header\n0\n");
+    const Outcome r = run("import-meshes " + ply + " " + cube + " -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("error: " + ply + ": the PLY header declares 18446744073709551615 elements, more than the file's"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST_F(ImportCli, MeshesFromADirectory) {
     fs::create_directories(path("parts"));
     {
