@@ -105,3 +105,6 @@ add_test(NAME schemas_hold_inputs COMMAND ${schema_test} inputs ${schema_dir} $<
 add_test(NAME schemas_hold_outputs COMMAND ${schema_test} outputs ${schema_dir} $<TARGET_FILE:aoplan_cli>
          ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/schemas_outputs)
 set_tests_properties(schemas_are_complete schemas_hold_inputs schemas_hold_outputs PROPERTIES TIMEOUT 600)
+
+# The fuzz harnesses replay their regression corpus (tests/fuzz; docs/FUZZING.md).
+add_subdirectory(fuzz)
