@@ -53,6 +53,12 @@ aoplan_test(part_set_test part_set_test.cpp)
 aoplan_test(feasibility_test feasibility_test.cpp)
 aoplan_test(physical_setup_test physical_setup_test.cpp)
 aoplan_test(docs_test docs_test.cpp)
+# g++ 12 warns falsely (-Wmaybe-uninitialized) inside libstdc++'s std::regex when the sanitizers
+# instrument it; the Markdown is read with regexes here, so this file alone goes without that
+# warning.
+if(AOPLAN_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(docs_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 aoplan_test(tree_enumerator_test tree_enumerator_test.cpp)
 
 # Importing models from matrices and meshes (aoplan_import).
