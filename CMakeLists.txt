@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(aoplan VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -81,7 +82,9 @@ add_library(aoplan
   src/io/model_loader.cpp
   src/io/text_writer.cpp
 )
-target_include_directories(aoplan PUBLIC include PRIVATE src)
+add_library(aoplan::aoplan ALIAS aoplan)
+target_include_directories(aoplan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 find_package(Threads REQUIRED)
 target_link_libraries(aoplan PUBLIC nlohmann_json::nlohmann_json fmt::fmt PkgConfig::GMPXX Threads::Threads)
 
@@ -103,6 +106,8 @@ add_library(aoplan_import
   src/import/sweep_raster.cpp
   src/import/triangle_mesh.cpp
 )
+add_library(aoplan::import ALIAS aoplan_import)
+set_target_properties(aoplan_import PROPERTIES EXPORT_NAME import)
 target_link_libraries(aoplan_import PUBLIC aoplan Eigen3::Eigen PRIVATE fcl assimp::assimp)
 target_include_directories(aoplan_import PRIVATE src)  # src/io/json_reader.hpp: read_file
 # Geometry in a Debug build is slow: optimise it under the sanitizers (still instrumented), so
@@ -111,12 +116,47 @@ if(AOPLAN_SANITIZE)
   target_compile_options(aoplan_import PRIVATE -O2)
 endif()
 
-add_executable(aoplan_cli apps/aoplan.cpp apps/import_commands.cpp apps/limits.cpp apps/line_stream.cpp apps/output_file.cpp
-               apps/suggest.cpp)
-set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
+# Two programs from one front end (docs/DECISIONS.md, "Start-up"): `aoplan` does not link the
+# importers, whose shared libraries (FCL, assimp and theirs) took most of its start-up; it knows
+# the import commands' options (for --help and checking) and runs `aoplan-import`, beside it, to
+# carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
+add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
+            apps/output_file.cpp apps/suggest.cpp)
 # `aoplan --version` prints the project's version: one number to change, in project() above.
-target_compile_definitions(aoplan_cli PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(aoplan_cli PRIVATE aoplan aoplan_import CLI11::CLI11)
+target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(aoplan_cli_common PUBLIC aoplan CLI11::CLI11)
+add_executable(aoplan_cli apps/import_launcher.cpp)
+set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
+target_link_libraries(aoplan_cli PRIVATE aoplan_cli_common)
+add_executable(aoplan_import_cli apps/import_commands.cpp)
+set_target_properties(aoplan_import_cli PROPERTIES OUTPUT_NAME aoplan-import)
+target_link_libraries(aoplan_import_cli PRIVATE aoplan_cli_common aoplan_import)
+# Whatever builds the tool builds its helper: `aoplan import-*` needs it at run time.
+add_dependencies(aoplan_cli aoplan_import_cli)
+
+# The C++ package (docs/API.md): `cmake --install build --prefix P` installs the tool, the static
+# libraries, their headers, a CMake package (find_package(aoplan): aoplan::aoplan, aoplan::import)
+# and pkg-config files (aoplan, aoplan-import). Two export sets, so that a user of the core alone
+# needs neither FCL nor assimp (cmake/aoplanConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+set(AOPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aoplan)
+install(TARGETS aoplan_cli aoplan_import_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS aoplan EXPORT aoplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS aoplan_import EXPORT aoplanImportTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/aoplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT aoplanTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})
+install(EXPORT aoplanImportTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})
+configure_package_config_file(cmake/aoplanConfig.cmake.in ${PROJECT_BINARY_DIR}/aoplanConfig.cmake
+                              INSTALL_DESTINATION ${AOPLAN_CMAKE_DIR})
+# 0.x: a new minor version may change the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/aoplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/aoplanConfig.cmake ${PROJECT_BINARY_DIR}/aoplanConfigVersion.cmake
+        DESTINATION ${AOPLAN_CMAKE_DIR})
+file(RELATIVE_PATH AOPLAN_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+foreach(pc aoplan aoplan-import)
+  configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 
 if(AOPLAN_FUZZ)
   # The fuzz build is for the harnesses alone: the test suite runs in the normal builds, where

@@ -818,7 +818,7 @@ int main(int argc, char** argv) {
     model_arg(check);
     output_format(check, false);
 
-    auto run_import = add_import_commands(app);
+    auto run_import = add_import_commands(app, argv);
     // `aoplan` alone: the usage, on standard output as git does (it is what was asked for), but
     // with the status of a usage error, since no command ran.
     if (argc <= 1) {

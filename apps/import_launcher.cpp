@@ -1,0 +1,41 @@
+// The import commands in `aoplan`: their options are parsed here, as any command's, and the work
+// is done by `aoplan-import` beside this program, which links the importers (docs/DECISIONS.md,
+// "Start-up"). It is run with this process's own arguments, so that it parses the same command
+// and its messages name the program as the user typed it.
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <system_error>
+
+#include "import_commands.hpp"
+
+namespace {
+
+// The helper's path: beside the running program (the build folder, or the installed bin/).
+std::filesystem::path helper_path() {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return (ec ? std::filesystem::path() : self.parent_path()) / "aoplan-import";
+}
+
+}  // namespace
+
+std::function<int()> add_import_commands(CLI::App& app, char** argv) {
+    const ImportCommands commands = add_import_options(app);
+    return [commands, argv]() -> int {
+        if (!*commands.matrices && !*commands.meshes) return -1;
+        const std::string helper = helper_path().string();
+        // Nothing is buffered yet, but what the helper writes must come after anything that is.
+        std::cout.flush();
+        ::execv(helper.c_str(), argv);
+        const int error = errno;
+        std::cerr << "error: cannot run " << helper << " (" << std::strerror(error)
+                  << "), which carries out the import commands: it belongs beside aoplan\n";
+        return 2;  // as for bad usage (DESIGN §5): nothing was done
+    };
+}
