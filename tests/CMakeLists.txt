@@ -114,3 +114,25 @@ set_tests_properties(schemas_are_complete schemas_hold_inputs schemas_hold_outpu
 
 # The fuzz harnesses replay their regression corpus (tests/fuzz; docs/FUZZING.md).
 add_subdirectory(fuzz)
+
+# The installed package (tests/package/package_test.cmake): installed to a prefix of the test's
+# own, then used from there by a separate CMake project (examples/cpp), by one that asks for the
+# import component, by a one-file program built with pkg-config, and header by header. Consumers
+# of a sanitized build link the sanitizers too, as its static libraries need.
+set(aoplan_package_work ${CMAKE_CURRENT_BINARY_DIR}/package)
+set(aoplan_package_flags "")
+if(AOPLAN_SANITIZE)
+  set(aoplan_package_flags "-fsanitize=address,undefined")
+endif()
+foreach(step install cmake import pkg-config headers)
+  add_test(NAME package_${step}
+           COMMAND ${CMAKE_COMMAND} -DSTEP=${step} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${aoplan_package_work} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR}
+                   -DFLAGS=${aoplan_package_flags} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  set_tests_properties(package_${step} PROPERTIES TIMEOUT 600)
+  if(step STREQUAL "install")
+    set_tests_properties(package_install PROPERTIES FIXTURES_SETUP aoplan_package)
+  else()
+    set_tests_properties(package_${step} PROPERTIES FIXTURES_REQUIRED aoplan_package)
+  endif()
+endforeach()
