@@ -153,6 +153,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/aoplanConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/aoplanConfig.cmake ${PROJECT_BINARY_DIR}/aoplanConfigVersion.cmake
         DESTINATION ${AOPLAN_CMAKE_DIR})
 file(RELATIVE_PATH AOPLAN_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" AOPLAN_PC_TO_PREFIX "${AOPLAN_PC_TO_PREFIX}")
 foreach(pc aoplan aoplan-import)
   configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -261,4 +261,36 @@ TEST_F(ImportCli, PoseFileOfTheFolderPlacesTheMeshes) {
     EXPECT_NE(r.err.find("config.json: /c: no mesh gives the part \"c\" (the parts are a b)"), std::string::npos) << r.err;
 }
 
+// `aoplan` itself does not load the importers' libraries (docs/DECISIONS.md, "Start-up"): the
+// dynamic loader's list of what it would load names neither FCL nor assimp, and the import
+// commands run in `aoplan-import`, beside it.
+TEST_F(ImportCli, TheToolLoadsNoImporterLibraries) {
+    const Outcome loaded = run_program("LD_TRACE_LOADED_OBJECTS=1 " + std::string(AOPLAN_CLI), "");
+    ASSERT_EQ(loaded.status, 0) << loaded.err;
+    EXPECT_NE(loaded.out.find("libc.so"), std::string::npos) << loaded.out;  // the list is there
+    EXPECT_EQ(loaded.out.find("libassimp"), std::string::npos) << loaded.out;
+    EXPECT_EQ(loaded.out.find("libfcl"), std::string::npos) << loaded.out;
+    EXPECT_TRUE(fs::exists(fs::path(AOPLAN_CLI).parent_path() / "aoplan-import"));
+}
+
+// Without aoplan-import beside it, `aoplan` still knows the import commands' options, and says
+// what is missing when one is run.
+TEST_F(ImportCli, WithoutTheHelperTheImportCommandsSaySo) {
+    fs::create_directories(path("alone"));
+    const std::string alone = path("alone/aoplan");
+    fs::copy_file(AOPLAN_CLI, alone);
+    const Outcome help = run_program(alone, "import-matrices --help");
+    EXPECT_EQ(help.status, 0) << help.err;
+    EXPECT_NE(help.out.find("--liaisons"), std::string::npos) << help.out;
+    EXPECT_EQ(run_program(alone, "import-matrices --convention blocked -o " + path("m.json")).status, 2);  // no --liaisons
+    const std::string l = write("l.csv", "0,1\n1,0\n");
+    const Outcome r = run_program(alone, "import-matrices --liaisons " + l + " --convention blocked -o " + path("m.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "error: cannot run " + path("alone/aoplan-import") +
+                         " (No such file or directory), which carries out the import commands: it belongs beside aoplan\n");
+    EXPECT_FALSE(fs::exists(path("m.json")));
+    // The same command through the build's aoplan, with its helper beside it, works.
+    EXPECT_EQ(run("import-matrices --liaisons " + l + " --convention blocked -o " + path("m.json")).status, 0);
+}
+
 }  // namespace

@@ -34,6 +34,18 @@ function(build_consumer src bin)
   run(ignored "${CMAKE_COMMAND}" --build "${bin}")
 endfunction()
 
+# Runs an import_count program on a liaison matrix (CSV text) and compares it with the installed
+# tool's `import-matrices`, then `count`.
+function(check_import_count program matrix)
+  set(csv "${program}.csv")
+  file(WRITE "${csv}" "${matrix}")
+  run(got "${program}" "${csv}")
+  run(ignored "${prefix}/bin/aoplan" import-matrices --liaisons "${csv}" --convention blocked -o "${program}.json")
+  run(counts "${prefix}/bin/aoplan" count "${program}.json" --json)
+  string(JSON trees GET "${counts}" trees)
+  expect_same("${program} and aoplan import-matrices + count" "parts: 4\ntrees: ${trees}\n" "${got}")
+endfunction()
+
 if(STEP STREQUAL "install")
   file(REMOVE_RECURSE "${WORK}")
   run(ignored "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
@@ -61,13 +73,7 @@ elseif(STEP STREQUAL "cmake")
 elseif(STEP STREQUAL "import")
   # aoplan::import against the installed `aoplan import-matrices` (which runs aoplan-import).
   build_consumer("${SOURCE_DIR}/tests/package/import_consumer" "${WORK}/import")
-  set(csv "${WORK}/import/chain.csv")
-  file(WRITE "${csv}" "0,1,0,0\n1,0,1,0\n0,1,0,1\n0,0,1,0\n")
-  run(got "${WORK}/import/import_count" "${csv}")
-  run(ignored "${prefix}/bin/aoplan" import-matrices --liaisons "${csv}" --convention blocked -o "${WORK}/import/chain.json")
-  run(counts "${prefix}/bin/aoplan" count "${WORK}/import/chain.json" --json)
-  string(JSON trees GET "${counts}" trees)
-  expect_same("import_count and aoplan import-matrices + count" "parts: 4\ntrees: ${trees}\n" "${got}")
+  check_import_count("${WORK}/import/import_count" "0,1,0,0\n1,0,1,0\n0,1,0,1\n0,0,1,0\n")  # a chain
 
 elseif(STEP STREQUAL "pkg-config")
   # One file, compiled and linked with what `pkg-config --cflags --libs aoplan` says.
@@ -79,6 +85,12 @@ elseif(STEP STREQUAL "pkg-config")
   run(got "${WORK}/count" "${model}")
   run(expected "${prefix}/bin/aoplan" count "${model}")
   expect_same("count (pkg-config) and aoplan count" "${expected}" "${got}")
+  # And aoplan-import, whose static library needs FCL and assimp at link time.
+  run(pc pkg-config --cflags --libs aoplan-import)
+  separate_arguments(pc UNIX_COMMAND "${pc}")
+  run(ignored "${CXX}" -std=c++20 ${flags} "${SOURCE_DIR}/tests/package/import_consumer/import_count.cpp"
+      -o "${WORK}/import_count" ${pc})
+  check_import_count("${WORK}/import_count" "0,1,1,1\n1,0,0,0\n1,0,0,0\n1,0,0,0\n")  # a star
 
 elseif(STEP STREQUAL "headers")
   # Each installed header compiles on its own, from the prefix alone (with the flags of

@@ -33,9 +33,11 @@ void CliFixture::SetUp() {
 
 void CliFixture::TearDown() { fs::remove_all(dir_); }
 
-Outcome CliFixture::run(const std::string& args) {
+Outcome CliFixture::run(const std::string& args) { return run_program(AOPLAN_CLI, args); }
+
+Outcome CliFixture::run_program(const std::string& program, const std::string& args) {
     const fs::path out = dir_ / "out", err = dir_ / "err";
-    const std::string command = std::string(AOPLAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const std::string command = program + " " + args + " >" + out.string() + " 2>" + err.string();
     const int raw = std::system(command.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }

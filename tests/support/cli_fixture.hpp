@@ -26,6 +26,8 @@ protected:
 
     // `aoplan ARGS`, its output captured.
     Outcome run(const std::string& args);
+    // The same for another program (a copy of aoplan, say).
+    Outcome run_program(const std::string& program, const std::string& args);
     // `aoplan ARGS` with its standard output piped into the shell command READER: the status and
     // standard error are aoplan's, `out` is what READER writes (for outputs too large to keep).
     Outcome run_piped(const std::string& args, const std::string& reader);
