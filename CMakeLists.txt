@@ -116,10 +116,10 @@ if(AOPLAN_SANITIZE)
   target_compile_options(aoplan_import PRIVATE -O2)
 endif()
 
-# Two programs from one front end (docs/DECISIONS.md, "Start-up"): `aoplan` does not link the
-# importers, whose shared libraries (FCL, assimp and theirs) took most of its start-up; it knows
-# the import commands' options (for --help and checking) and runs `aoplan-import`, beside it, to
-# carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
+# Two programs from one front end (docs/DECISIONS.md, "The C++ package and start-up"): `aoplan`
+# does not link the importers, whose shared libraries (FCL, assimp and theirs) took most of its
+# start-up; it knows the import commands' options (for --help and checking) and runs
+# `aoplan-import`, beside it, to carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
 add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
             apps/output_file.cpp apps/suggest.cpp)
 # `aoplan --version` prints the project's version: one number to change, in project() above.

@@ -1,8 +1,9 @@
 #pragma once
 // The import-matrices and import-meshes subcommands (DESIGN §10), in two programs
-// (docs/DECISIONS.md, "Start-up"): both define the options (import_options.cpp); `aoplan-import`
-// carries the commands out (import_commands.cpp), while `aoplan`, which does not link the
-// importers, runs `aoplan-import` to do so (import_launcher.cpp).
+// (docs/DECISIONS.md, "The C++ package and start-up"): both define the options
+// (import_options.cpp); `aoplan-import` carries the commands out (import_commands.cpp), while
+// `aoplan`, which does not link the importers, runs `aoplan-import` to do so
+// (import_launcher.cpp).
 
 #include <functional>
 #include <memory>

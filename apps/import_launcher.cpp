@@ -1,7 +1,7 @@
 // The import commands in `aoplan`: their options are parsed here, as any command's, and the work
 // is done by `aoplan-import` beside this program, which links the importers (docs/DECISIONS.md,
-// "Start-up"). It is run with this process's own arguments, so that it parses the same command
-// and its messages name the program as the user typed it.
+// "The C++ package and start-up"). It is run with this process's own arguments, so that it
+// parses the same command and its messages name the program as the user typed it.
 
 #include <unistd.h>
 
