@@ -56,6 +56,13 @@ if(STEP STREQUAL "install")
       message(FATAL_ERROR "not installed: ${f}")
     endif()
   endforeach()
+  # One version everywhere: the tool's, the CMake package's and pkg-config's.
+  include("${prefix}/lib/cmake/aoplan/aoplanConfigVersion.cmake")
+  run(tool_version "${prefix}/bin/aoplan" --version)
+  expect_same("aoplan --version and the package version" "aoplan ${PACKAGE_VERSION}\n" "${tool_version}")
+  set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
+  run(pc_version pkg-config --modversion aoplan)
+  expect_same("pkg-config's version and the package version" "${PACKAGE_VERSION}\n" "${pc_version}")
   # Private headers stay private: every installed header is one of include/aoplan's.
   file(GLOB_RECURSE installed RELATIVE "${prefix}/include" "${prefix}/include/*")
   file(GLOB_RECURSE public RELATIVE "${SOURCE_DIR}/include" "${SOURCE_DIR}/include/*")
