@@ -222,7 +222,7 @@ TEST(MeshImport, GravityAndFixtureAreWritten) {
         (void)import::import_meshes(stack(), o);
         ADD_FAILURE() << "no error for --gravity +w";
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), "command line: --gravity: unknown direction \"+w\" (the directions are +x -x +y -y +z -z)");
+        EXPECT_EQ(std::string(e.what()), "command line: --gravity: unknown direction \"+w\" (did you mean \"+x\", \"+y\" or \"+z\"?) (the directions are +x -x +y -y +z -z)");
     }
     o.gravity = "-z";
     o.fixture = "bottom";
