@@ -144,6 +144,7 @@ install(TARGETS aoplan_cli aoplan_import_cli RUNTIME DESTINATION ${CMAKE_INSTALL
 install(TARGETS aoplan EXPORT aoplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aoplan_import EXPORT aoplanImportTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/aoplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aoplan/schemas)  # docs/SCHEMAS.md
 install(EXPORT aoplanTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})
 install(EXPORT aoplanImportTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})
 configure_package_config_file(cmake/aoplanConfig.cmake.in ${PROJECT_BINARY_DIR}/aoplanConfig.cmake

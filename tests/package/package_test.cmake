@@ -51,7 +51,7 @@ if(STEP STREQUAL "install")
   run(ignored "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
   foreach(f bin/aoplan bin/aoplan-import include/aoplan/replace_part.hpp lib/libaoplan.a lib/libaoplan_import.a
             lib/cmake/aoplan/aoplanConfig.cmake lib/cmake/aoplan/aoplanConfigVersion.cmake
-            lib/pkgconfig/aoplan.pc lib/pkgconfig/aoplan-import.pc)
+            lib/pkgconfig/aoplan.pc lib/pkgconfig/aoplan-import.pc share/aoplan/schemas/model.schema.json)
     if(NOT EXISTS "${prefix}/${f}")
       message(FATAL_ERROR "not installed: ${f}")
     endif()
