@@ -130,16 +130,27 @@ TEST_F(Limits, MemoryEstimateOfAHugeProductIsAtOnce) {
     // 300 parts all in contact, each free along every direction: 299 of them come off in any
     // combination, so the graph has at least 2^299 nodes. Counting the whole product's tasks
     // one by one, up to the default limit, took minutes; the bound is found at once (the time
-    // is mostly reading the 44,850 contacts).
-    const std::string model = write("complete300.json", aoplan::testing::complete_product(300));
+    // is mostly reading the 44,850 contacts). Under the sanitizers reading them alone takes
+    // seconds: 120 parts (7,140 contacts, 2^119 nodes) make the same point there.
+#ifdef AOPLAN_SANITIZED
+    const std::size_t parts = 120;
+    const std::string least = "at least 2^119 = 6.65e+35 nodes";
+#else
+    const std::size_t parts = 300;
+    const std::string least = "at least 2^299 = 1.02e+90 nodes";
+#endif
+    const std::string model = write("complete.json", aoplan::testing::complete_product(parts));
     for (const std::string command : {"count ", "graph --format json "}) {
         const auto started = std::chrono::steady_clock::now();
         const Outcome r = run(command + model);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         EXPECT_EQ(r.status, 3) << r.err;
-        EXPECT_EQ(r.err.rfind("error: refused before building: 299 parts can each come off alone, in any combination", 0), 0u)
+        EXPECT_EQ(r.err.rfind("error: refused before building: " + std::to_string(parts - 1) +
+                                  " parts can each come off alone, in any combination",
+                              0),
+                  0u)
             << r.err;
-        EXPECT_NE(r.err.find("at least 2^299 = 1.02e+90 nodes"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(least), std::string::npos) << r.err;
         EXPECT_LT(seconds, 10.0);
     }
 }
