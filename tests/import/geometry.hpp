@@ -30,6 +30,21 @@ inline import::PartMesh part(const std::string& id, const std::vector<Box>& boxe
     return p;
 }
 
+// Imports hand-built parts with a given tolerance and direction set.
+inline import::MeshImport import_parts(std::vector<import::PartMesh> parts, double tolerance = 0.05, int directions = 6) {
+    import::MeshImportOptions o;
+    o.tolerance = tolerance;
+    o.directions = directions;
+    return import::import_meshes(std::move(parts), o);
+}
+
+// A block with a blind hole [1,2]^2 x [1,3] in it: five boxes that touch.
+inline std::vector<Box> holed_block() {
+    return {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 3, 1)}, {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 3, 3)},
+            {Eigen::Vector3d(2, 0, 1), Eigen::Vector3d(3, 3, 3)}, {Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(2, 1, 3)},
+            {Eigen::Vector3d(1, 2, 1), Eigen::Vector3d(2, 3, 3)}};
+}
+
 // Box a translated along d (any length, t > 0) has interior points in common with box b.
 inline bool box_blocked(const Box& a, const Box& b, const Eigen::Vector3d& d) {
     double lower = 0, upper = 1e300;

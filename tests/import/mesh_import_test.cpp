@@ -15,22 +15,8 @@ using namespace aoplan::testing;
 using Strings = std::vector<std::string>;
 using V = Eigen::Vector3d;
 
-import::MeshImport run(std::vector<import::PartMesh> parts, double tolerance = 0.05, int directions = 6) {
-    import::MeshImportOptions o;
-    o.tolerance = tolerance;
-    o.directions = directions;
-    return import::import_meshes(std::move(parts), o);
-}
-
-// A block with a blind hole [1,2]^2 x [1,3] in it, from boxes; `open_bottom` leaves out the
-// base's bottom face (a mesh that is not watertight).
-std::vector<Box> holed_block() {
-    return {{V(0, 0, 0), V(3, 3, 1)}, {V(0, 0, 1), V(1, 3, 3)}, {V(2, 0, 1), V(3, 3, 3)},
-            {V(1, 0, 1), V(2, 1, 3)}, {V(1, 2, 1), V(2, 3, 3)}};
-}
-
 TEST(MeshImport, StackOfBoxes) {
-    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(0, 0, 1), V(1, 1, 2)}}),
+    const auto r = import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(0, 0, 1), V(1, 1, 2)}}),
                         part("c", {{V(0, 0, 2), V(1, 1, 3)}})});
     const Model& m = r.model;
     EXPECT_TRUE(in_contact(m, "a", "b"));
@@ -49,7 +35,7 @@ TEST(MeshImport, StackOfBoxes) {
 TEST(MeshImport, PegInBlindHoleLeavesOnlyUpwards) {
     for (double fit : {0.0, 0.01, -0.01}) {  // exact, a gap, a slight interpenetration
         SCOPED_TRACE(fit);
-        const auto r = run({part("block", holed_block()), part("peg", {{V(1 + fit, 1 + fit, 1 + std::max(fit, 0.0)), V(2 - fit, 2 - fit, 4)}})});
+        const auto r = import_parts({part("block", holed_block()), part("peg", {{V(1 + fit, 1 + fit, 1 + std::max(fit, 0.0)), V(2 - fit, 2 - fit, 4)}})});
         EXPECT_TRUE(in_contact(r.model, "peg", "block"));
         EXPECT_EQ(free_of(r.model, "peg", "block"), (Strings{"+z"}));
         EXPECT_EQ(free_of(r.model, "block", "peg"), (Strings{"-z"}));
@@ -62,14 +48,14 @@ TEST(MeshImport, OpenMeshStillBlocks) {
     block.mesh.triangles.erase(block.mesh.triangles.begin(), block.mesh.triangles.begin() + 2);
     import::PartMesh peg = part("peg", {{V(1, 1, 1), V(2, 2, 4)}});
     peg.mesh.triangles.erase(peg.mesh.triangles.begin() + 2, peg.mesh.triangles.begin() + 4);
-    const auto r = run({block, peg});
+    const auto r = import_parts({block, peg});
     EXPECT_EQ(free_of(r.model, "peg", "block"), (Strings{"+z"}));
 }
 
 TEST(MeshImport, DrawerSlidesOutOfItsCabinet) {
     const std::vector<Box> cabinet = {{V(0, 0, 0), V(4, 3, 0.2)}, {V(0, 0, 1.8), V(4, 3, 2)}, {V(0, 0, 0.2), V(0.2, 3, 1.8)},
                                       {V(0.2, 0, 0.2), V(4, 0.2, 1.8)}, {V(0.2, 2.8, 0.2), V(4, 3, 1.8)}};
-    const auto r = run({part("cabinet", cabinet), part("drawer", {{V(0.2, 0.2, 0.2), V(4, 2.8, 1.8)}})}, 0.02);
+    const auto r = import_parts({part("cabinet", cabinet), part("drawer", {{V(0.2, 0.2, 0.2), V(4, 2.8, 1.8)}})}, 0.02);
     EXPECT_EQ(free_of(r.model, "drawer", "cabinet"), (Strings{"+x"}));
     EXPECT_EQ(disassembly_counts(r.model).trees, 1);
 }
@@ -79,10 +65,10 @@ TEST(MeshImport, LidWithALipLiftsOff) {
                                   {V(0.2, 0, 0.2), V(2.8, 0.2, 2)}, {V(0.2, 2.8, 0.2), V(2.8, 3, 2)}};
     const std::vector<Box> lid = {{V(-0.2, -0.2, 2), V(3.2, 3.2, 2.2)}, {V(-0.2, -0.2, 1.6), V(0, 3.2, 2)}, {V(3, -0.2, 1.6), V(3.2, 3.2, 2)},
                                   {V(0, -0.2, 1.6), V(3, 0, 2)}, {V(0, 3, 1.6), V(3, 3.2, 2)}};
-    const auto with_lip = run({part("box", box), part("lid", lid)}, 0.02);
+    const auto with_lip = import_parts({part("box", box), part("lid", lid)}, 0.02);
     EXPECT_EQ(free_of(with_lip.model, "lid", "box"), (Strings{"+z"}));
     // A flat lid also slides off sideways.
-    const auto flat = run({part("box", box), part("lid", {lid[0]})}, 0.02);
+    const auto flat = import_parts({part("box", box), part("lid", {lid[0]})}, 0.02);
     EXPECT_EQ(free_of(flat.model, "lid", "box"), (Strings{"+x", "-x", "+y", "-y", "+z"}));
 }
 
@@ -97,7 +83,7 @@ TEST(MeshImport, ThreePieceInterlockHasNoDisassembly) {
     const auto a = voxels({{1, 0, 1}, {1, 1, 1}, {1, 1, 2}, {1, 2, 2}, {2, 1, 2}});
     const auto b = voxels({{0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 1, 2}, {0, 2, 0}, {1, 0, 0}, {1, 1, 0}, {1, 2, 0}, {2, 0, 0}, {2, 1, 0}});
     const auto c = voxels({{0, 1, 0}, {0, 1, 1}, {0, 2, 1}, {0, 2, 2}, {1, 0, 2}, {1, 2, 1}, {2, 0, 1}, {2, 0, 2}, {2, 1, 1}, {2, 2, 0}, {2, 2, 1}, {2, 2, 2}});
-    const auto r = run({part("a", a), part("b", b), part("c", c)});
+    const auto r = import_parts({part("a", a), part("b", b), part("c", c)});
     const Model& m = r.model;
     const std::vector<std::vector<Box>> pieces = {a, b, c};
     for (std::size_t i = 0; i < 3; ++i)
@@ -113,7 +99,7 @@ TEST(MeshImport, ThreePieceInterlockHasNoDisassembly) {
 
 TEST(MeshImport, DiagonalDirections) {
     // b sits on a's +x+y edge: touching along a line; along +x+y a runs into b.
-    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 1, 0), V(2, 2, 1)}})}, 0.05, 26);
+    const auto r = import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 1, 0), V(2, 2, 1)}})}, 0.05, 26);
     EXPECT_EQ(r.model.directions.size(), 26u);
     EXPECT_TRUE(in_contact(r.model, "a", "b"));
     EXPECT_TRUE(blocked(r.model, "a", "b", "+x+y"));
@@ -124,9 +110,9 @@ TEST(MeshImport, DiagonalDirections) {
 
 TEST(MeshImport, ToleranceDecidesContact) {
     auto pair = [](double gap) { return std::vector{part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(0, 0, 1 + gap), V(1, 1, 2)}})}; };
-    EXPECT_EQ(run(pair(0.03)).report.contacts, 1u);
-    EXPECT_EQ(run(pair(0.08)).report.contacts, 0u);
-    EXPECT_TRUE(blocked(run(pair(0.08)).model, "a", "b", "+z"));
+    EXPECT_EQ(import_parts(pair(0.03)).report.contacts, 1u);
+    EXPECT_EQ(import_parts(pair(0.08)).report.contacts, 0u);
+    EXPECT_TRUE(blocked(import_parts(pair(0.08)).model, "a", "b", "+z"));
     // The default is chosen from the size and reported.
     import::MeshImportOptions o;
     const auto r = import::import_meshes(pair(0.001), o);
@@ -182,23 +168,23 @@ TEST(MeshImport, DegenerateTrianglesAreDropped) {
     const auto k = static_cast<std::uint32_t>(a.mesh.vertices.size() - 1);
     a.mesh.triangles.push_back({k, k, 0});  // repeated corner
     a.mesh.triangles.push_back({0, 1, 1});
-    const auto r = run({a, part("b", {{V(0, 0, 1), V(1, 1, 2)}})});
+    const auto r = import_parts({a, part("b", {{V(0, 0, 1), V(1, 1, 2)}})});
     EXPECT_EQ(r.report.degenerate_triangles, 2u);
     EXPECT_EQ(r.report.triangles, 24u);
 }
 
 TEST(MeshImport, BadInput) {
-    EXPECT_THROW((void)run({}), InputError);
-    EXPECT_THROW((void)run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("a", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
+    EXPECT_THROW((void)import_parts({}), InputError);
+    EXPECT_THROW((void)import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("a", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
     import::PartMesh flat{"flat", "flat.obj", {}};
     flat.mesh.vertices = {V(0, 0, 0), V(1, 0, 0), V(2, 0, 0)};
     flat.mesh.triangles = {{0, 1, 2}};
-    EXPECT_THROW((void)run({flat, part("b", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
-    EXPECT_THROW((void)run({part("b", {{V(0, 0, 1), V(1, 1, 2)}})}, -1.0), InputError);
+    EXPECT_THROW((void)import_parts({flat, part("b", {{V(0, 0, 1), V(1, 1, 2)}})}), InputError);
+    EXPECT_THROW((void)import_parts({part("b", {{V(0, 0, 1), V(1, 1, 2)}})}, -1.0), InputError);
 }
 
 TEST(MeshImport, ReportsComponentsOfTheContactGraph) {
-    const auto r = run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(5, 0, 0), V(6, 1, 1)}})});
+    const auto r = import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(5, 0, 0), V(6, 1, 1)}})});
     EXPECT_EQ(r.report.components, (std::vector<Strings>{{"a"}, {"b"}}));
 }
 
@@ -214,7 +200,7 @@ TEST(MeshImport, GravityAndFixtureAreWritten) {
     EXPECT_EQ(r.model.parts[*r.model.fixture].id, "base");
     EXPECT_FALSE(r.report.fixture_largest);
     // Neither given: neither set.
-    const auto plain = run(stack());
+    const auto plain = import_parts(stack());
     EXPECT_FALSE(plain.model.gravity || plain.model.fixture);
     // Unknown names are input errors that say what there is.
     o.gravity = "+w";

@@ -15,18 +15,6 @@ using namespace aoplan::testing;
 using Strings = std::vector<std::string>;
 using V = Eigen::Vector3d;
 
-import::MeshImport run(std::vector<import::PartMesh> parts, double tolerance = 0.05) {
-    import::MeshImportOptions o;
-    o.tolerance = tolerance;
-    return import::import_meshes(std::move(parts), o);
-}
-
-// The same block with a blind hole as in mesh_import_test: five boxes that touch.
-std::vector<Box> holed_block() {
-    return {{V(0, 0, 0), V(3, 3, 1)}, {V(0, 0, 1), V(1, 3, 3)}, {V(2, 0, 1), V(3, 3, 3)},
-            {V(1, 0, 1), V(2, 1, 3)}, {V(1, 2, 1), V(2, 3, 3)}};
-}
-
 bool in_boxes(const std::vector<Box>& boxes, const V& p) {
     for (const Box& b : boxes)
         if ((p.array() > b.lo.array()).all() && (p.array() < b.hi.array()).all()) return true;
@@ -130,13 +118,13 @@ TEST(DeepOverlaps, OpenEndsOfATube) {
 TEST(MeshImport, HandBuiltProductsDoNotOverlap) {
     // Touching faces, exact fits and a slight interpenetration (0.01 < the tolerance 0.05).
     for (double fit : {0.0, 0.01, -0.01}) {
-        const auto r = run({part("block", holed_block()), part("peg", {{V(1 + fit, 1 + fit, 1 + std::max(fit, 0.0)), V(2 - fit, 2 - fit, 4)}})});
+        const auto r = import_parts({part("block", holed_block()), part("peg", {{V(1 + fit, 1 + fit, 1 + std::max(fit, 0.0)), V(2 - fit, 2 - fit, 4)}})});
         EXPECT_TRUE(r.report.overlaps.empty()) << fit;
     }
     const std::vector<Box> cabinet = {{V(0, 0, 0), V(4, 3, 0.2)}, {V(0, 0, 1.8), V(4, 3, 2)}, {V(0, 0, 0.2), V(0.2, 3, 1.8)},
                                       {V(0.2, 0, 0.2), V(4, 0.2, 1.8)}, {V(0.2, 2.8, 0.2), V(4, 3, 1.8)}};
-    EXPECT_TRUE(run({part("cabinet", cabinet), part("drawer", {{V(0.2, 0.2, 0.2), V(4, 2.8, 1.8)}})}, 0.02).report.overlaps.empty());
-    EXPECT_TRUE(run({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 1, 0), V(2, 2, 1)}})}).report.overlaps.empty());
+    EXPECT_TRUE(import_parts({part("cabinet", cabinet), part("drawer", {{V(0.2, 0.2, 0.2), V(4, 2.8, 1.8)}})}, 0.02).report.overlaps.empty());
+    EXPECT_TRUE(import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}}), part("b", {{V(1, 1, 0), V(2, 2, 1)}})}).report.overlaps.empty());
 }
 
 TEST(MeshImport, OverlapWarningsNameThePairsDeepestFirst) {
@@ -149,7 +137,7 @@ TEST(MeshImport, OverlapWarningsNameThePairsDeepestFirst) {
         id += std::to_string(s);
         parts.push_back(part(id, {{V(-s, -s, -s), V(s, s, s)}}));
     }
-    const auto r = run(parts);
+    const auto r = import_parts(parts);
     EXPECT_EQ(r.report.contacts, 0u);  // no two surfaces come near
     ASSERT_EQ(r.report.overlaps.size(), 6u);
     EXPECT_EQ(import::overlap_warnings(r.report, 3),
@@ -163,7 +151,7 @@ TEST(MeshImport, OverlapWarningsNameThePairsDeepestFirst) {
     EXPECT_DOUBLE_EQ(r.report.overlaps[4].depth, 4);
     EXPECT_DOUBLE_EQ(r.report.overlaps[5].depth, 3);
     EXPECT_EQ(import::overlap_warnings(r.report).size(), 7u);  // all six listed under the cap of 10
-    EXPECT_TRUE(import::overlap_warnings(run({part("a", {{V(0, 0, 0), V(1, 1, 1)}})}).report).empty());
+    EXPECT_TRUE(import::overlap_warnings(import_parts({part("a", {{V(0, 0, 0), V(1, 1, 1)}})}).report).empty());
 }
 
 }  // namespace
