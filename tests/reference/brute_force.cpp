@@ -36,6 +36,30 @@ void check_size(const Model& m) {
 
 bool has(Mask s, PartIndex i) { return (s & part_bit(i)) != 0; }
 
+// The reassembly goal nodes a replaced piece gives (DESIGN §4): the piece itself, or each of its
+// parts when it is rebuilt from spares.
+void add_goals(std::set<Mask>& goals, Mask piece, ReplacementKind kind, std::size_t parts) {
+    if (kind != ReplacementKind::rebuilt) {
+        goals.insert(piece);
+        return;
+    }
+    for (PartIndex i = 0; i < parts; ++i)
+        if (has(piece, i)) goals.insert(part_bit(i));
+}
+
+// Calls f(choice) for every choice of one option per piece (choice[k] indexes options[k]), as
+// an odometer turns; every piece must have an option.
+template <class F>
+void for_each_choice(const std::vector<std::vector<ReplacementKind>>& options, F&& f) {
+    std::vector<std::size_t> choice(options.size(), 0);
+    while (true) {
+        f(static_cast<const std::vector<std::size_t>&>(choice));
+        std::size_t k = 0;
+        while (k < options.size() && ++choice[k] == options[k].size()) choice[k++] = 0;
+        if (k == options.size()) return;
+    }
+}
+
 bool both_sides(const std::vector<PartIndex>& parts, Mask s1, Mask s2) {
     bool in1 = false;
     bool in2 = false;
@@ -578,12 +602,7 @@ std::size_t for_each_plan(const Model& m, PartIndex faulty, Mask extra, bool mod
         for (ReplacementKind kind : options) {
             std::set<Mask> goals;
             for (const auto& step : chain) goals.insert(step.second);
-            if (kind == ReplacementKind::rebuilt) {
-                for (PartIndex i = 0; i < m.parts.size(); ++i)
-                    if (has(r, i)) goals.insert(part_bit(i));
-            } else {
-                goals.insert(r);
-            }
+            add_goals(goals, r, kind, m.parts.size());
             const std::vector<Tree> rtrees = as.solve(root, [&](Mask s) { return goals.count(s) != 0; });
             for (const Tree& rt : rtrees) {
                 ReferenceRepairPlan p;
@@ -660,20 +679,12 @@ std::size_t for_each_general_plan(const Model& m, Mask faulty, Mask extra, bool 
             options.push_back(rs.options(r));
             if (options.back().empty()) throw std::logic_error("reference: a tip holding faulty parts has no option");
         }
-        // Every choice of one option per piece, like an odometer.
-        std::vector<std::size_t> choice(held.size(), 0);
-        while (true) {
+        for_each_choice(options, [&](const std::vector<std::size_t>& choice) {
             std::set<Mask> goals(removed.begin(), removed.end());
             std::vector<std::pair<Mask, ReplacementKind>> pieces;
             for (std::size_t k = 0; k < held.size(); ++k) {
-                const ReplacementKind kind = options[k][choice[k]];
-                pieces.emplace_back(held[k], kind);
-                if (kind == ReplacementKind::rebuilt) {
-                    for (PartIndex i = 0; i < m.parts.size(); ++i)
-                        if (has(held[k], i)) goals.insert(part_bit(i));
-                } else {
-                    goals.insert(held[k]);
-                }
+                pieces.emplace_back(held[k], options[k][choice[k]]);
+                add_goals(goals, held[k], options[k][choice[k]], m.parts.size());
             }
             ReferenceRepairPlan p;
             p.disassembly_tree = dt;
@@ -688,10 +699,7 @@ std::size_t for_each_general_plan(const Model& m, Mask faulty, Mask extra, bool 
                 p.reassembly = rt;
                 emit(p, dt_orders);
             }
-            std::size_t k = 0;
-            while (k < held.size() && ++choice[k] == options[k].size()) choice[k++] = 0;
-            if (k == held.size()) break;
-        }
+        });
     }
     return dtrees.size();
 }
@@ -935,8 +943,7 @@ std::size_t for_each_physical_choice(const Model& m, Mask faulty, Mask extra, bo
             }
         }
         if (std::any_of(options.begin(), options.end(), [](const auto& o) { return o.empty(); })) continue;
-        std::vector<std::size_t> choice(held.size(), 0);
-        while (true) {
+        for_each_choice(options, [&](const std::vector<std::size_t>& choice) {
             std::vector<std::pair<Mask, ReplacementKind>> pieces;
             for (std::size_t k = 0; k < held.size(); ++k) pieces.emplace_back(held[k], options[k][choice[k]]);
             const std::vector<std::size_t> draws = draws_of(ps, dt, pieces);
@@ -944,14 +951,7 @@ std::size_t for_each_physical_choice(const Model& m, Mask faulty, Mask extra, bo
             for (std::size_t k = 0; k < draws.size(); ++k) within = within && draws[k] <= m.stock[k].count;
             if (within) {
                 std::set<Mask> goals(removed.begin(), removed.end());
-                for (const auto& [piece, kind] : pieces) {
-                    if (kind == ReplacementKind::rebuilt) {
-                        for (PartIndex i = 0; i < m.parts.size(); ++i)
-                            if (has(piece, i)) goals.insert(part_bit(i));
-                    } else {
-                        goals.insert(piece);
-                    }
-                }
+                for (const auto& [piece, kind] : pieces) add_goals(goals, piece, kind, m.parts.size());
                 auto it = reassemblies.find(goals);
                 if (it == reassemblies.end()) {
                     Reassemblies r;
@@ -961,10 +961,7 @@ std::size_t for_each_physical_choice(const Model& m, Mask faulty, Mask extra, bo
                 }
                 emit(dt, dt_orders, pieces, it->second);
             }
-            std::size_t k = 0;
-            while (k < held.size() && ++choice[k] == options[k].size()) choice[k++] = 0;
-            if (k == held.size()) break;
-        }
+        });
     }
     return kept.size();
 }
