@@ -774,33 +774,12 @@ bool touch(const Model& m, PartIndex c, PartIndex t) {
     return false;
 }
 
-// Every partial solution tree of node s: the trivial tree, and for each task (a, b) of s each
-// partial tree of a united with each of b. Remembered per node (they depend on s alone).
-const std::vector<Tree>& partial_trees_of(Graph& g, Mask s, std::map<Mask, std::vector<Tree>>& memo) {
-    if (auto it = memo.find(s); it != memo.end()) return it->second;
-    std::vector<Tree> out;
-    out.emplace_back();  // s is a tip
-    for (const auto& [a, b] : g.tasks(s)) {
-        const std::vector<Tree>& left = partial_trees_of(g, a, memo);  // std::map keeps references valid
-        const std::vector<Tree>& right = partial_trees_of(g, b, memo);
-        for (const Tree& l : left) {
-            for (const Tree& r : right) {
-                Tree t = l;
-                t.insert(r.begin(), r.end());
-                t.insert({s, {a, b}});
-                out.push_back(std::move(t));
-            }
-        }
-    }
-    return memo[s] = std::move(out);
-}
-
 }  // namespace
 
 std::vector<Tree> partial_trees(const Model& m, Mode mode, const std::optional<Resources>& resources) {
+    // Every node may be a tip: the trivial tree, and each task with each partial tree of its halves.
     Graph g(m, mode, resources);
-    std::map<Mask, std::vector<Tree>> memo;
-    std::vector<Tree> out = partial_trees_of(g, whole_product(m), memo);
+    std::vector<Tree> out = g.solve(whole_product(m), [](Mask) { return false; }, [](Mask) { return true; });
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -901,9 +880,8 @@ struct Reassemblies {
 
 // The kept disassembly trees, each with its tips (tip, damaged parts), sorted by tree.
 std::vector<std::pair<Tree, std::vector<std::pair<Mask, Mask>>>> kept_trees(const PhysicalSetting& ps, Graph& dis) {
-    std::map<Mask, std::vector<Tree>> memo;
     const Mask root = whole_product(ps.model);
-    std::vector<Tree> all = partial_trees_of(dis, root, memo);
+    std::vector<Tree> all = dis.solve(root, [](Mask) { return false; }, [](Mask) { return true; });  // partial trees
     std::sort(all.begin(), all.end());
     std::vector<std::pair<Tree, std::vector<std::pair<Mask, Mask>>>> out;
     for (const Tree& t : all) {
