@@ -51,39 +51,43 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(aoplan
-  src/and_or_graph.cpp
-  src/cost_model.cpp
-  src/diagnosis.cpp
-  src/feasibility.cpp
-  src/goal_set.cpp
-  src/graph_counter.cpp
-  src/model.cpp
-  src/model_check.cpp
-  src/part_set.cpp
-  src/parallel_counter.cpp
-  src/pieces.cpp
-  src/plan.cpp
-  src/replace_part.cpp
-  src/repair_ranker.cpp
-  src/repair_state.cpp
-  src/requirement.cpp
-  src/search_space.cpp
-  src/sequence_search.cpp
-  src/solution_tree.cpp
-  src/split_enumerator.cpp
-  src/suggest.cpp
-  src/tree_counter.cpp
-  src/tree_enumerator.cpp
-  src/tree_ranker.cpp
+  src/model/model.cpp
+  src/model/part_set.cpp
+  src/model/requirement.cpp
+  src/model/suggest.cpp
+  src/feasibility/feasibility.cpp
+  src/feasibility/model_check.cpp
+  src/feasibility/pieces.cpp
+  src/graph/and_or_graph.cpp
+  src/graph/goal_set.cpp
+  src/graph/search_space.cpp
+  src/graph/split_enumerator.cpp
+  src/search/diagnosis.cpp
+  src/search/graph_counter.cpp
+  src/search/parallel_counter.cpp
+  src/search/solution_tree.cpp
+  src/search/tree_counter.cpp
+  src/search/tree_enumerator.cpp
+  src/search/tree_ranker.cpp
+  src/plans/cost_model.cpp
+  src/plans/plan.cpp
+  src/repair/repair_ranker.cpp
+  src/repair/repair_state.cpp
+  src/repair/replace_part.cpp
+  src/repair/sequence_search.cpp
   src/io/dot_writer.cpp
   src/io/json_reader.cpp
   src/io/json_writer.cpp
   src/io/jsonl_writer.cpp
   src/io/model_loader.cpp
+  src/io/state_loader.cpp
   src/io/text_writer.cpp
 )
 add_library(aoplan::aoplan ALIAS aoplan)
+# aoplan/version.hpp is made from the project's version: one number to change, in project() above.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/aoplan/version.hpp @ONLY)
 target_include_directories(aoplan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 find_package(Threads REQUIRED)
 target_link_libraries(aoplan PUBLIC nlohmann_json::nlohmann_json fmt::fmt PkgConfig::GMPXX Threads::Threads)
@@ -122,8 +126,6 @@ endif()
 # `aoplan-import`, beside it, to carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
 add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
             apps/output_file.cpp apps/suggest.cpp)
-# `aoplan --version` prints the project's version: one number to change, in project() above.
-target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(aoplan_cli_common PUBLIC aoplan CLI11::CLI11)
 add_executable(aoplan_cli apps/import_launcher.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
@@ -144,6 +146,7 @@ install(TARGETS aoplan_cli aoplan_import_cli RUNTIME DESTINATION ${CMAKE_INSTALL
 install(TARGETS aoplan EXPORT aoplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aoplan_import EXPORT aoplanImportTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/aoplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/aoplan/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aoplan)
 install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aoplan/schemas)  # docs/SCHEMAS.md
 install(EXPORT aoplanTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})
 install(EXPORT aoplanImportTargets NAMESPACE aoplan:: DESTINATION ${AOPLAN_CMAKE_DIR})

@@ -17,28 +17,30 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/cost_model.hpp"
 #include "aoplan/deadline.hpp"
-#include "aoplan/repair_ranker.hpp"
-#include "aoplan/sequence_search.hpp"
-#include "aoplan/tree_ranker.hpp"
-#include "aoplan/diagnosis.hpp"
 #include "aoplan/errors.hpp"
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/feasibility/model_check.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/io/dot_writer.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
-#include "aoplan/model_check.hpp"
-#include "aoplan/repair_state.hpp"
-#include "aoplan/replace_part.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
-#include "aoplan/tree_enumerator.hpp"
-#include "aoplan/graph_counter.hpp"
-#include "aoplan/suggest.hpp"
+#include "aoplan/model/suggest.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/repair_state.hpp"
+#include "aoplan/repair/replace_part.hpp"
+#include "aoplan/repair/sequence_search.hpp"
+#include "aoplan/search/diagnosis.hpp"
+#include "aoplan/search/graph_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
+#include "aoplan/search/tree_enumerator.hpp"
+#include "aoplan/search/tree_ranker.hpp"
+#include "aoplan/version.hpp"
 #include "import_commands.hpp"
 #include "limits.hpp"
 #include "line_stream.hpp"
@@ -142,7 +144,7 @@ void one_standard_input(const Options& o) {
 // an element of the document's "plans", and repeating them on millions of lines would only
 // slow the stream.
 std::vector<JsonField> envelope(const char* schema) {
-    return {json_string("aoplan_version", AOPLAN_VERSION), json_string("schema", schema)};
+    return {json_string("aoplan_version", aoplan::version), json_string("schema", schema)};
 }
 
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
@@ -197,7 +199,7 @@ int write_ranked(const Options& o, const Model& model, const nlohmann::json* par
     const Criterion c = *parse_criterion(o.criterion);
     if (o.json) {
         nlohmann::json doc = nlohmann::json::object();
-        doc["aoplan_version"] = AOPLAN_VERSION;
+        doc["aoplan_version"] = aoplan::version;
         doc["schema"] = o.best ? schema_id::best : schema_id::top;
         if (part) doc["part"] = *part;
         doc["criterion"] = to_string(c);
@@ -275,7 +277,7 @@ std::string check_json(const Options& o, const Model& m, std::size_t permanent, 
     for (const StockItem& item : m.stock) stock.push_back({{"name", item.name}, {"kind", stock_kind_name(item.kind)}, {"count", item.count}});
     json found = json::array();
     for (const Warning& w : warnings) found.push_back({{"place", w.place}, {"message", w.message}});
-    json doc = {{"aoplan_version", AOPLAN_VERSION},
+    json doc = {{"aoplan_version", aoplan::version},
                 {"schema", schema_id::check},
                 {"file", input_name(o.model)},
                 {"valid", true},
@@ -666,7 +668,7 @@ int main(int argc, char** argv) {
     // Named here, or CLI11 shows argv[0] (the build path) in the usage.
     CLI::App app{"aoplan: assembly, disassembly and repair plans from AND/OR graphs", "aoplan"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "aoplan " AOPLAN_VERSION, "print the version and exit");
+    app.set_version_flag("--version", fmt::format("aoplan {}", aoplan::version), "print the version and exit");
     // Usage errors read like every other error.
     app.failure_message([](const CLI::App*, const CLI::Error& e) {
         return fmt::format("error: {}\nRun with --help for more information.\n", e.what());

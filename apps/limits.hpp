@@ -6,7 +6,7 @@
 #include <string>
 
 #include "aoplan/errors.hpp"
-#include "aoplan/graph_settings.hpp"
+#include "aoplan/feasibility/graph_settings.hpp"
 
 namespace aoplan::cli {
 

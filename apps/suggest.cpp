@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "aoplan/suggest.hpp"
+#include "aoplan/model/suggest.hpp"
 
 namespace aoplan::cli {
 namespace {

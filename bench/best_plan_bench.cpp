@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "aoplan/cost_model.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/repair_ranker.hpp"
-#include "aoplan/sequence_search.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/sequence_search.hpp"
 
 namespace {
 

@@ -39,20 +39,20 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/cost_model.hpp"
 #include "aoplan/errors.hpp"
-#include "aoplan/feasibility.hpp"
-#include "aoplan/graph_counter.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/model_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/repair_ranker.hpp"
-#include "aoplan/replace_part.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
-#include "aoplan/tree_enumerator.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/replace_part.hpp"
+#include "aoplan/search/graph_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
+#include "aoplan/search/tree_enumerator.hpp"
 #include "paper_solve_assembly.hpp"
 
 namespace {
@@ -232,7 +232,7 @@ void build(benchmark::State& state, std::string text, SplitGenerator g) {
 }
 
 // Counting on 1 and 2 threads in the same process (the counts are the same for any number:
-// tests/threads_test.cpp).
+// tests/search/threads_test.cpp).
 void threaded(benchmark::State& state, std::string text, std::size_t threads) {
     count_on(state, text, SplitGenerator::fast, threads);
 }

@@ -24,9 +24,9 @@
 #include <list>
 #include <memory>
 
-#include "aoplan/feasibility.hpp"
-#include "aoplan/goal_set.hpp"
-#include "aoplan/part_set.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/graph/goal_set.hpp"
+#include "aoplan/model/part_set.hpp"
 
 namespace aoplan::paper {
 

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "aoplan/and_or_graph.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/repair_ranker.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/sequence_search.hpp"
-#include "aoplan/tree_ranker.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/sequence_search.hpp"
+#include "aoplan/search/tree_ranker.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/cost_reference.hpp"
 #include "reference/random_model.hpp"

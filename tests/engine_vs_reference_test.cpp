@@ -9,13 +9,13 @@
 
 #include <gtest/gtest.h>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/graph_counter.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/replace_part.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
-#include "aoplan/tree_enumerator.hpp"
+#include "aoplan/repair/replace_part.hpp"
+#include "aoplan/search/graph_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
+#include "aoplan/search/tree_enumerator.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
 #include "support/loaded.hpp"

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "../bench/paper_solve_assembly.hpp"
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
-#include "aoplan/tree_enumerator.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
+#include "aoplan/search/tree_counter.hpp"
+#include "aoplan/search/tree_enumerator.hpp"
 #include "support/closed_forms.hpp"
 #include "support/loaded.hpp"
 #include "support/products.hpp"

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/replace_part.hpp"
+#include "aoplan/repair/replace_part.hpp"
 #include "reference/brute_force.hpp"
 #include "support/products.hpp"
 

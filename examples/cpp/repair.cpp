@@ -7,11 +7,7 @@
 #include <iostream>
 #include <optional>
 
-#include <aoplan/errors.hpp>
-#include <aoplan/feasibility.hpp>
-#include <aoplan/io/model_loader.hpp>
-#include <aoplan/io/text_writer.hpp>
-#include <aoplan/replace_part.hpp>
+#include <aoplan/aoplan.hpp>  // the whole core library; or the stage headers it includes
 
 int main(int argc, char** argv) {
     if (argc != 3) {

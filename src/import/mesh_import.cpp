@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
-#include "aoplan/suggest.hpp"
 #include "aoplan/import/direction_set.hpp"
 #include "aoplan/import/mesh_reader.hpp"
 #include "aoplan/import/surface_distance.hpp"
 #include "aoplan/import/sweep_raster.hpp"
+#include "aoplan/model/suggest.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan::import {

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/errors.hpp"
-#include "aoplan/model.hpp"
-#include "aoplan/requirement.hpp"
-#include "aoplan/suggest.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/model/requirement.hpp"
+#include "aoplan/model/suggest.hpp"
 
 namespace aoplan::io {
 

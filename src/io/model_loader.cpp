@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/errors.hpp"
-#include "aoplan/suggest.hpp"
+#include "aoplan/model/suggest.hpp"
 #include "io/json_reader.hpp"
 
 namespace aoplan {

@@ -2,9 +2,9 @@
 // command does next with a model that loads: compile it (Feasibility, with its own resources)
 // and look for the warnings of `aoplan check` (model_warnings).
 
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/feasibility/model_check.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/model_check.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -3,10 +3,11 @@
 // what `aoplan replan` does with a state that loads: the model and resources now, the failed
 // tasks forbidden, and the plans that continue from the state counted.
 
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/repair_state.hpp"
-#include "aoplan/replace_part.hpp"
+#include "aoplan/io/state_loader.hpp"
+#include "aoplan/repair/repair_state.hpp"
+#include "aoplan/repair/replace_part.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

@@ -9,14 +9,14 @@
 
 #include <Eigen/Core>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/import/direction_set.hpp"
 #include "aoplan/import/interference_matrices.hpp"
 #include "aoplan/import/mesh_import.hpp"
 #include "aoplan/import/triangle_mesh.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
 
 namespace aoplan::testing {
 

@@ -3,15 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include "aoplan/and_or_graph.hpp"
 #include "aoplan/errors.hpp"
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/import/csv_matrix.hpp"
 #include "aoplan/import/interference_matrices.hpp"
 #include "aoplan/import/model_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
 #include "import/geometry.hpp"
 #include "support/products.hpp"
 

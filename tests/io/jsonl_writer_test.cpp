@@ -10,13 +10,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "aoplan/goal_set.hpp"
+#include "aoplan/graph/goal_set.hpp"
+#include "aoplan/graph/search_space.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/replace_part.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_enumerator.hpp"
+#include "aoplan/repair/replace_part.hpp"
+#include "aoplan/search/tree_enumerator.hpp"
 #include "reference/random_model.hpp"
 #include "support/cli_fixture.hpp"
 #include "support/loaded.hpp"

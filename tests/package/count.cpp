@@ -4,8 +4,8 @@
 
 #include <iostream>
 
-#include <aoplan/feasibility.hpp>
-#include <aoplan/graph_counter.hpp>
+#include <aoplan/feasibility/feasibility.hpp>
+#include <aoplan/search/graph_counter.hpp>
 #include <aoplan/io/model_loader.hpp>
 
 int main(int argc, char** argv) {

@@ -49,7 +49,8 @@ endfunction()
 if(STEP STREQUAL "install")
   file(REMOVE_RECURSE "${WORK}")
   run(ignored "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
-  foreach(f bin/aoplan bin/aoplan-import include/aoplan/replace_part.hpp lib/libaoplan.a lib/libaoplan_import.a
+  foreach(f bin/aoplan bin/aoplan-import include/aoplan/aoplan.hpp include/aoplan/version.hpp
+            include/aoplan/repair/replace_part.hpp lib/libaoplan.a lib/libaoplan_import.a
             lib/cmake/aoplan/aoplanConfig.cmake lib/cmake/aoplan/aoplanConfigVersion.cmake
             lib/pkgconfig/aoplan.pc lib/pkgconfig/aoplan-import.pc share/aoplan/schemas/model.schema.json)
     if(NOT EXISTS "${prefix}/${f}")
@@ -63,9 +64,16 @@ if(STEP STREQUAL "install")
   set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
   run(pc_version pkg-config --modversion aoplan)
   expect_same("pkg-config's version and the package version" "${PACKAGE_VERSION}\n" "${pc_version}")
-  # Private headers stay private: every installed header is one of include/aoplan's.
+  file(STRINGS "${prefix}/include/aoplan/version.hpp" header_version REGEX "version = \"")
+  string(REGEX REPLACE ".*version = \"([^\"]*)\".*" "\\1\n" header_version "${header_version}")
+  expect_same("aoplan/version.hpp and the package version" "${PACKAGE_VERSION}\n" "${header_version}")
+  # Private headers stay private: every installed header is one of include/aoplan's, or the
+  # version header made by CMake.
   file(GLOB_RECURSE installed RELATIVE "${prefix}/include" "${prefix}/include/*")
   file(GLOB_RECURSE public RELATIVE "${SOURCE_DIR}/include" "${SOURCE_DIR}/include/*")
+  list(APPEND public aoplan/version.hpp)
+  list(SORT public)
+  list(SORT installed)
   expect_same("installed headers" "${public}" "${installed}")
 
 elseif(STEP STREQUAL "cmake")

@@ -43,9 +43,9 @@
 
 #include <gmpxx.h>
 
-#include "aoplan/model.hpp"
-#include "aoplan/part_set.hpp"
-#include "aoplan/requirement.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/model/part_set.hpp"
+#include "aoplan/model/requirement.hpp"
 
 namespace aoplan::reference {
 

@@ -45,7 +45,7 @@
 #include <string>
 #include <vector>
 
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 #include "reference/brute_force.hpp"
 
 namespace aoplan::reference {

@@ -1,7 +1,7 @@
 #pragma once
 // The integer functions of DESIGN §8's closed forms, exactly (GMP).
 
-#include "aoplan/tree_counter.hpp"
+#include "aoplan/search/tree_counter.hpp"
 
 namespace aoplan::testing {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "aoplan/feasibility.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
 #include "aoplan/io/model_loader.hpp"
 
 namespace aoplan::testing {

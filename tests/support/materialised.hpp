@@ -4,10 +4,10 @@
 
 #include <cstddef>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/goal_set.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_counter.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/goal_set.hpp"
+#include "aoplan/graph/search_space.hpp"
+#include "aoplan/search/tree_counter.hpp"
 
 namespace aoplan::testing {
 

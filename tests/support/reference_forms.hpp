@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "aoplan/plan.hpp"
+#include "aoplan/plans/plan.hpp"
 #include "reference/brute_force.hpp"
 
 namespace aoplan::testing {

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 
 namespace aoplan::import {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "aoplan/import/csv_matrix.hpp"
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 
 namespace aoplan::import {
 

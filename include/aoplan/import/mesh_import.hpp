@@ -10,7 +10,7 @@
 
 #include "aoplan/import/pose_file.hpp"
 #include "aoplan/import/triangle_mesh.hpp"
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 
 namespace aoplan::import {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 
 namespace aoplan::import {
 

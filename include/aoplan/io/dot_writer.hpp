@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/plan.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/plans/plan.hpp"
 
 namespace aoplan {
 

@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/cost_model.hpp"
-#include "aoplan/model.hpp"
-#include "aoplan/plan.hpp"
-#include "aoplan/tree_counter.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/plans/plan.hpp"
+#include "aoplan/search/tree_counter.hpp"
 
 namespace aoplan {
 

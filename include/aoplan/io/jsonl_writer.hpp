@@ -15,11 +15,11 @@
 #include <utility>
 #include <vector>
 
-#include "aoplan/and_or_graph.hpp"
-#include "aoplan/model.hpp"
-#include "aoplan/plan.hpp"
-#include "aoplan/replace_part.hpp"
-#include "aoplan/solution_tree.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/plans/plan.hpp"
+#include "aoplan/repair/replace_part.hpp"
+#include "aoplan/search/solution_tree.hpp"
 
 namespace aoplan {
 

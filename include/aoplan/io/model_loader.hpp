@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 
 namespace aoplan {
 

@@ -4,9 +4,9 @@
 
 #include <ostream>
 
-#include "aoplan/cost_model.hpp"
-#include "aoplan/model.hpp"
-#include "aoplan/plan.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/plans/plan.hpp"
 
 namespace aoplan {
 

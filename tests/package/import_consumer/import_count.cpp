@@ -5,8 +5,8 @@
 
 #include <iostream>
 
-#include <aoplan/feasibility.hpp>
-#include <aoplan/graph_counter.hpp>
+#include <aoplan/feasibility/feasibility.hpp>
+#include <aoplan/search/graph_counter.hpp>
 #include <aoplan/import/csv_matrix.hpp>
 #include <aoplan/import/interference_matrices.hpp>
 

@@ -1,0 +1,42 @@
+#pragma once
+// An AND/OR graph seen through a goal set: which nodes are goals, and which nodes have at
+// least one solution tree (SOLVE-ASSEMBLY returns a non-empty list). Both are memoised per
+// node and shared by the searches (enumeration, counting, diagnosis) that run over it.
+
+#include <cstdint>
+#include <vector>
+
+#include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/graph/goal_set.hpp"
+
+namespace aoplan {
+
+class SearchSpace {
+public:
+    SearchSpace(AndOrGraph& graph, const GoalSet& goals) : graph_(graph), goals_(goals) {}
+
+    [[nodiscard]] AndOrGraph& graph() { return graph_; }
+    [[nodiscard]] const AndOrGraph& graph() const { return graph_; }
+
+    // A tree must end at n (GoalSet::is_goal).
+    [[nodiscard]] bool is_goal(NodeId n);
+    // A tree may end at n or go on through it (GoalSet::may_stop of a node that is no goal).
+    [[nodiscard]] bool may_stop(NodeId n);
+    // Has a solution tree. Goal nodes are never expanded.
+    [[nodiscard]] bool solvable(NodeId n);
+    // The hyperarcs of a non-goal node (optional goals included) whose two halves are both
+    // solvable.
+    [[nodiscard]] std::vector<std::size_t> solvable_arcs(NodeId n);
+
+private:
+    enum : std::uint8_t { unknown = 0, no = 1, yes = 2 };
+    std::uint8_t& slot(std::vector<std::uint8_t>& memo, NodeId n);
+
+    AndOrGraph& graph_;
+    const GoalSet& goals_;
+    std::vector<std::uint8_t> goal_;
+    std::vector<std::uint8_t> may_stop_;
+    std::vector<std::uint8_t> solvable_;
+};
+
+}  // namespace aoplan

@@ -1,0 +1,61 @@
+#pragma once
+// What `aoplan count` prints, without materialising the graph (DESIGN §7): one pass from the
+// whole product that visits each node's splits once, keeps per node only its two counts (trees
+// and sequences: for full plans every tree of a node has |node| - 1 tasks, so sequences are one
+// term), and never stores a hyperarc. Counts are exact: 128-bit integers while they fit, GMP
+// beyond (the pass is then run again with GMP).
+//
+// The split generator, the threads and the limits come from feasibility.graph_settings(); a
+// limit throws LimitExceeded. The counts do not depend on the number of threads. Before the pass, when a memory limit is set, the whole product's tasks are
+// counted (up to what the memory would allow): a product whose graph cannot fit is refused
+// with an estimate instead of running out of memory (the complete product of 30 parts).
+
+#include <cstddef>
+
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/feasibility/pieces.hpp"
+#include "aoplan/search/plan_counts.hpp"
+
+namespace aoplan {
+
+struct GraphCounts {
+    std::size_t nodes = 0;
+    std::size_t hyperarcs = 0;
+    Count trees;
+    Count sequences;
+};
+
+// Nodes and hyperarcs of the full graph of the whole product in `mode`, and the trees and
+// sequences of its full plans (goal nodes: single parts), as AndOrGraph, SearchSpace and
+// TreeCounter would give them.
+[[nodiscard]] GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode);
+
+// The same over the pieces of a bench (connected subassemblies that partition the product,
+// else std::invalid_argument): nodes are unions of pieces, goals the pieces themselves, and
+// every tree of a node of k pieces has k - 1 tasks. What AndOrGraph, PieceGoals and
+// TreeCounter would give for the reassembly of those pieces (one thread, no memory estimate).
+[[nodiscard]] GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces);
+
+// Bytes per node of the counting pass, for estimates (AndOrGraph's own: and_or_graph.hpp).
+inline constexpr std::size_t counted_node_bytes = 64;     // count_full_graph
+
+// A lower bound on the size of the full graph: the whole product's tasks, counted up to `cap`.
+struct SizeEstimate {
+    std::size_t root_tasks = 0;  // counted, at most cap
+    bool capped = false;         // there are more
+    [[nodiscard]] std::size_t nodes_at_least() const { return 1 + 2 * root_tasks; }
+};
+[[nodiscard]] SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap);
+
+// The number k of parts that can each come off alone whatever else has come off: leaves of a
+// spanning tree of the contacts, fastened to nothing, not the fixture, each free of every other
+// part along some direction, in a model without gravity, unstable sets or task annotations.
+// Every set of them can be removed, so the full graph has at least 2^k nodes. 0 when the
+// rules do not allow the argument.
+[[nodiscard]] std::size_t loose_parts(const Feasibility& feasibility);
+
+// Throws LimitExceeded (memory) when the graph cannot fit the settings' memory limit at
+// `node_bytes` per node and `arc_bytes` per hyperarc; does nothing without a memory limit.
+void check_memory_estimate(const Feasibility& feasibility, Mode mode, std::size_t node_bytes, std::size_t arc_bytes);
+
+}  // namespace aoplan

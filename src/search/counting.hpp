@@ -1,0 +1,69 @@
+#pragma once
+// What the counting passes over the full graph share (src/search/graph_counter.cpp, one thread;
+// src/search/parallel_counter.cpp, several): the interleaving counts and the split graph of the
+// whole product (the two kinds of exact numbers are in search/numbers.hpp). Internal to the
+// library.
+
+#include <cstdint>
+#include <type_traits>
+#include <unordered_set>
+#include <vector>
+
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/search/tree_counter.hpp"
+#include "feasibility/split_algorithms.hpp"
+#include "feasibility/task_test.hpp"
+#include "search/numbers.hpp"
+
+namespace aoplan::detail {
+
+// C(a + b, a), the interleavings of a and b tasks: a table for products of up to 124 parts,
+// computed beyond with GMP; with 128-bit numbers a value that does not fit throws Overflow.
+template <class Numbers>
+class Interleavings {
+    using Number = typename Numbers::Number;
+
+public:
+    explicit Interleavings(std::size_t parts) {
+        const std::size_t size = parts <= 124 ? parts : 0;
+        width_ = size + 1;
+        table_.resize(width_ * width_);
+        // With 128-bit numbers, 0 marks a value that does not fit.
+        for (std::size_t a = 0; a <= size; ++a)
+            for (std::size_t b = 0; a + b <= size; ++b) table_[a * width_ + b] = Numbers::binomial(a + b, a);
+    }
+    [[nodiscard]] Number operator()(std::size_t a, std::size_t b) const {
+        if (a + b < width_) {
+            const Number& c = table_[a * width_ + b];
+            if constexpr (std::is_same_v<Number, Wide>)
+                if (c == 0) throw Overflow{};
+            return c;
+        }
+        if constexpr (std::is_same_v<Number, Wide>) throw Overflow{};
+        else return Numbers::binomial(a + b, a);
+    }
+
+private:
+    std::vector<Number> table_;
+    std::size_t width_ = 0;
+};
+
+template <class Set>
+SplitGraph<Set> split_graph(const Feasibility& f) {
+    SplitGraph<Set> g;
+    for (PartIndex i = 0; i < f.part_count(); ++i) {
+        if constexpr (std::is_same_v<Set, Word>) {
+            g.neighbors.push_back(to_word(f.neighbors(i)));
+            g.piece.push_back(Word{1} << i);
+        } else if constexpr (std::is_same_v<Set, Bits4>) {
+            g.neighbors.push_back(to_bits<4>(f.neighbors(i)));
+            g.piece.push_back(to_bits<4>(PartSet::single(i)));
+        } else {
+            g.neighbors.push_back(f.neighbors(i));
+            g.piece.push_back(PartSet::single(i));
+        }
+    }
+    return g;
+}
+
+}  // namespace aoplan::detail
