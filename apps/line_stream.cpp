@@ -42,16 +42,11 @@ void LineStream::flush() {
     write_out();
 }
 
-bool LineStream::good() {
-    std::lock_guard lock(mutex_);
-    return !failed_;
-}
-
 void LineStream::write_out() {
     if (!buffer_.empty()) out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
     out_.flush();
     buffer_.clear();
-    failed_ = failed_ || !out_;
+    if (!out_) failed_.store(true, std::memory_order_relaxed);
 }
 
 void LineStream::flush_periodically(const std::stop_token& stop) {

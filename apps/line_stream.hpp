@@ -6,6 +6,7 @@
 // when standard output is a terminal, and when the stream ends, also when an error unwinds it,
 // so that partial output comes before the error message.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -47,7 +48,8 @@ public:
     void flush();
 
     // False once a write failed (a full disk, a reader that is gone): what follows is lost.
-    [[nodiscard]] bool good();
+    // Asked before every line, so it reads an atomic flag instead of taking the lock.
+    [[nodiscard]] bool good() const { return !failed_.load(std::memory_order_relaxed); }
 
 private:
     void write_out();  // with mutex_ held
@@ -58,7 +60,7 @@ private:
     std::mutex mutex_;
     std::condition_variable_any wake_;
     std::string buffer_;
-    bool failed_ = false;
+    std::atomic<bool> failed_ = false;  // written with mutex_ held
     std::jthread flusher_;  // last: started when the rest is ready
 };
 

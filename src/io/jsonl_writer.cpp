@@ -1,6 +1,7 @@
 #include "aoplan/io/jsonl_writer.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
 
@@ -192,48 +193,65 @@ TreeJsonlWriter::TreeJsonlWriter(const JsonlWriter& writer, const AndOrGraph& gr
     prefix_ = std::string("{\"mode\":\"") + to_string(graph.mode()) + "\",\"tasks\":[";
 }
 
-void TreeJsonlWriter::append_task(std::string& out, std::size_t arc) {
-    if (arc < where_.size() && where_[arc].second != 0) {
-        out.append(tasks_, where_[arc].first, where_[arc].second);
-        return;
-    }
+bool TreeJsonlWriter::cache(std::size_t arc) {
+    if (arc < where_.size() && where_[arc].second != 0) return true;
+    if (tasks_.size() >= cache_bytes_) return false;
     const Hyperarc& h = graph_.hyperarc(arc);
     const TaskStep step{graph_.parts(h.parent),
                         graph_.feasibility().details(graph_.parts(h.first), graph_.parts(h.second), graph_.mode())};
-    if (tasks_.size() >= cache_bytes_) {
-        writer_.append_task(out, step);
-        return;
-    }
     const std::size_t start = tasks_.size();
     writer_.append_task(tasks_, step);
     if (where_.size() <= arc) where_.resize(arc + 1, {0, 0});
     where_[arc] = {start, tasks_.size() - start};
-    out.append(tasks_, start, tasks_.size() - start);
+    return true;
+}
+
+void TreeJsonlWriter::append_task(std::string& out, std::size_t arc) {
+    if (cache(arc)) {
+        out.append(tasks_, where_[arc].first, where_[arc].second);
+        return;
+    }
+    const Hyperarc& h = graph_.hyperarc(arc);
+    writer_.append_task(out, TaskStep{graph_.parts(h.parent), graph_.feasibility().details(graph_.parts(h.first),
+                                                                                           graph_.parts(h.second), graph_.mode())});
+}
+
+// The order of SolutionTree::task_order, walked without its allocations: preorder (vertex,
+// first, second) in disassembly; in assembly the reverse of the preorder (vertex, second, first),
+// which is the postorder (first, second, vertex).
+void TreeJsonlWriter::collect_arcs(const SolutionTree& tree, std::size_t k) {
+    const SolutionTree::Vertex& v = tree.vertices[k];
+    if (v.arc == SolutionTree::tip) return;
+    const bool disassembly = graph_.mode() == Mode::disassembly;
+    if (disassembly) arcs_.push_back(v.arc);
+    collect_arcs(tree, static_cast<std::size_t>(v.first));
+    collect_arcs(tree, static_cast<std::size_t>(v.second));
+    if (!disassembly) arcs_.push_back(v.arc);
 }
 
 void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
-    // The order of SolutionTree::task_order, without its allocations: preorder in disassembly,
-    // postorder in assembly (reversed "root, second, first" preorder).
-    const auto& v = tree.vertices;
-    order_.clear();
-    if (graph_.mode() == Mode::disassembly) {
-        for (std::size_t k = 0; k < v.size(); ++k)
-            if (v[k].arc != SolutionTree::tip) order_.push_back(k);
-    } else if (!v.empty()) {
-        stack_.assign(1, 0);
-        while (!stack_.empty()) {
-            const std::size_t k = stack_.back();
-            stack_.pop_back();
-            if (v[k].arc == SolutionTree::tip) continue;
-            order_.push_back(k);
-            stack_.push_back(static_cast<std::size_t>(v[k].first));
-            stack_.push_back(static_cast<std::size_t>(v[k].second));
+    arcs_.clear();
+    if (!tree.vertices.empty()) collect_arcs(tree, 0);
+    // Kept texts are copied in one go: the line's length first, then one resize.
+    std::size_t bytes = arcs_.empty() ? 0 : arcs_.size() - 1;
+    for (const std::size_t arc : arcs_) {
+        if (!cache(arc)) {  // past the cache: written one by one
+            for (std::size_t k = 0; k < arcs_.size(); ++k) {
+                if (k) out += ',';
+                append_task(out, arcs_[k]);
+            }
+            return;
         }
-        std::reverse(order_.begin(), order_.end());
+        bytes += where_[arc].second;
     }
-    for (std::size_t k = 0; k < order_.size(); ++k) {
-        if (k) out += ',';
-        append_task(out, v[order_[k]].arc);
+    std::size_t at = out.size();
+    out.resize(at + bytes);
+    char* to = out.data() + at;
+    for (std::size_t k = 0; k < arcs_.size(); ++k) {
+        if (k) *to++ = ',';
+        const auto [from, length] = where_[arcs_[k]];
+        std::memcpy(to, tasks_.data() + from, length);
+        to += length;
     }
 }
 

@@ -3,6 +3,8 @@
 
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +70,31 @@ TEST(TreeEnumerator, TreeStructureIsPreorderWithValidOrders) {
         EXPECT_EQ(t->task_order(Mode::disassembly).front(), 0u);
     }
     EXPECT_EQ(n, 42u);  // Catalan(5)
+}
+
+// next(SolutionTree&) reuses the caller's tree and the enumerator's cursors; a moved enumerator
+// goes on where it was, and the one moved from starts again. Against next() of a fresh one.
+TEST(TreeEnumerator, ReusedTreeAndMovedEnumeratorGiveTheSameSequence) {
+    const testing::Loaded p(testing::complete_product(6));
+    AndOrGraph graph(p.feasibility, Mode::assembly);
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    std::vector<std::string> expected;
+    {
+        TreeEnumerator fresh(space, graph.root());
+        while (auto t = fresh.next()) expected.push_back(canonical(*t, graph));
+    }
+    ASSERT_EQ(expected.size(), 945u);  // 9!!
+    TreeEnumerator first(space, graph.root());
+    SolutionTree tree;
+    std::vector<std::string> seen;
+    for (int k = 0; k < 100 && first.next(tree); ++k) seen.push_back(canonical(tree, graph));
+    TreeEnumerator moved(std::move(first));
+    while (moved.next(tree)) seen.push_back(canonical(tree, graph));
+    EXPECT_EQ(seen, expected);
+    EXPECT_FALSE(moved.next(tree));
+    ASSERT_TRUE(first.next(tree));  // NOLINT(bugprone-use-after-move): moved from, it starts again
+    EXPECT_EQ(canonical(tree, graph), expected.front());
 }
 
 TEST(TreeEnumerator, NoTreeWhenTheRootIsUnsolvable) {

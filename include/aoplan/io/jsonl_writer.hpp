@@ -75,6 +75,8 @@ public:
 
 private:
     void append_task(std::string& out, std::size_t arc);
+    bool cache(std::size_t arc);  // false if its text is not kept (the cache is full)
+    void collect_arcs(const SolutionTree& tree, std::size_t k);  // into arcs_, in task order
 
     const JsonlWriter& writer_;
     const AndOrGraph& graph_;
@@ -84,8 +86,7 @@ private:
     // not written yet.
     std::string tasks_;
     std::vector<std::pair<std::size_t, std::size_t>> where_;
-    std::vector<std::size_t> stack_;  // postorder walk
-    std::vector<std::size_t> order_;
+    std::vector<std::size_t> arcs_;  // the tasks of the current tree
 };
 
 // Repair plans of one ReplacePart's stream, as its next_plan_parts gives them: the line of the
