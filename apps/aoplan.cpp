@@ -350,12 +350,9 @@ int run_count(const Options& o) {
                                  counts.nodes, counts.hyperarcs, counts.trees.get_str(), counts.sequences.get_str());
     }
     if (counts.trees == 0) {
-        // The diagnosis expands the graph lazily, from the root down to the dead ends.
-        AndOrGraph graph(l.feasibility, o.parsed_mode());
-        SinglePartGoals goals;
-        SearchSpace space(graph, goals);
+        // The counting pass found the dead ends; only their splits are looked at again.
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
-                                 explain_no_solution(space, graph.root()));
+                                 explain_dead_ends(l.feasibility, o.parsed_mode(), counts.dead_ends));
         return no_plan;
     }
     return 0;

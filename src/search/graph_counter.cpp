@@ -39,6 +39,7 @@ public:
         return {next, true};
     }
     void erase(Word w) { slots_[w] = none; }
+    [[nodiscard]] std::uint32_t find(Word w) const { return slots_[w]; }  // of a set inserted
 
 private:
     static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -58,6 +59,7 @@ public:
         return {next, true};
     }
     void erase(Word) {}  // only before giving up: the table is dropped
+    [[nodiscard]] std::uint32_t find(Word w) const { return values_[slot(w)]; }  // of a set inserted
 
 private:
     // Fibonacci hashing: the slot is the top bits of the product, which depend on every bit of
@@ -95,6 +97,7 @@ public:
         return {it->second, inserted};
     }
     void erase(const Set& s) { map_.erase(s); }
+    [[nodiscard]] std::uint32_t find(const Set& s) const { return map_.at(s); }  // of a set inserted
 
 private:
     std::unordered_map<Set, std::uint32_t, Hash> map_;
@@ -125,7 +128,9 @@ public:
         const std::uint32_t r = intern(root);
         root_ = r;
         tally(r, 0);
-        return {parts_.size(), hyperarcs_, Numbers::to_count(trees_[r]), Numbers::to_count(sequences_[r])};
+        GraphCounts out{parts_.size(), hyperarcs_, Numbers::to_count(trees_[r]), Numbers::to_count(sequences_[r]), {}};
+        if (Numbers::zero(trees_[r])) out.dead_ends = dead_ends(r);
+        return out;
     }
 
 private:
@@ -149,6 +154,40 @@ private:
         }
     }
 
+    // The dead ends nearest the root, one along each of its tasks (their tasks are still in
+    // buffers_[0]), by the links tally() left: each node without a tree points to the child
+    // without a tree that is nearest a dead end.
+    std::vector<PartSet> dead_ends(std::uint32_t root) const {
+        auto end_of = [&](std::uint32_t id) {
+            while (link_[id] != no_link) id = link_[id];
+            return id;
+        };
+        std::vector<std::uint32_t> ends;
+        if (link_[root] == no_link) {
+            ends.push_back(root);
+        } else {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // (distance, dead end)
+            for (const auto& [a, b] : buffers_[0]) {
+                const std::uint32_t ia = find(a), ib = find(b);
+                std::uint32_t via = Numbers::zero(trees_[ia]) ? ia : ib;
+                if (Numbers::zero(trees_[ia]) && Numbers::zero(trees_[ib]) && distance_[ib] < distance_[ia]) via = ib;
+                found.emplace_back(distance_[via], end_of(via));
+            }
+            std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+            for (const auto& f : found)
+                if (std::find(ends.begin(), ends.end(), f.second) == ends.end()) ends.push_back(f.second);
+        }
+        if (ends.size() > GraphCounts::max_dead_ends) ends.resize(GraphCounts::max_dead_ends);
+        std::vector<PartSet> out;
+        for (const std::uint32_t id : ends) out.push_back(to_part_set(parts_[id]));
+        return out;
+    }
+    std::uint32_t find(const Set& s) const { return table_.find(s); }
+    static PartSet to_part_set(const Set& s) {
+        if constexpr (std::is_same_v<Set, PartSet>) return s;
+        else return detail::to_part_set(s);
+    }
+
     std::uint32_t intern(const Set& s) {
         const std::uint32_t next = static_cast<std::uint32_t>(parts_.size());
         auto [id, inserted] = table_.insert(s, next);
@@ -163,6 +202,8 @@ private:
             trees_.emplace_back();
             sequences_.emplace_back();
             done_.push_back(0);
+            link_.push_back(no_link);
+            distance_.push_back(0);
         }
         return id;
     }
@@ -187,19 +228,38 @@ private:
         detail::splits(graph_, algorithm_, s, emit, id != root_);  // below the root, halves of splits
         hyperarcs_ += tasks.size();
         Number trees{}, sequences{};
+        // For the diagnosis, should this node have no tree: the child without a tree nearest a
+        // dead end (a node with no task at all is one).
+        std::uint32_t nearest = no_link;
+        std::uint32_t distance = std::numeric_limits<std::uint32_t>::max();
+        auto no_tree = [&](std::uint32_t child) {
+            if (distance_[child] < distance) {
+                distance = distance_[child];
+                nearest = child;
+            }
+        };
         for (const auto& [a, b] : tasks) {
             const std::uint32_t ia = intern(a);
             const std::uint32_t ib = intern(b);
             tally(ia, depth + 1);
             if (Numbers::zero(trees_[ia])) {
                 tally(ib, depth + 1);
+                no_tree(ia);
+                if (Numbers::zero(trees_[ib])) no_tree(ib);
                 continue;
             }
             tally(ib, depth + 1);
-            if (Numbers::zero(trees_[ib])) continue;
+            if (Numbers::zero(trees_[ib])) {
+                no_tree(ib);
+                continue;
+            }
             Numbers::add_product(trees, trees_[ia], trees_[ib]);
             const Number c = interleavings_(detail::count(a & leaders_) - 1, detail::count(b & leaders_) - 1);
             Numbers::add_product(sequences, sequences_[ia], sequences_[ib], c, scratch_);
+        }
+        if (Numbers::zero(trees) && nearest != no_link) {
+            link_[id] = nearest;
+            distance_[id] = distance + 1;
         }
         trees_[id] = std::move(trees);
         sequences_[id] = std::move(sequences);
@@ -218,6 +278,9 @@ private:
     std::vector<Number> trees_;
     std::vector<Number> sequences_;
     std::vector<std::uint8_t> done_;
+    static constexpr std::uint32_t no_link = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> link_;      // [node] without a tree: its child on the way to a dead end
+    std::vector<std::uint32_t> distance_;  // [node] without a tree: tasks from it to that dead end
     std::vector<std::vector<std::pair<Set, Set>>> buffers_;  // [depth]; sized once, never moved
     Number scratch_{};
     std::size_t hyperarcs_ = 0;
@@ -290,7 +353,7 @@ GraphCounts count_graph(const Feasibility& feasibility, Mode mode, const Pieces*
 
 GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
     const std::size_t n = feasibility.part_count();
-    if (n == 0) return {1, 0, 0, 0};
+    if (n == 0) return {1, 0, 0, 0, {}};
     check_memory_estimate(feasibility, mode, counted_node_bytes, 0);
     if (feasibility.graph_settings().threads > 1)
         return detail::count_full_graph_in_parallel(feasibility, mode, feasibility.graph_settings().threads);
@@ -301,7 +364,7 @@ GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const 
     for (const PartSet& p : pieces.all())
         if (p.size() > 1 && !feasibility.connected(p))
             throw std::invalid_argument("count_pieces_graph: a piece is not connected");
-    if (pieces.all().size() == 1) return {1, 0, 1, 1};
+    if (pieces.all().size() == 1) return {1, 0, 1, 1, {}};
     return count_graph(feasibility, mode, &pieces, false);
 }
 

@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <algorithm>
 #include <deque>
+#include <limits>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -36,26 +38,34 @@ enum : std::uint8_t { unclaimed = 0, claimed = 1, finished = 2 };
 
 // Where a node's state and counts live. The counts are written by the claimer before it
 // stores `finished` (release) and read by others after they load it (acquire).
-template <class Number>
+// `link` and `distance`, for the diagnosis of a node without a tree (GraphCounts::dead_ends):
+// its child without a tree nearest a dead end (none: the empty set) and the tasks to that end.
+template <class Set, class Number>
 struct Slot {
     std::atomic<std::uint8_t>* state = nullptr;
     Number* trees = nullptr;
     Number* sequences = nullptr;
+    Set* link = nullptr;
+    std::uint32_t* distance = nullptr;
 };
 
 // Products of up to 20 parts: a slot for every subset, claimed by a compare-and-swap. The
 // counts are arrays that are not initialised (pages the pass never touches cost nothing).
 template <class Number>
 class DenseNodes {
+    using Slot = detail::Slot<Word, Number>;
+
 public:
     static constexpr bool hashed = false;
     explicit DenseNodes(std::size_t parts)
         : states_(new std::atomic<std::uint8_t>[std::size_t{1} << parts]),
           trees_(new Number[std::size_t{1} << parts]),
-          sequences_(new Number[std::size_t{1} << parts]) {}
-    std::pair<Slot<Number>, bool> acquire(Word w) {
+          sequences_(new Number[std::size_t{1} << parts]),
+          links_(new Word[std::size_t{1} << parts]),
+          distances_(new std::uint32_t[std::size_t{1} << parts]) {}
+    std::pair<Slot, bool> acquire(Word w) {
         std::atomic<std::uint8_t>& state = states_[w];
-        const Slot<Number> slot{&state, &trees_[w], &sequences_[w]};
+        const Slot slot{&state, &trees_[w], &sequences_[w], &links_[w], &distances_[w]};
         std::uint8_t expected = unclaimed;
         if (state.load(std::memory_order_acquire) != unclaimed ||
             !state.compare_exchange_strong(expected, claimed, std::memory_order_acq_rel))
@@ -69,6 +79,8 @@ private:
     std::unique_ptr<std::atomic<std::uint8_t>[]> states_;
     std::unique_ptr<Number[]> trees_;
     std::unique_ptr<Number[]> sequences_;
+    std::unique_ptr<Word[]> links_;
+    std::unique_ptr<std::uint32_t[]> distances_;
     std::atomic<std::size_t> nodes_{0};
 };
 
@@ -88,11 +100,13 @@ inline std::uint64_t hash_of(const PartSet& s) { return mixed(std::hash<PartSet>
 // entry holds the key and its record's address, so a lookup touches one entry and one record.
 template <class Set, class Number>
 class ShardedNodes {
+    using Slot = detail::Slot<Set, Number>;
+
 public:
     ShardedNodes() : shards_(new Shard[shard_count]) {}
     static constexpr bool hashed = true;  // a worker may remember what it looked up
-    std::pair<Slot<Number>, bool> acquire(const Set& s) { return acquire(s, hash_of(s)); }
-    std::pair<Slot<Number>, bool> acquire(const Set& s, std::uint64_t h) {
+    std::pair<Slot, bool> acquire(const Set& s) { return acquire(s, hash_of(s)); }
+    std::pair<Slot, bool> acquire(const Set& s, std::uint64_t h) {
         Shard& shard = shards_[h >> (64 - shard_bits)];
         const std::lock_guard lock(shard.mutex);
         if (2 * (shard.used + 1) > shard.entries.size()) grow(shard);
@@ -115,6 +129,8 @@ private:
         std::atomic<std::uint8_t> state{unclaimed};
         Number trees{};
         Number sequences{};
+        Set link{};
+        std::uint32_t distance = 0;
     };
     struct Entry {
         Set key{};
@@ -126,7 +142,7 @@ private:
         std::size_t used = 0;
         std::deque<Record> records;
     };
-    static Slot<Number> slot(Record& r) { return {&r.state, &r.trees, &r.sequences}; }
+    static Slot slot(Record& r) { return {&r.state, &r.trees, &r.sequences, &r.link, &r.distance}; }
     static std::size_t place(const Shard& shard, const Set& s, std::uint64_t h) {
         const std::size_t mask = shard.entries.size() - 1;
         std::size_t i = static_cast<std::size_t>(h) & mask;
@@ -148,6 +164,7 @@ struct Aborted {};  // another thread failed: unwind quietly
 template <class Set, class Nodes, class Numbers>
 class ParallelPass {
     using Number = typename Numbers::Number;
+    using Slot = detail::Slot<Set, Number>;
 
 public:
     template <class... Args>
@@ -163,7 +180,7 @@ public:
           started_(std::chrono::steady_clock::now()) {}
 
     GraphCounts run(const Set& root) {
-        const Slot<Number> slot = nodes_.acquire(root).first;
+        const Slot slot = nodes_.acquire(root).first;
         std::vector<std::unique_ptr<Worker>> workers;
         for (std::size_t t = 0; t < threads_; ++t) workers.push_back(std::make_unique<Worker>(*this, t));
         {
@@ -178,7 +195,9 @@ public:
             guarded([&] { workers[0]->compute(root, slot); });
         }
         if (error_) std::rethrow_exception(error_);
-        return {nodes_.nodes(), hyperarcs_.load(), Numbers::to_count(*slot.trees), Numbers::to_count(*slot.sequences)};
+        GraphCounts out{nodes_.nodes(), hyperarcs_.load(), Numbers::to_count(*slot.trees), Numbers::to_count(*slot.sequences), {}};
+        if (Numbers::zero(*slot.trees)) out.dead_ends = dead_ends(root, slot, workers[0]->tasks_of(root));
+        return out;
     }
 
 private:
@@ -196,7 +215,7 @@ private:
 
     struct Task {
         Set first, second;
-        Slot<Number> a, b;
+        Slot a, b;
     };
 
     class Worker {
@@ -209,9 +228,11 @@ private:
               next_progress_(pass.started_ + std::chrono::seconds(1)) {}
 
         // Counts a node this thread has claimed.
-        void compute(const Set& s, const Slot<Number>& slot) {
+        void compute(const Set& s, const Slot& slot) {
             const std::size_t size = count(s);
             if (size == 1) {
+                *slot.link = Set{};
+                *slot.distance = 0;
                 Numbers::one(*slot.trees);
                 Numbers::one(*slot.sequences);
                 slot.state->store(finished, std::memory_order_release);
@@ -230,19 +251,31 @@ private:
                 finish(t.second, t.b);
             }
             Number trees{}, sequences{};
+            Set nearest{};
+            std::uint32_t distance = std::numeric_limits<std::uint32_t>::max();
             for (const Task& t : tasks) {
-                if (Numbers::zero(*t.a.trees) || Numbers::zero(*t.b.trees)) continue;
+                if (Numbers::zero(*t.a.trees) || Numbers::zero(*t.b.trees)) {
+                    for (const auto& [half, at] : {std::pair{&t.first, &t.a}, std::pair{&t.second, &t.b}})
+                        if (Numbers::zero(*at->trees) && *at->distance < distance) {
+                            distance = *at->distance;
+                            nearest = *half;
+                        }
+                    continue;
+                }
                 Numbers::add_product(trees, *t.a.trees, *t.b.trees);
                 const Number c = pass_.interleavings_(count(t.first) - 1, count(t.second) - 1);
                 Numbers::add_product(sequences, *t.a.sequences, *t.b.sequences, c, scratch_);
             }
+            *slot.link = Numbers::zero(trees) ? nearest : Set{};
+            *slot.distance = Numbers::zero(trees) && !(nearest == Set{}) ? distance + 1 : 0;
             *slot.trees = std::move(trees);
             *slot.sequences = std::move(sequences);
             slot.state->store(finished, std::memory_order_release);
         }
+        const std::vector<Task>& tasks_of(const Set& s) const { return buffers_[count(s)]; }
 
         // Helps with a node another thread has claimed, then waits until it is finished.
-        void help(const Set& s, const Slot<Number>& slot) {
+        void help(const Set& s, const Slot& slot) {
             if (slot.state->load(std::memory_order_acquire) == finished) return;
             std::vector<Task>& tasks = buffers_[count(s)];
             collect(s, tasks);
@@ -252,7 +285,7 @@ private:
             for (std::size_t k = 0; k < n; ++k) {
                 const Task& t = tasks[(start + k) % n];
                 for (const Set* half : {&t.first, &t.second}) {
-                    const Slot<Number> h = claim(*half);
+                    const Slot h = claim(*half);
                     if (h.state->load(std::memory_order_acquire) != finished) help(*half, h);
                 }
             }
@@ -263,7 +296,7 @@ private:
         }
 
     private:
-        Slot<Number> claim(const Set& s) {
+        Slot claim(const Set& s) {
             auto [slot, mine] = acquire(s);
             if (mine) {
                 if (pass_.settings_.max_nodes != 0 && pass_.nodes_.nodes() > pass_.settings_.max_nodes)
@@ -274,7 +307,7 @@ private:
         }
         // Small nodes are looked up again and again, by both threads: a private direct-mapped
         // memory of the last lookups saves taking a shard's lock (slots never move).
-        std::pair<Slot<Number>, bool> acquire(const Set& s) {
+        std::pair<Slot, bool> acquire(const Set& s) {
             if constexpr (Nodes::hashed) {
                 const std::uint64_t h = hash_of(s);
                 Remembered& r = remembered_[static_cast<std::size_t>(h) & (remembered_.size() - 1)];
@@ -287,7 +320,7 @@ private:
                 return pass_.nodes_.acquire(s);
             }
         }
-        void finish(const Set& s, const Slot<Number>& slot) {
+        void finish(const Set& s, const Slot& slot) {
             if (slot.state->load(std::memory_order_acquire) != finished) help(s, slot);
         }
         void collect(const Set& s, std::vector<Task>& tasks) {
@@ -326,7 +359,7 @@ private:
 
         struct Remembered {
             Set key{};
-            Slot<Number> slot;  // no state: empty
+            Slot slot;  // no state: empty
         };
         ParallelPass& pass_;
         std::size_t id_;
@@ -337,6 +370,36 @@ private:
         std::size_t polls_ = 0;
         std::chrono::steady_clock::time_point next_progress_;
     };
+
+    // As the one-thread pass: one dead end along each task of the root (the calling thread
+    // counted the root, so its buffer holds the root's tasks), nearest first.
+    std::vector<PartSet> dead_ends(const Set& root, const Slot& root_slot, const std::vector<Task>& root_tasks) {
+        auto end_of = [&](Set s) {
+            for (Slot at = nodes_.acquire(s).first; !(*at.link == Set{}); at = nodes_.acquire(s).first) s = *at.link;
+            return s;
+        };
+        std::vector<Set> ends;
+        if (*root_slot.link == Set{}) {
+            ends.push_back(root);
+        } else {
+            std::vector<std::pair<std::uint32_t, Set>> found;  // (distance, dead end)
+            for (const Task& t : root_tasks) {
+                const bool a = Numbers::zero(*t.a.trees), b = Numbers::zero(*t.b.trees);
+                const bool via_b = !a || (b && *t.b.distance < *t.a.distance);
+                found.emplace_back(via_b ? *t.b.distance : *t.a.distance, end_of(via_b ? t.second : t.first));
+            }
+            std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+            for (const auto& f : found)
+                if (std::find(ends.begin(), ends.end(), f.second) == ends.end()) ends.push_back(f.second);
+        }
+        if (ends.size() > GraphCounts::max_dead_ends) ends.resize(GraphCounts::max_dead_ends);
+        std::vector<PartSet> out;
+        for (const Set& e : ends) {
+            if constexpr (std::is_same_v<Set, PartSet>) out.push_back(e);
+            else out.push_back(to_part_set(e));
+        }
+        return out;
+    }
 
     const Feasibility& feasibility_;
     Mode mode_;

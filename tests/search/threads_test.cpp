@@ -5,7 +5,10 @@
 // GMP fall-back; and the limits stop a parallel pass as they stop one.
 
 #include <atomic>
+#include <algorithm>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,6 +88,64 @@ TEST(Threads, CountsOfRandomProductsAgreeWithTheReference) {
     EXPECT_GT(with_plans, testing::scaled(240) / 2);
 }
 
+// Where there is no plan, the pass names dead ends (GraphCounts::dead_ends): each a
+// subassembly of the graph with no task at all, reached from the whole product through
+// subassemblies without a tree, the first one as near the whole product as any dead end is;
+// checked by a breadth-first walk of the lazily built graph and its SearchSpace, which share no
+// code with the passes, for 1 to 3 threads.
+TEST(Threads, DeadEndsOfProductsWithoutAPlanAreTheNearest) {
+    std::size_t checked = 0;
+    for (std::uint64_t seed = 0; seed < testing::scaled(240); ++seed) {
+        ref::RandomModelOptions options;
+        if (seed % 3 == 2) {
+            options.min_parts = 9;
+            options.max_parts = 12;
+        }
+        const std::string text = ref::random_model_json(seed, options);
+        Loaded p(text);
+        for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+            SCOPED_TRACE(::testing::Message() << "seed " << seed << " " << to_string(mode) << "\n" << text);
+            p.feasibility.set_graph_settings({});
+            AndOrGraph graph(p.feasibility, mode);
+            SinglePartGoals goals;
+            SearchSpace space(graph, goals);
+            if (space.solvable(graph.root())) continue;
+            // Tasks from the root to every subassembly without a tree, through such subassemblies.
+            std::map<NodeId, std::size_t> distance{{graph.root(), 0}};
+            std::vector<NodeId> queue{graph.root()};
+            std::size_t nearest = SIZE_MAX;
+            for (std::size_t k = 0; k < queue.size(); ++k) {
+                const NodeId n = queue[k];
+                const ArcRange arcs = graph.hyperarcs(n);
+                if (arcs.begin == arcs.end) nearest = std::min(nearest, distance[n]);
+                for (std::size_t a = arcs.begin; a < arcs.end; ++a)
+                    for (NodeId c : {graph.hyperarc(a).first, graph.hyperarc(a).second})
+                        if (!space.solvable(c) && distance.emplace(c, distance[n] + 1).second) queue.push_back(c);
+            }
+            ASSERT_NE(nearest, SIZE_MAX);
+            ++checked;
+            for (std::size_t threads : {1, 2, 3}) {
+                SCOPED_TRACE(threads);
+                const GraphCounts c = counted(p.feasibility, mode, threads);
+                ASSERT_EQ(c.trees, 0);
+                ASSERT_FALSE(c.dead_ends.empty());
+                for (std::size_t k = 0; k < c.dead_ends.size(); ++k) {
+                    const std::optional<NodeId> n = graph.find(c.dead_ends[k]);
+                    ASSERT_TRUE(n);
+                    ASSERT_TRUE(distance.count(*n)) << "not reached through subassemblies without a tree";
+                    EXPECT_GT(c.dead_ends[k].size(), 1u);
+                    EXPECT_EQ(graph.hyperarcs(*n).begin, graph.hyperarcs(*n).end) << "has a task";
+                    if (k == 0) {
+                        EXPECT_EQ(distance[*n], nearest);
+                    }
+                    for (std::size_t j = 0; j < k; ++j) EXPECT_NE(c.dead_ends[j], c.dead_ends[k]);
+                }
+            }
+            if (::testing::Test::HasFailure()) return;
+        }
+    }
+    EXPECT_GT(checked, testing::scaled(240) / 10);
+}
 
 TEST(Threads, ClosedFormsOnEveryNodeTable) {
     for (std::size_t threads : {2, 3}) {

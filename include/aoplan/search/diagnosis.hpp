@@ -3,6 +3,7 @@
 // and, there, which attachment, requirement or blocking stops each split.
 
 #include <string>
+#include <vector>
 
 #include "aoplan/graph/search_space.hpp"
 
@@ -12,5 +13,10 @@ namespace aoplan {
 // the unsolvable nodes reachable from the root and reports those with no task at all.
 [[nodiscard]] std::string explain_no_solution(SearchSpace& space, NodeId root, std::size_t max_dead_ends = 3,
                                               std::size_t max_splits = 8);
+
+// The same explanation of dead ends already found: GraphCounts::dead_ends of a counting pass
+// (graph_counter.hpp), which `aoplan count` uses instead of walking the graph again.
+[[nodiscard]] std::string explain_dead_ends(const Feasibility& feasibility, Mode mode, const std::vector<PartSet>& dead_ends,
+                                            std::size_t max_dead_ends = 3, std::size_t max_splits = 8);
 
 }  // namespace aoplan

@@ -11,6 +11,7 @@
 // with an estimate instead of running out of memory (the complete product of 30 parts).
 
 #include <cstddef>
+#include <vector>
 
 #include "aoplan/feasibility/feasibility.hpp"
 #include "aoplan/feasibility/pieces.hpp"
@@ -23,6 +24,12 @@ struct GraphCounts {
     std::size_t hyperarcs = 0;
     Count trees;
     Count sequences;
+    // When there is no tree: subassemblies of more than one piece with no feasible task (where
+    // the ways through the graph end), each the nearest to the whole product along one of its
+    // tasks (every task of the way there has no tree either), nearest first, distinct, at
+    // most max_dead_ends. Found by the counting pass itself (search/diagnosis.hpp explains them).
+    static constexpr std::size_t max_dead_ends = 8;
+    std::vector<PartSet> dead_ends;
 };
 
 // Nodes and hyperarcs of the full graph of the whole product in `mode`, and the trees and
