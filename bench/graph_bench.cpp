@@ -286,6 +286,7 @@ void repair(benchmark::State& state, std::string text, PartIndex part, Query q) 
         if (q == Query::count) {
             GraphSettings s = l.feasibility.graph_settings();
             s.stop = TerminationCondition(Deadline(std::chrono::duration<double>(count_budget_s)), nullptr);
+            s.threads = 2;  // the benches are counted on both cores (as `aoplan replace --count` does)
             l.feasibility.set_graph_settings(s);
         }
         ReplacePart r(l.feasibility, repair_of(PartSet::single(part)));

@@ -144,7 +144,8 @@ def repair_part_section(runs, get, products, ikea):
                "along and the last, then the others in index order (most parts of the sparse products cannot be "
                "freed at all). Times are median / max over the parts, wall-clock. `ReplacePart::count` follows the "
                "disassembly one task at a time, merging the disassemblies that reach the same state, and counts "
-               "the reassembly of each distinct bench once (the counting pass over its pieces); a count still "
+               "the reassembly of each distinct bench once (the counting pass over its pieces, the benches shared out "
+               "over 2 threads); a count still "
                "running after 30 s is stopped (*not measured*). It is not run on the long chains: their benches are "
                "every way of cutting each side of the faulty part into runs (2^98 for an end of the 100-part chain).")
     out.append("")

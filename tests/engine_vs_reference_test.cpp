@@ -159,14 +159,18 @@ RepairComparison compare_repairs(const ref::RandomModelOptions& options, std::ui
     auto& [with_plans, compared_lists, cases, compared_counts] = r;
     for (std::uint64_t seed = 0; seed < products; ++seed) {
         const std::string text = ref::random_model_json(seed, options);
-        const Engine e(text);
+        Engine e(text);
         const std::size_t n = e.model.part_count();
         for (PartIndex part = 0; part < n; ++part) {
+            // Benches are counted on 1 to 3 threads (the counts may not depend on it).
+            GraphSettings settings;
+            settings.threads = 1 + (seed + part) % 3;
+            e.feasibility.set_graph_settings(settings);
             for (bool modules : {false, true}) {
                 // Every third case also spares one more part from the command line.
                 const ref::Mask extra = (seed + part) % 3 == 0 ? ref::part_bit((part + 1) % n) : 0;
                 SCOPED_TRACE(::testing::Message() << "seed " << seed << " part p" << part << (modules ? " --modules" : "")
-                                                << " extra " << extra << "\n" << text);
+                                                << " extra " << extra << " threads " << settings.threads << "\n" << text);
                 RepairRequest request;
                 request.faulty = PartSet::single(part);
                 request.use_modules = modules;

@@ -1,7 +1,11 @@
 #include "aoplan/repair/replace_part.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <map>
 #include <unordered_map>
 
@@ -300,7 +304,14 @@ RepairCounts ReplacePart::count() {
     // followed one task at a time, all the states with the same number of tasks together, and
     // disassemblies that reach the same state merge there. The reassembly count depends only
     // on the pieces on the bench: each set of pieces is counted once.
-    std::map<std::vector<PartSet>, TreeCounts> by_pieces;
+    // Each distinct bench with the disassembly trees and orders that leave it; its own counts
+    // come after the walk, the benches shared out over the threads (they are independent).
+    struct Bench {
+        Count trees;
+        Count orders;
+        TreeCounts counts;
+    };
+    std::map<std::vector<PartSet>, Bench> by_pieces;
     const GraphSettings& settings = feasibility_.graph_settings();
     const TerminationCondition& stop = settings.stop;
     Count done = 0;  // disassembly trees whose bench has been counted
@@ -322,29 +333,12 @@ RepairCounts ReplacePart::count() {
         for (const auto& choice : choices(d)) {
             std::vector<PartSet> pieces = reassembly_pieces(d, choice);
             std::sort(pieces.begin(), pieces.end());
-            auto it = by_pieces.find(pieces);
-            if (it == by_pieces.end()) {
-                // Without storing the graph when the pieces allow (connected: always, but for a
-                // bench of a replan that says otherwise).
-                const bool connected = std::all_of(pieces.begin(), pieces.end(), [&](const PartSet& p) {
-                    return p.size() == 1 || feasibility_.connected(p);
-                });
-                TreeCounts counts;
-                if (connected) {
-                    const GraphCounts g = count_pieces_graph(feasibility_, Mode::assembly, Pieces(feasibility_.part_count(), pieces));
-                    counts = {g.trees, g.sequences};
-                } else {
-                    Reassembly r(feasibility_, pieces);
-                    counts = TreeCounter(r.space).count(r.graph.root());
-                }
-                it = by_pieces.emplace(std::move(pieces), std::move(counts)).first;
-            }
-            out.plans += c.trees * it->second.trees;
-            out.sequences += c.orders * it->second.sequences;
+            Bench& bench = by_pieces[std::move(pieces)];
+            bench.trees += c.trees;
+            bench.orders += c.orders;
         }
         done += c.trees;
     };
-
     const auto started = std::chrono::steady_clock::now();
     auto next_report = started + std::chrono::seconds(1);
     auto report_progress = [&] {
@@ -356,6 +350,53 @@ RepairCounts ReplacePart::count() {
                            std::chrono::duration<double>(now - started).count(),
                            fmt::format("counting repair plans: {} of the {} disassembly trees, {} benches, {} states", done.get_str(),
                                        out.disassembly_trees.get_str(), by_pieces.size(), states_seen)});
+    };
+
+    // The reassembly counts of every bench found, on the settings' threads. Without storing the
+    // graph when the pieces allow (connected: always, but for a bench of a replan that says
+    // otherwise); those graphs are built on this thread.
+    auto count_benches = [&] {
+        std::vector<std::pair<const std::vector<PartSet>*, Bench*>> passes;
+        for (auto& [pieces, bench] : by_pieces) {
+            const bool connected = std::all_of(pieces.begin(), pieces.end(), [&](const PartSet& p) {
+                return p.size() == 1 || feasibility_.connected(p);
+            });
+            if (connected) {
+                passes.emplace_back(&pieces, &bench);
+            } else {
+                Reassembly r(feasibility_, pieces);
+                bench.counts = TreeCounter(r.space).count(r.graph.root());
+            }
+        }
+        std::atomic<std::size_t> next{0};
+        std::atomic<bool> failed{false};
+        std::exception_ptr error;
+        std::mutex error_mutex;
+        auto work = [&](bool reports) {  // only the calling thread reports progress
+            try {
+                for (std::size_t k; !failed.load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < passes.size();) {
+                    if (reports) report_progress();
+                    const GraphCounts g =
+                        count_pieces_graph(feasibility_, Mode::assembly, Pieces(feasibility_.part_count(), *passes[k].first));
+                    passes[k].second->counts = {g.trees, g.sequences};
+                }
+            } catch (...) {
+                const std::lock_guard lock(error_mutex);
+                if (!error) error = std::current_exception();
+                failed.store(true, std::memory_order_relaxed);
+            }
+        };
+        {
+            std::vector<std::jthread> helpers;
+            const std::size_t threads = std::min(std::max<std::size_t>(settings.threads, 1), passes.size());
+            for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
+            work(true);
+        }
+        if (error) std::rethrow_exception(error);
+        for (const auto& [pieces, bench] : by_pieces) {
+            out.plans += bench.trees * bench.counts.trees;
+            out.sequences += bench.orders * bench.counts.sequences;
+        }
     };
 
     using Level = std::unordered_map<DisassemblyState, StateCounts, DisassemblyStateHash>;
@@ -429,6 +470,7 @@ RepairCounts ReplacePart::count() {
             level = std::move(next);
             level_bytes = next_bytes;
         }
+        if (!cut) count_benches();
     } catch (const LimitExceeded& e) {
         // A graph stopped; its own figures are about that graph only.
         const bool timed = e.kind() == LimitExceeded::Kind::time || e.kind() == LimitExceeded::Kind::interrupted;

@@ -110,8 +110,12 @@ class Pass {
 public:
     // `leaders` holds one part of each piece (every part, for full plans): a node's pieces are
     // its leaders, and every tree of a node of k pieces has k - 1 tasks.
-    Pass(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, const Set& leaders, std::size_t pieces, Table table)
-        : settings_(f.graph_settings()),
+    // `reports`: calls the settings' progress callback (the pass over a bench does not: it may
+    // run on any thread, and its caller reports for it).
+    Pass(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, const Set& leaders, std::size_t pieces, Table table,
+         bool reports)
+        : reports_(reports),
+          settings_(f.graph_settings()),
           graph_(g),
           leaders_(leaders),
           test_(f, mode),
@@ -145,7 +149,7 @@ private:
         if (settings_.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
         if (settings_.memory_limit != 0 && parts_.size() * counted_node_bytes > settings_.memory_limit)
             stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings_.memory_limit >> 20));
-        if (settings_.progress) {
+        if (settings_.progress && reports_) {
             const auto now = std::chrono::steady_clock::now();
             if (now >= next_progress_) {
                 next_progress_ = now + std::chrono::milliseconds(250);
@@ -266,6 +270,7 @@ private:
         done_[id] = 1;
     }
 
+    bool reports_;
     const GraphSettings& settings_;
     const detail::SplitGraph<Set>& graph_;
     Set leaders_;
@@ -292,11 +297,11 @@ private:
 
 template <class Set, class Table, class Make>
 GraphCounts count_with(const Feasibility& f, Mode mode, const detail::SplitGraph<Set>& g, const Set& root, const Set& leaders,
-                       std::size_t pieces, Make make_table) {
+                       std::size_t pieces, Make make_table, bool reports) {
     try {
-        return Pass<Set, Table, WideNumbers>(f, mode, g, leaders, pieces, make_table()).run(root);
+        return Pass<Set, Table, WideNumbers>(f, mode, g, leaders, pieces, make_table(), reports).run(root);
     } catch (const Overflow&) {
-        return Pass<Set, Table, GmpNumbers>(f, mode, g, leaders, pieces, make_table()).run(root);
+        return Pass<Set, Table, GmpNumbers>(f, mode, g, leaders, pieces, make_table(), reports).run(root);
     }
 }
 
@@ -333,20 +338,21 @@ Over<Set> over(const Feasibility& f, const Pieces* pieces) {
 GraphCounts count_graph(const Feasibility& feasibility, Mode mode, const Pieces* pieces, bool dense) {
     const std::size_t n = feasibility.part_count();
     const std::size_t count = pieces ? pieces->all().size() : n;
+    const bool reports = pieces == nullptr;
     if (n <= 64) {
         const Over<Word> o = over<Word>(feasibility, pieces);
         if (dense && n <= 20)
-            return count_with<Word, DenseTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [n] { return DenseTable(n); });
-        return count_with<Word, HashTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return HashTable(); });
+            return count_with<Word, DenseTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [n] { return DenseTable(n); }, reports);
+        return count_with<Word, HashTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return HashTable(); }, reports);
     }
     if (n <= 256) {
         const Over<detail::Bits4> o = over<detail::Bits4>(feasibility, pieces);
         return count_with<detail::Bits4, SetTable<detail::Bits4, detail::BitsHash<4>>>(
-            feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return SetTable<detail::Bits4, detail::BitsHash<4>>(); });
+            feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return SetTable<detail::Bits4, detail::BitsHash<4>>(); }, reports);
     }
     const Over<PartSet> o = over<PartSet>(feasibility, pieces);
     return count_with<PartSet, SetTable<PartSet>>(feasibility, mode, o.graph, o.whole, o.leaders, count,
-                                                  [] { return SetTable<PartSet>(); });
+                                                  [] { return SetTable<PartSet>(); }, reports);
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ struct GraphCounts {
 // The same over the pieces of a bench (connected subassemblies that partition the product,
 // else std::invalid_argument): nodes are unions of pieces, goals the pieces themselves, and
 // every tree of a node of k pieces has k - 1 tasks. What AndOrGraph, PieceGoals and
-// TreeCounter would give for the reassembly of those pieces (one thread, no memory estimate).
+// TreeCounter would give for the reassembly of those pieces (one thread, no memory estimate, no
+// progress reports: it may be called on several threads at once, as ReplacePart::count does).
 [[nodiscard]] GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces);
 
 // Bytes per node of the counting pass, for estimates (AndOrGraph's own: and_or_graph.hpp).
