@@ -1,5 +1,9 @@
 #include "aoplan/io/json_writer.hpp"
 
+#include <string>
+
+#include "aoplan/io/jsonl_writer.hpp"
+
 namespace aoplan {
 
 using nlohmann::json;
@@ -109,15 +113,31 @@ std::string json_object(const std::vector<JsonField>& fields) {
 }
 
 void write_graph_json(std::ostream& out, const AndOrGraph& graph, const CostModel& costs, const std::vector<JsonField>& head) {
+    // Written as text straight into a buffer (as --jsonl lines are), the bytes nlohmann::json's
+    // dump of each node and hyperarc object would give (keys sorted): a graph of millions of
+    // hyperarcs is written in about the time it took to build.
     const Model& model = graph.model();
     const Mode mode = graph.mode();
+    const JsonlWriter writer(model);
     std::vector<JsonField> fields = head;
     fields.push_back(json_string("model", model.name));
     fields.push_back(json_string("mode", to_string(mode)));
-    out << '{' << json_fields(fields) << ",\"nodes\":[";
-    for (NodeId n = 0; n < graph.node_count(); ++n)
-        out << (n ? "," : "") << json{{"id", n}, {"parts", model.ids(graph.parts(n))}}.dump();
-    out << "],\"hyperarcs\":[";
+    std::string text = '{' + json_fields(fields) + ",\"nodes\":[";
+    constexpr std::size_t chunk = std::size_t{1} << 20;
+    auto flush_if_full = [&] {
+        if (text.size() < chunk) return;
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        text.clear();
+    };
+    for (NodeId n = 0; n < graph.node_count(); ++n) {
+        text += n ? ",{\"id\":" : "{\"id\":";
+        text += std::to_string(n);
+        text += ",\"parts\":";
+        writer.append_parts(text, graph.parts(n));
+        text += '}';
+        flush_if_full();
+    }
+    text += "],\"hyperarcs\":[";
     for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
         const Hyperarc& h = graph.hyperarc(k);
         const PartSet& first = graph.parts(h.first);
@@ -125,18 +145,12 @@ void write_graph_json(std::ostream& out, const AndOrGraph& graph, const CostMode
         // The task a plan through this hyperarc lists, less its node (the parent's parts), with
         // each direction's vector beside its name: a consumer need not read the model again.
         const TaskStep step{graph.parts(h.parent), graph.feasibility().details(first, second, mode)};
-        json arc = to_json(model, step);
-        arc.erase("node");
-        json directions = json::array();
-        for (auto d : step.details.directions)
-            directions.push_back({{"name", model.directions[d].name}, {"vector", model.directions[d].vector}});
-        arc["directions"] = std::move(directions);
-        arc["parent"] = h.parent;
-        arc["children"] = {h.first, h.second};
-        arc["time"] = costs.task_time(first, second, mode);
-        out << (k ? "," : "") << arc.dump();
+        if (k) text += ',';
+        writer.append_graph_arc(text, step, {h.parent, h.first, h.second, costs.task_time(first, second, mode)});
+        flush_if_full();
     }
-    out << "]}\n";
+    text += "]}\n";
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
 }  // namespace aoplan

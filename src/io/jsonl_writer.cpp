@@ -1,6 +1,7 @@
 #include "aoplan/io/jsonl_writer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,12 @@ std::vector<std::string> quoted(std::size_t n, auto&& text_of) {
 // A number as nlohmann::json writes it (shortest round trip, "4.0" for whole values).
 void append_number(std::string& out, double value) { out += nlohmann::json(value).dump(); }
 
+void append_integer(std::string& out, std::size_t value) {
+    char digits[24];
+    const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+    out.append(digits, end);
+}
+
 }  // namespace
 
 JsonlWriter::JsonlWriter(const Model& model)
@@ -73,15 +80,43 @@ void JsonlWriter::append_faulty(std::string& out, const PartSet& faulty) const {
         append_parts(out, faulty);
 }
 
-void JsonlWriter::append_task(std::string& out, const TaskStep& step) const {
+void JsonlWriter::append_task(std::string& out, const TaskStep& step) const { append_task(out, step, nullptr); }
+
+void JsonlWriter::append_graph_arc(std::string& out, const TaskStep& step, const GraphArc& arc) const {
+    append_task(out, step, &arc);
+}
+
+void JsonlWriter::append_task(std::string& out, const TaskStep& step, const GraphArc* arc) const {
     // The keys in the order nlohmann::json keeps them (sorted): declared_feasible, directions,
-    // fastens (assembly), fixed, mode, moving, node, releases (disassembly), requires.
+    // fastens (assembly), fixed, mode, moving, node, releases (disassembly), requires; a graph's
+    // hyperarc has children first, parent in place of node, time last, and each direction's
+    // vector beside its name.
     const TaskDetails& t = step.details;
     const bool assembly = t.mode == Mode::assembly;
-    out += t.declared_feasible ? "{\"declared_feasible\":true,\"directions\":[" : "{\"declared_feasible\":false,\"directions\":[";
+    out += '{';
+    if (arc) {
+        out += "\"children\":[";
+        append_integer(out, arc->first);
+        out += ',';
+        append_integer(out, arc->second);
+        out += "],";
+    }
+    out += t.declared_feasible ? "\"declared_feasible\":true,\"directions\":[" : "\"declared_feasible\":false,\"directions\":[";
     for (std::size_t k = 0; k < t.directions.size(); ++k) {
         if (k) out += ',';
-        out += directions_[t.directions[k]];
+        if (arc) {
+            out += "{\"name\":";
+            out += directions_[t.directions[k]];
+            out += ",\"vector\":[";
+            const auto& v = model_.directions[t.directions[k]].vector;
+            for (std::size_t j = 0; j < v.size(); ++j) {
+                if (j) out += ',';
+                append_number(out, v[j]);
+            }
+            out += "]}";
+        } else {
+            out += directions_[t.directions[k]];
+        }
     }
     const auto attachments = [&] {
         out += '[';
@@ -101,8 +136,13 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step) const {
     append_parts(out, t.fixed);
     out += assembly ? ",\"mode\":\"assembly\",\"moving\":" : ",\"mode\":\"disassembly\",\"moving\":";
     append_parts(out, t.moving);
-    out += ",\"node\":";
-    append_parts(out, step.node);
+    if (arc) {
+        out += ",\"parent\":";
+        append_integer(out, arc->parent);
+    } else {
+        out += ",\"node\":";
+        append_parts(out, step.node);
+    }
     if (!assembly) {
         out += ",\"releases\":";
         attachments();
@@ -135,7 +175,12 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step) const {
         append_number(out, value);
     }
     if (tools) write_tools();
-    out += "}}";
+    out += '}';
+    if (arc) {
+        out += ",\"time\":";
+        append_number(out, arc->time);
+    }
+    out += '}';
 }
 
 void JsonlWriter::append_tasks(std::string& out, const std::vector<TaskStep>& steps) const {

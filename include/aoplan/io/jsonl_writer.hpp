@@ -37,6 +37,15 @@ public:
 
     // Appends one task as a JSON object (no newline).
     void append_task(std::string& out, const TaskStep& step) const;
+    // A hyperarc of a graph as write_graph_json (json_writer.hpp) writes it: the task of `step`
+    // without its node, with its parent, children, time and each direction's vector.
+    struct GraphArc {
+        NodeId parent = 0;
+        NodeId first = 0;
+        NodeId second = 0;
+        double time = 0;
+    };
+    void append_graph_arc(std::string& out, const TaskStep& step, const GraphArc& arc) const;
     // The faulty part's id, or an array of ids when there are several (as faulty_json).
     void append_faulty(std::string& out, const PartSet& faulty) const;
     // Part ids in index order, as a JSON array.
@@ -52,6 +61,7 @@ public:
 
 private:
     void append_tasks(std::string& out, const std::vector<TaskStep>& steps) const;  // comma separated
+    void append_task(std::string& out, const TaskStep& step, const GraphArc* arc) const;
 
     const Model& model_;
     std::vector<std::string> part_ids_;    // escaped, quoted
