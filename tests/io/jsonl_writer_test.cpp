@@ -4,6 +4,7 @@
 // requirements with tools and quantities, and ids that need escaping.
 
 #include <cstdint>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "aoplan/plans/cost_model.hpp"
 #include "aoplan/repair/replace_part.hpp"
 #include "aoplan/search/tree_enumerator.hpp"
 #include "reference/random_model.hpp"
@@ -145,6 +147,60 @@ TEST(JsonlWriter, RandomProducts) {
         if (HasFailure()) break;
     }
     EXPECT_GT(plans, 1000u);
+}
+
+// write_graph_json writes its text directly; here the document is built as it was before, as
+// nlohmann::json objects (to_json of each task, less its node, with parent, children, time and
+// the directions' vectors), and dumped: the same bytes.
+std::string graph_through_json_trees(const aoplan::AndOrGraph& graph, const aoplan::CostModel& costs) {
+    const aoplan::Model& model = graph.model();
+    std::string out = "{\"model\":" + json(model.name).dump() + ",\"mode\":\"" + aoplan::to_string(graph.mode()) + "\",\"nodes\":[";
+    for (aoplan::NodeId n = 0; n < graph.node_count(); ++n)
+    {
+        if (n) out += ',';
+        out += json{{"id", n}, {"parts", model.ids(graph.parts(n))}}.dump();
+    }
+    out += "],\"hyperarcs\":[";
+    for (std::size_t k = 0; k < graph.hyperarc_count(); ++k) {
+        const aoplan::Hyperarc& h = graph.hyperarc(k);
+        const aoplan::PartSet& first = graph.parts(h.first);
+        const aoplan::PartSet& second = graph.parts(h.second);
+        const aoplan::TaskStep step{graph.parts(h.parent), graph.feasibility().details(first, second, graph.mode())};
+        json arc = aoplan::to_json(model, step);
+        arc.erase("node");
+        json directions = json::array();
+        for (auto d : step.details.directions)
+            directions.push_back({{"name", model.directions[d].name}, {"vector", model.directions[d].vector}});
+        arc["directions"] = std::move(directions);
+        arc["parent"] = h.parent;
+        arc["children"] = {h.first, h.second};
+        arc["time"] = costs.task_time(first, second, graph.mode());
+        if (k) out += ',';
+        out += arc.dump();
+    }
+    out += "]}\n";
+    return out;
+}
+
+TEST(JsonlWriter, GraphJsonIsTheDumpOfTheJsonTrees) {
+    aoplan::reference::RandomModelOptions options;
+    options.costs = true;
+    std::size_t arcs = 0;
+    for (std::uint64_t seed = 0; seed < aoplan::testing::scaled(40); ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Loaded l(aoplan::reference::random_model_json(seed, options));
+        const aoplan::CostModel costs(l.feasibility);
+        for (aoplan::Mode mode : {aoplan::Mode::assembly, aoplan::Mode::disassembly}) {
+            aoplan::AndOrGraph graph(l.feasibility, mode);
+            graph.expand_all();
+            std::ostringstream written;
+            aoplan::write_graph_json(written, graph, costs, {});
+            EXPECT_EQ(written.str(), graph_through_json_trees(graph, costs));
+            arcs += graph.hyperarc_count();
+        }
+        if (HasFailure()) break;
+    }
+    EXPECT_GT(arcs, 1000u);
 }
 
 TEST(JsonlWriter, RequirementsOfTasks) {
