@@ -12,6 +12,6 @@ target_link_libraries(best_plan_bench PRIVATE aoplan benchmark::benchmark)
 # Graph generation, counting and repair queries, the IKEA pieces, and the literal transcription
 # of the paper's SOLVE-ASSEMBLY as a baseline (docs/PERFORMANCE.md, bench/run). The IKEA folder
 # can be moved with the environment variable AOPLAN_IKEA_DIR.
-add_executable(graph_bench graph_bench.cpp paper_solve_assembly.cpp)
+add_executable(graph_bench graph_bench.cpp paper_solve_assembly.cpp count_bound.cpp)
 target_link_libraries(graph_bench PRIVATE aoplan aoplan_import benchmark::benchmark)
 target_compile_definitions(graph_bench PRIVATE AOPLAN_IKEA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ikea")

@@ -53,6 +53,7 @@
 #include "aoplan/search/graph_counter.hpp"
 #include "aoplan/search/tree_counter.hpp"
 #include "aoplan/search/tree_enumerator.hpp"
+#include "count_bound.hpp"
 #include "paper_solve_assembly.hpp"
 
 namespace {
@@ -209,6 +210,31 @@ void count_on(benchmark::State& state, const std::string& text, SplitGenerator g
     state.counters["peak_MB"] = peak_mb();
 }
 void count(benchmark::State& state, std::string text, SplitGenerator g) { count_on(state, text, g, 1); }
+
+// The bound program (count_bound.hpp) on the complete product of n parts; it must find the
+// engine's numbers (the run stops otherwise) where they fit its unchecked words (n <= 16).
+void bound(benchmark::State& state, std::size_t n) {
+    aoplan::bench::BoundCounts c;
+    for (auto _ : state) {
+        c = aoplan::bench::count_complete_bound(n);
+        benchmark::DoNotOptimize(c.trees);
+    }
+    Loaded l(complete(n), SplitGenerator::fast);
+    const GraphCounts e = count_full_graph(l.feasibility, Mode::assembly);
+    auto wide = [](aoplan::bench::Wide x) -> Count {
+        return (Count(static_cast<unsigned long>(static_cast<std::uint64_t>(x >> 64))) << 64) +
+               Count(static_cast<unsigned long>(static_cast<std::uint64_t>(x)));
+    };
+    if (n <= 16 && (c.nodes != e.nodes || c.hyperarcs != e.hyperarcs || Count(static_cast<unsigned long>(c.trees)) != e.trees ||
+                    wide(c.sequences) != e.sequences)) {
+        std::fprintf(stderr, "graph_bench: the bound program's counts of complete%zu differ from the engine's\n", n);
+        std::exit(1);
+    }
+    state.counters["nodes"] = static_cast<double>(c.nodes);
+    state.counters["hyperarcs"] = static_cast<double>(c.hyperarcs);
+    state.counters["ns_per_arc"] =
+        benchmark::Counter(static_cast<double>(c.hyperarcs) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
 
 // Building the whole AND/OR graph (what plan, graph and replace build on) and counting it.
 void build(benchmark::State& state, std::string text, SplitGenerator g) {
@@ -489,6 +515,8 @@ void register_all() {
     add_setup("chain100-glued", glued(chain(100)), true);
     add_setup("complete14-glued", glued(complete(14)), true);
     for (std::size_t n : {14, 16, 18}) add_threaded(fmt::format("complete{}", n), complete(n));
+    for (std::size_t n : {12, 14, 16})
+        benchmark::RegisterBenchmark(fmt::format("Bound/complete{}", n).c_str(), bound, n)->Unit(benchmark::kMillisecond)->UseRealTime();
     add_threaded("grid5x5", grid(5, 5));
     add_threaded("random60", random_sparse(60, 60));
     add_threaded("chain200", chain(200));
