@@ -13,6 +13,9 @@ endif()
 option(AOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AOPLAN_BUILD_TESTS "Build the tests" ON)
 option(AOPLAN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Where `aoplan report` finds three.js (three.min.js, examples/js/controls/OrbitControls.js):
+# Debian's libjs-three. Read when a report is written, not compiled in.
+set(AOPLAN_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "three.js for the 3D view of aoplan report")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Subassemblies are bit sets and their sizes are counted all the time: without this, g++ calls a
@@ -81,8 +84,21 @@ add_library(aoplan
   src/io/jsonl_writer.cpp
   src/io/model_loader.cpp
   src/io/text_writer.cpp
+  src/report/mesh_thinning.cpp
+  src/report/report_writer.cpp
 )
 add_library(aoplan::aoplan ALIAS aoplan)
+# The report page's script and style are files of their own (src/report/report.js, .css), compiled
+# into the library as string constants; editing one reconfigures. three.js is not compiled in:
+# the command reads it where Debian's libjs-three puts it (docs/DECISIONS.md, "The repair report").
+set(AOPLAN_REPORT_ASSETS src/report/report.js src/report/report.css src/report/report_assets.hpp.in)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AOPLAN_REPORT_ASSETS})
+file(READ src/report/report.js AOPLAN_REPORT_JS)
+file(READ src/report/report.css AOPLAN_REPORT_CSS)
+configure_file(src/report/report_assets.hpp.in ${PROJECT_BINARY_DIR}/generated/report_assets.hpp @ONLY)
+set_source_files_properties(src/report/report_writer.cpp PROPERTIES
+  COMPILE_DEFINITIONS AOPLAN_VERSION="${PROJECT_VERSION}"
+  INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(aoplan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 find_package(Threads REQUIRED)
@@ -123,7 +139,8 @@ endif()
 add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
             apps/output_file.cpp apps/suggest.cpp)
 # `aoplan --version` prints the project's version: one number to change, in project() above.
-target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}"
+  AOPLAN_THREE_JS_DIR="${AOPLAN_THREE_JS_DIR}")
 target_link_libraries(aoplan_cli_common PUBLIC aoplan CLI11::CLI11)
 add_executable(aoplan_cli apps/import_launcher.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)

@@ -33,6 +33,7 @@
 #include "aoplan/io/text_writer.hpp"
 #include "aoplan/model_check.hpp"
 #include "aoplan/repair_state.hpp"
+#include "aoplan/report/report_writer.hpp"
 #include "aoplan/replace_part.hpp"
 #include "aoplan/search_space.hpp"
 #include "aoplan/tree_counter.hpp"
@@ -79,6 +80,8 @@ struct Options {
     bool best = false;
     long long top = 0;
     bool force = false;  // graph: draw however large
+    bool mode_given = false;  // report: --mode was given (a full plan, not a repair)
+    bool no_3d = false;       // report: no 3D view, even with meshes
     double time_limit = 0;  // seconds; 0: none
     std::string generator = "fast";
     std::size_t max_nodes = 0;  // 0: none
@@ -367,15 +370,21 @@ void stop_if_cut_short(bool proven, const Options& o) {
                             o.time_limit);
 }
 
-int rank_full_plans(const Options& o, const Loaded& l) {
+template <class Plan>
+struct Ranking {
+    std::vector<Ranked<Plan>> plans;
+    bool proven = true;  // the plans are the cheapest (no time limit cut the search short)
+};
+
+// The o.wanted() cheapest full plans under o.criterion; `space` is searched unless the
+// criterion is `changes`, which has its own search (and is where a diagnosis looks).
+Ranking<AssemblyPlan> rank_full(const Options& o, const Loaded& l, AndOrGraph& graph, SearchSpace& space) {
     const Criterion c = *parse_criterion(o.criterion);
     const Mode mode = o.parsed_mode();
     const CostModel costs(l.feasibility);
-    std::vector<Ranked<AssemblyPlan>> plans;
-    bool proven = true;
-    AndOrGraph graph(l.feasibility, mode);
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
+    Ranking<AssemblyPlan> out;
+    auto& plans = out.plans;
+    bool& proven = out.proven;
     if (c == Criterion::changes) {
         AssemblySequenceResult r = best_assembly_sequences(l.feasibility, mode, costs, o.wanted(), o.deadline());
         proven = r.proven_optimal;
@@ -389,6 +398,14 @@ int rank_full_plans(const Options& o, const Loaded& l) {
             plans.push_back({std::move(plan), std::move(cost)});
         }
     }
+    return out;
+}
+
+int rank_full_plans(const Options& o, const Loaded& l) {
+    AndOrGraph graph(l.feasibility, o.parsed_mode());
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    auto [plans, proven] = rank_full(o, l, graph, space);
     if (plans.empty()) {
         stop_if_cut_short(proven, o);
         std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
@@ -523,6 +540,26 @@ std::size_t stream_repair_plans(const Options& o, const Loaded& l, ReplacePart& 
     return listed;
 }
 
+// The o.wanted() cheapest repair plans under o.criterion.
+Ranking<RepairPlan> rank_repairs(const Options& o, const Loaded& l, ReplacePart& repair) {
+    const Criterion c = *parse_criterion(o.criterion);
+    const CostModel costs(l.feasibility);
+    Ranking<RepairPlan> out;
+    if (c == Criterion::changes) {
+        SequenceSearchResult r = best_repair_sequences(repair, costs, o.wanted(), o.deadline());
+        out.proven = r.proven_optimal;
+        for (auto& p : r.plans) out.plans.push_back({std::move(p.plan), std::move(p.cost)});
+    } else {
+        RepairRanker ranker(repair, costs, c);
+        while (out.plans.size() < o.wanted()) {
+            auto p = ranker.next();
+            if (!p) break;
+            out.plans.push_back({std::move(p->plan), std::move(p->cost)});
+        }
+    }
+    return out;
+}
+
 int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) {
     const std::string part = l.model.brief_label(request.faulty, ",");
     // Opened first, so that a --draw naming an input is refused before the search.
@@ -552,22 +589,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
 
     ReplacePart repair(l.feasibility, request);
     if (o.ranking()) {
-        const Criterion c = *parse_criterion(o.criterion);
-        const CostModel costs(l.feasibility);
-        std::vector<Ranked<RepairPlan>> plans;
-        bool proven = true;
-        if (c == Criterion::changes) {
-            SequenceSearchResult r = best_repair_sequences(repair, costs, o.wanted(), o.deadline());
-            proven = r.proven_optimal;
-            for (auto& p : r.plans) plans.push_back({std::move(p.plan), std::move(p.cost)});
-        } else {
-            RepairRanker ranker(repair, costs, c);
-            while (plans.size() < o.wanted()) {
-                auto p = ranker.next();
-                if (!p) break;
-                plans.push_back({std::move(p->plan), std::move(p->cost)});
-            }
-        }
+        auto [plans, proven] = rank_repairs(o, l, repair);
         if (plans.empty()) {
             stop_if_cut_short(proven, o);
             std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
@@ -608,6 +630,79 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         return no_plan;
     }
     if (drawing && first) draw_plan(l, *first, *drawing);
+    return 0;
+}
+
+// three.js and its orbit controls, as Debian's libjs-three installs them (docs/DECISIONS.md,
+// "The repair report"): read when a report with meshes is written.
+std::string three_js_text() {
+    const std::string dir = AOPLAN_THREE_JS_DIR;
+    std::string text;
+    for (const char* file : {"/three.min.js", "/examples/js/controls/OrbitControls.js"}) {
+        std::ifstream in(dir + file, std::ios::binary);
+        if (!in)
+            throw InputError(dir + file, "",
+                             "cannot read three.js, which the 3D view of the report needs (is the libjs-three package "
+                             "installed?); --no-3d writes the report without it");
+        text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        text += '\n';
+    }
+    return text;
+}
+
+// `report`: the best plan under --criterion (default time) of a repair (--part) or of a full
+// plan (--mode), as one HTML page (report/report_writer.hpp). With meshes, in `aoplan-import`
+// only (report_meshes hands the command over from `aoplan`).
+int run_report(const Options& o, const ReportMeshReader& read_meshes) {
+    if (!o.parts.empty() && o.mode_given)
+        throw InputError("command line", "--mode", "a report is of a repair (--part) or of a full plan (--mode), not both");
+    if (o.parts.empty() && !o.mode_given)
+        throw InputError("command line", "--part", "give the faulty part (--part ID) or a full plan's mode (--mode assembly|disassembly)");
+    Loaded l(o);
+    ReportOptions options;
+    options.criterion = *parse_criterion(o.criterion);
+    if (!o.no_3d) {
+        options.meshes = read_meshes(l.model, o.model);
+        if (!options.meshes.empty()) options.three_js = three_js_text();
+    }
+    cli::OutputFile out(o.output, inputs_of(o));
+    Options one = o;
+    one.best = true;
+    if (!o.parts.empty()) {
+        RepairRequest request;
+        for (const std::string& id : o.parts) request.faulty.insert(part_named(l.model, id, "--part"));
+        request.extra_spares = part_list(l.model, o.spares, "--spares");
+        request.use_modules = o.modules;
+        ReplacePart repair(l.feasibility, request);
+        auto [plans, proven] = rank_repairs(one, l, repair);
+        const std::string part = l.model.brief_label(request.faulty, ",");
+        if (plans.empty()) {
+            stop_if_cut_short(proven, o);
+            std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
+            return no_plan;
+        }
+        options.title = fmt::format("Replace {} in {}", l.model.brief_label(request.faulty, ", "), title_of(l.model));
+        options.cost = plans.front().cost.total;
+        options.proven_optimal = proven;
+        write_report(out.stream(), l.feasibility, plans.front().plan, options);
+    } else {
+        AndOrGraph graph(l.feasibility, o.parsed_mode());
+        SinglePartGoals goals;
+        SearchSpace space(graph, goals);
+        auto [plans, proven] = rank_full(one, l, graph, space);
+        if (plans.empty()) {
+            stop_if_cut_short(proven, o);
+            std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
+                                     explain_no_solution(space, graph.root()));
+            return no_plan;
+        }
+        options.title = fmt::format("{} of {}", o.parsed_mode() == Mode::assembly ? "Assembly" : "Disassembly", title_of(l.model));
+        options.cost = plans.front().cost.total;
+        options.proven_optimal = proven;
+        write_report(out.stream(), l.feasibility, plans.front().plan, options);
+    }
+    cli::end_progress();
+    out.commit();
     return 0;
 }
 
@@ -814,11 +909,28 @@ int main(int argc, char** argv) {
     graph->add_flag("--force", o.force, "draw the whole graph however large (Graphviz may take minutes)");
     limit_opts(graph, true);
 
+    auto* report = app.add_subcommand("report", "write the best plan of a repair or of a full plan as one HTML page");
+    model_arg(report);
+    report->add_option("--part", o.parts, "the faulty part; repeat it, or separate by commas, for several")->delimiter(',');
+    auto* report_mode = report->add_option("--mode", o.mode, "a full plan instead of a repair: assembly or disassembly")
+                            ->check(CLI::IsMember({"assembly", "disassembly"}));
+    report->add_option("--spares", o.spares, "more spared parts, comma separated");
+    report->add_flag("--modules", o.modules, "stop at spared subassemblies and spare modules");
+    resources_opt(report);
+    report->add_option("--criterion", o.criterion, "the plan shown is the cheapest by: tasks, time, makespan or changes (default: time)")
+        ->check(CLI::IsMember({"tasks", "time", "makespan", "changes"}));
+    report->add_option("--time-limit", o.time_limit, "seconds the search may take: the changes search then gives the best plan found, any other stops with status 3")
+        ->check(finite_amount);
+    report->add_flag("--no-3d", o.no_3d, "no 3D view, even when the model's parts have meshes");
+    report->add_option("-o,--output", o.output, "the HTML file")->required();
+    limit_opts(report, false);
+
     auto* check = app.add_subcommand("check", "validate a model and summarise it");
     model_arg(check);
     output_format(check, false);
 
     auto run_import = add_import_commands(app, argv);
+    const ReportMeshReader read_meshes = report_mesh_reader(argv);
     // `aoplan` alone: the usage, on standard output as git does (it is what was asked for), but
     // with the status of a usage error, since no command ran.
     if (argc <= 1) {
@@ -857,6 +969,10 @@ int main(int argc, char** argv) {
         if (*replan) return run_replan(o);
         if (*graph) return run_graph(o);
         if (*check) return run_check(o);
+        if (*report) {
+            o.mode_given = report_mode->count() > 0;
+            return run_report(o, read_meshes);
+        }
         return bad_input;
     });
     // Every write error is an error: a full disk or a closed reader must not end with success.

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,34 @@ int run_import_meshes(const ImportOptions& o) {
 }
 
 }  // namespace
+
+// The meshes as import-meshes read them: a config.json beside a mesh poses it.
+ReportMeshReader report_mesh_reader(char** /*argv*/) {
+    return [](const Model& model, const std::string& model_file) {
+        std::vector<ReportMesh> out;
+        for (const Part& p : model.parts)
+            if (p.mesh.empty()) return std::vector<ReportMesh>{};
+        const fs::path base = model_file == "-" ? fs::path() : fs::path(model_file).parent_path();
+        std::map<std::string, PoseFile> poses;  // by directory
+        for (const Part& p : model.parts) {
+            const fs::path file = fs::path(p.mesh).is_absolute() ? fs::path(p.mesh) : base / p.mesh;
+            TriangleMesh mesh = read_mesh(file.string());
+            const std::string dir = file.parent_path().string();
+            if (!poses.count(dir)) {
+                std::vector<PoseFile> found = directory_pose_files({dir.empty() ? std::string(".") : dir});
+                poses[dir] = found.empty() ? PoseFile{} : found.front();
+            }
+            const auto pose = poses[dir].poses.find(file.stem().string());
+            if (pose != poses[dir].poses.end()) apply_pose(pose->second, mesh);
+            ReportMesh m;
+            for (const Eigen::Vector3d& v : mesh.vertices)
+                for (int k = 0; k < 3; ++k) m.positions.push_back(static_cast<float>(v[k]));
+            for (const auto& t : mesh.triangles) m.triangles.insert(m.triangles.end(), t.begin(), t.end());
+            out.push_back(std::move(m));
+        }
+        return out;
+    };
+}
 
 // aoplan-import: the commands themselves.
 std::function<int()> add_import_commands(CLI::App& app, char** /*argv*/) {

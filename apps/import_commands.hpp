@@ -12,6 +12,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "aoplan/model.hpp"
+#include "aoplan/report/report_writer.hpp"
+
 struct ImportOptions {
     std::string liaisons;
     std::string axes[3];
@@ -40,3 +43,11 @@ ImportCommands add_import_options(CLI::App& app);
 // aoplan::InputError for bad input, like the other commands. `argv`, the program's arguments,
 // must outlive it: `aoplan` hands them on to `aoplan-import`.
 std::function<int()> add_import_commands(CLI::App& app, char** argv);
+
+// The parts' meshes for `aoplan report`, in the assembled pose (each posed by a config.json
+// beside it, as import-meshes does), from the model's `mesh` keys (relative to the model file);
+// none when some part has no mesh. `aoplan-import` reads them; `aoplan`, which cannot, hands the
+// whole command over to `aoplan-import` (with `argv`, as for the import commands) when the model
+// names meshes, and returns none otherwise. Throws InputError for an unreadable mesh.
+using ReportMeshReader = std::function<std::vector<aoplan::ReportMesh>(const aoplan::Model&, const std::string& model_file)>;
+ReportMeshReader report_mesh_reader(char** argv);

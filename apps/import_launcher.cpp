@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -23,19 +24,34 @@ std::filesystem::path helper_path() {
     return (ec ? std::filesystem::path() : self.parent_path()) / "aoplan-import";
 }
 
+// Runs `aoplan-import` with this process's arguments; returns only when it cannot be run.
+int hand_over(char** argv, const char* what) {
+    const std::string helper = helper_path().string();
+    // Nothing is buffered yet, but what the helper writes must come after anything that is.
+    std::cout.flush();
+    ::execv(helper.c_str(), argv);
+    const int error = errno;
+    std::cerr << "error: cannot run " << helper << " (" << std::strerror(error) << "), which carries out " << what
+              << ": it belongs beside aoplan\n";
+    return 2;  // as for bad usage (DESIGN §5): nothing was done
+}
+
 }  // namespace
 
 std::function<int()> add_import_commands(CLI::App& app, char** argv) {
     const ImportCommands commands = add_import_options(app);
     return [commands, argv]() -> int {
         if (!*commands.matrices && !*commands.meshes) return -1;
-        const std::string helper = helper_path().string();
-        // Nothing is buffered yet, but what the helper writes must come after anything that is.
-        std::cout.flush();
-        ::execv(helper.c_str(), argv);
-        const int error = errno;
-        std::cerr << "error: cannot run " << helper << " (" << std::strerror(error)
-                  << "), which carries out the import commands: it belongs beside aoplan\n";
-        return 2;  // as for bad usage (DESIGN §5): nothing was done
+        return hand_over(argv, "the import commands");
+    };
+}
+
+// A report of a model with meshes is written by `aoplan-import`, which reads them; nothing of
+// this process's work is lost, since only the model has been read so far.
+ReportMeshReader report_mesh_reader(char** argv) {
+    return [argv](const aoplan::Model& model, const std::string&) -> std::vector<aoplan::ReportMesh> {
+        for (const aoplan::Part& p : model.parts)
+            if (!p.mesh.empty()) std::exit(hand_over(argv, "reports with meshes"));
+        return {};
     };
 }

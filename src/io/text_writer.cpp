@@ -13,15 +13,17 @@ std::string attachment_text(const Attachment& a) {
     return names_its_type(a) ? a.id : fmt::format("{} ({})", a.id, a.type);
 }
 
-void write_task(std::ostream& out, const Model& model, const TaskStep& step, std::size_t number) {
+}  // namespace
+
+std::string task_text(const Model& model, const TaskStep& step) {
     const TaskDetails& t = step.details;
     const bool assembling = t.mode == Mode::assembly;
     // On the fixture the fixed side is clamped: the moving side is lifted off or brought on.
     std::string line =
-        t.on_fixture ? fmt::format("  {:>3}. {} {} {} {}", number, assembling ? "Bring" : "Lift", braces(model, t.moving),
+        t.on_fixture ? fmt::format("{} {} {} {}", assembling ? "Bring" : "Lift", braces(model, t.moving),
                                    assembling ? "onto" : "off", braces(model, t.fixed))
-                     : fmt::format("  {:>3}. {} {} {} {}", number, assembling ? "Join" : "Separate",
-                                   braces(model, t.moving), assembling ? "to" : "from", braces(model, t.fixed));
+                     : fmt::format("{} {} {} {}", assembling ? "Join" : "Separate", braces(model, t.moving),
+                                   assembling ? "to" : "from", braces(model, t.fixed));
     if (!t.directions.empty()) {
         line += fmt::format(": move {} along {}", braces(model, t.moving), model.directions[t.directions[0]].name);
         if (t.directions.size() > 1) {
@@ -44,9 +46,27 @@ void write_task(std::ostream& out, const Model& model, const TaskStep& step, std
         line += fmt::format(" {} {}.", assembling ? "Fasten" : "Release", names);
     }
     if (!t.requirement.empty()) line += fmt::format(" Needs {}.", describe(t.requirement));
-    out << line << '\n';
+    return line;
 }
 
+std::string replacement_text(const Model& model, const RepairPlan& plan, const Replacement& r) {
+    const std::string piece = braces(model, r.piece);
+    switch (r.kind) {
+        case ReplacementKind::spare_part:
+            if (r.piece.is_subset_of(plan.faulty)) return fmt::format("Replace {} with its spare.", model.brief_label(r.piece));
+            // a consumable part the disassembly destroyed (DESIGN §12)
+            return fmt::format("Replace {} with a new one from stock (consumed by the disassembly).", model.brief_label(r.piece));
+        case ReplacementKind::spare_module: return fmt::format("Replace the module {} with the spare module.", piece);
+        case ReplacementKind::rebuilt_from_spares:
+            return fmt::format("Set {} aside; put in spares of {} (assembled below).", piece, model.brief_label(r.piece, ", "));
+    }
+    return {};
+}
+
+namespace {
+void write_task(std::ostream& out, const Model& model, const TaskStep& step, std::size_t number) {
+    out << fmt::format("  {:>3}. {}\n", number, task_text(model, step));
+}
 }  // namespace
 
 void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number) {
@@ -64,25 +84,8 @@ void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, s
     for (const TaskStep& t : plan.disassembly) write_task(out, model, t, ++step);
     out << "  Replacement\n";
     if (plan.replacements.empty()) out << "       (done)\n";
-    for (const Replacement& r : plan.replacements) {
-        const std::string piece = braces(model, r.piece);
-        switch (r.kind) {
-            case ReplacementKind::spare_part:
-                if (r.piece.is_subset_of(plan.faulty))
-                    out << fmt::format("  {:>3}. Replace {} with its spare.\n", ++step, model.brief_label(r.piece));
-                else  // a consumable part the disassembly destroyed (DESIGN §12)
-                    out << fmt::format("  {:>3}. Replace {} with a new one from stock (consumed by the disassembly).\n", ++step,
-                                       model.brief_label(r.piece));
-                break;
-            case ReplacementKind::spare_module:
-                out << fmt::format("  {:>3}. Replace the module {} with the spare module.\n", ++step, piece);
-                break;
-            case ReplacementKind::rebuilt_from_spares:
-                out << fmt::format("  {:>3}. Set {} aside; put in spares of {} (assembled below).\n", ++step, piece,
-                                   model.brief_label(r.piece, ", "));
-                break;
-        }
-    }
+    for (const Replacement& r : plan.replacements)
+        out << fmt::format("  {:>3}. {}\n", ++step, replacement_text(model, plan, r));
     out << "  Reassembly\n";
     if (plan.reassembly.empty()) out << "       (none)\n";
     for (const TaskStep& t : plan.reassembly) write_task(out, model, t, ++step);

@@ -3,12 +3,18 @@
 // side moves along which direction, which attachments are released or fastened, what is needed.
 
 #include <ostream>
+#include <string>
 
 #include "aoplan/cost_model.hpp"
 #include "aoplan/model.hpp"
 #include "aoplan/plan.hpp"
 
 namespace aoplan {
+
+// One task of a work order, as a sentence: "Separate {a} from {b c}: move {a} along +x. ...".
+[[nodiscard]] std::string task_text(const Model& model, const TaskStep& step);
+// One replacement of a repair plan, as a sentence: "Replace b with its spare."
+[[nodiscard]] std::string replacement_text(const Model& model, const RepairPlan& plan, const Replacement& r);
 
 void write_text(std::ostream& out, const Model& model, const RepairPlan& plan, std::size_t number);
 void write_text(std::ostream& out, const Model& model, const AssemblyPlan& plan, std::size_t number);
