@@ -136,3 +136,13 @@ foreach(step install cmake import pkg-config headers)
     set_tests_properties(package_${step} PROPERTIES FIXTURES_REQUIRED aoplan_package)
   endif()
 endforeach()
+
+# The repair report: its data against the plan, the schedule and the reference; `aoplan report`.
+aoplan_test(report_writer_test report/report_writer_test.cpp)
+target_link_libraries(report_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
+add_dependencies(report_writer_test aoplan_cli)
+# The same reports opened in headless Chromium (tests/browser): skipped (77) without chromium.
+add_test(NAME report_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test $<TARGET_FILE:aoplan_cli>
+                 ${PROJECT_SOURCE_DIR}/../shared/data/ikea ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

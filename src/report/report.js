@@ -360,14 +360,24 @@
       return b;
     }
     // Offsets of every part in each state, and the path of each step's moving pieces.
-    // Pieces set aside go to a row beside the product, one place per piece, in step order.
-    let shelf = product.max.x + diagonal * 0.15;
+    // Pieces set aside go to rows beside the product, one place per piece, in step order; a
+    // row is about as wide as the product, so that many pieces stay in view.
+    const gap = diagonal * 0.08;
+    const shelfStart = product.max.x + gap * 2;
+    const rowWidth = 2.5 * Math.max(size.x, size.z, diagonal * 0.2);
+    const shelf = { x: shelfStart, z: product.min.z, depth: 0 };
     function setAside(list, offsets) {
       const b = boxOf(list, offsets);
       const w = b.getSize(new THREE.Vector3());
       const c = b.getCenter(new THREE.Vector3());
-      const target = new THREE.Vector3(shelf + w.x / 2, product.min.y + w.y / 2, product.max.z + diagonal * 0.1 + w.z / 2);
-      shelf += w.x + diagonal * 0.08;
+      if (shelf.x > shelfStart && shelf.x + w.x > shelfStart + rowWidth) {
+        shelf.x = shelfStart;
+        shelf.z += shelf.depth + gap;
+        shelf.depth = 0;
+      }
+      const target = new THREE.Vector3(shelf.x + w.x / 2, product.min.y + w.y / 2, shelf.z + w.z / 2);
+      shelf.x += w.x + gap;
+      shelf.depth = Math.max(shelf.depth, w.z);
       return target.sub(c);
     }
     function slide(list, vector, offsets) {
