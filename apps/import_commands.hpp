@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "aoplan/model.hpp"
+#include "aoplan/model/model.hpp"
 #include "aoplan/report/report_writer.hpp"
 
 struct ImportOptions {

@@ -9,8 +9,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "aoplan/and_or_graph.hpp"
+#include "aoplan/graph/and_or_graph.hpp"
 #include "aoplan/io/text_writer.hpp"
+#include "aoplan/version.hpp"
 #include "aoplan/report/mesh_thinning.hpp"
 #include "report_assets.hpp"
 
@@ -228,7 +229,7 @@ void write_page(std::ostream& out, const Page& page, const ReportOptions& o) {
     }
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-        << "<meta name=\"generator\" content=\"aoplan " << AOPLAN_VERSION << "\">\n"
+        << "<meta name=\"generator\" content=\"aoplan " << aoplan::version << "\">\n"
         << "<title>" << html_escaped(page.title) << "</title>\n<style>\n"
         << report_assets::css << "</style>\n</head>\n<body>\n"
         << "<script id=\"aoplan-data\" type=\"application/json\">" << safe << "</script>\n";
@@ -242,7 +243,7 @@ json head_json(const Feasibility& feasibility, const ReportOptions& o, const Pla
     for (const Part& p : model.parts) parts.push_back({{"id", p.id}, {"name", p.name}});
     json directions = json::object();
     for (const Direction& d : model.directions) directions[d.name] = d.vector;
-    return {{"aoplan_version", AOPLAN_VERSION},
+    return {{"aoplan_version", aoplan::version},
             {"title", o.title},
             {"model", model.name},
             {"parts", parts},

@@ -16,15 +16,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "aoplan/cost_model.hpp"
+#include "aoplan/plans/cost_model.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
-#include "aoplan/repair_ranker.hpp"
-#include "aoplan/replace_part.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/replace_part.hpp"
 #include "aoplan/report/mesh_thinning.hpp"
 #include "aoplan/report/report_writer.hpp"
-#include "aoplan/search_space.hpp"
-#include "aoplan/tree_ranker.hpp"
+#include "aoplan/graph/search_space.hpp"
+#include "aoplan/search/tree_ranker.hpp"
 #include "reference/brute_force.hpp"
 #include "support/cli_fixture.hpp"
 #include "support/loaded.hpp"

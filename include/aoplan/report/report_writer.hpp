@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "aoplan/cost_model.hpp"
-#include "aoplan/feasibility.hpp"
-#include "aoplan/plan.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/plans/plan.hpp"
 
 namespace aoplan {
 
