@@ -668,6 +668,7 @@ int run_report(const Options& o, const ReportMeshReader& read_meshes) {
         if (!options.meshes.empty()) options.three_js = three_js_text();
     }
     cli::OutputFile out(o.output, inputs_of(o));
+    ReportSummary summary;
     Options one = o;
     one.best = true;
     if (!o.parts.empty()) {
@@ -686,7 +687,7 @@ int run_report(const Options& o, const ReportMeshReader& read_meshes) {
         options.title = fmt::format("Replace {} in {}", l.model.brief_label(request.faulty, ", "), title_of(l.model));
         options.cost = plans.front().cost.total;
         options.proven_optimal = proven;
-        write_report(out.stream(), l.feasibility, plans.front().plan, options);
+        summary = write_report(out.stream(), l.feasibility, plans.front().plan, options);
     } else {
         AndOrGraph graph(l.feasibility, o.parsed_mode());
         SinglePartGoals goals;
@@ -701,10 +702,16 @@ int run_report(const Options& o, const ReportMeshReader& read_meshes) {
         options.title = fmt::format("{} of {}", o.parsed_mode() == Mode::assembly ? "Assembly" : "Disassembly", title_of(l.model));
         options.cost = plans.front().cost.total;
         options.proven_optimal = proven;
-        write_report(out.stream(), l.feasibility, plans.front().plan, options);
+        summary = write_report(out.stream(), l.feasibility, plans.front().plan, options);
     }
     cli::end_progress();
     out.commit();
+    std::string line = fmt::format("{}: {}: {} steps; the graph around the plan: {} nodes, {} hyperarcs", o.output, options.title,
+                                   summary.steps, summary.graph_nodes, summary.graph_hyperarcs);
+    if (summary.mesh_parts > 0)
+        line += fmt::format("; 3D view: {} meshes, {} triangles{}", summary.mesh_parts, summary.triangles,
+                            summary.thinning_cell > 0 ? fmt::format(" (thinned on a grid of {:.3g})", summary.thinning_cell) : "");
+    std::cout << line << '\n';
     return 0;
 }
 

@@ -217,7 +217,7 @@ struct Page {
     bool three = false;
 };
 
-void write_page(std::ostream& out, const Page& page, const ReportOptions& o) {
+ReportSummary write_page(std::ostream& out, const Page& page, const ReportOptions& o) {
     std::string data = page.data.dump();
     // In a <script> element, "</script>" or "<!--" in a string would end it: '<' is only ever
     // inside JSON strings, where \u003c means the same.
@@ -235,6 +235,17 @@ void write_page(std::ostream& out, const Page& page, const ReportOptions& o) {
         << "<script id=\"aoplan-data\" type=\"application/json\">" << safe << "</script>\n";
     if (page.three) out << "<script>\n" << o.three_js << "\n</script>\n";
     out << "<script>\n" << report_assets::js << "</script>\n</body>\n</html>\n";
+    ReportSummary summary;
+    summary.steps = page.data["steps"].size();
+    summary.graph_nodes = page.data["graph"]["nodes"].size();
+    summary.graph_hyperarcs = page.data["graph"]["arcs"].size();
+    if (page.three) {
+        const json& m = page.data["meshes"];
+        summary.mesh_parts = m["parts"].size();
+        summary.triangles = m["triangles"].get<std::size_t>();
+        summary.thinning_cell = m["cell"].get<double>();
+    }
+    return summary;
 }
 
 json head_json(const Feasibility& feasibility, const ReportOptions& o, const PlanCost& timed) {
@@ -269,7 +280,7 @@ void add_meshes(Page& page, const Model& model, const ReportOptions& o) {
 
 }  // namespace
 
-void write_report(std::ostream& out, const Feasibility& feasibility, const RepairPlan& plan, const ReportOptions& o) {
+ReportSummary write_report(std::ostream& out, const Feasibility& feasibility, const RepairPlan& plan, const ReportOptions& o) {
     const Model& model = feasibility.model();
     const CostModel costs(feasibility);
     const PlanCost timed = evaluate(plan, Criterion::makespan, costs);
@@ -311,10 +322,11 @@ void write_report(std::ostream& out, const Feasibility& feasibility, const Repai
     page.data["graph"]["trees"] = {{{"label", "disassembly"}, {"arcs", plan_arcs}},
                                    {{"label", "reassembly"}, {"arcs", reassembly_arcs}}};
     add_meshes(page, model, o);
-    write_page(out, page, o);
+    return write_page(out, page, o);
 }
 
-void write_report(std::ostream& out, const Feasibility& feasibility, const AssemblyPlan& plan, const ReportOptions& o) {
+ReportSummary write_report(std::ostream& out, const Feasibility& feasibility, const AssemblyPlan& plan,
+                           const ReportOptions& o) {
     const Model& model = feasibility.model();
     const CostModel costs(feasibility);
     const PlanCost timed = evaluate(plan, Criterion::makespan, costs);
@@ -338,7 +350,7 @@ void write_report(std::ostream& out, const Feasibility& feasibility, const Assem
     page.data["graph"] = graph.to_json();
     page.data["graph"]["trees"] = {{{"label", to_string(plan.mode)}, {"arcs", arcs}}};
     add_meshes(page, model, o);
-    write_page(out, page, o);
+    return write_page(out, page, o);
 }
 
 }  // namespace aoplan

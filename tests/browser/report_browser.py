@@ -10,6 +10,7 @@ DevTools protocol on a pipe (--remote-debugging-pipe: no port, no network), and 
   - clicking a node of the AND/OR graph that has alternatives shows more of the graph.
 
     report_browser.py PAGE.html STEPS OUT_DIR [--3d]
+    report_browser.py --picture PAGE.html SECTION_ID STEP FILE.png   (a picture of one section, for docs/images)
 
 Writes OUT_DIR/first.png and OUT_DIR/last.png. Exit status 0 when every check holds, 1 when one
 fails (the message says which), 77 when there is no chromium (ctest's SKIP_RETURN_CODE).
@@ -196,7 +197,43 @@ def colour_share(png):
     return max(counts.values()) / (width * height), len(counts)
 
 
+def section_clip(browser, section):
+    return browser.evaluate(f"(() => {{ const r = document.getElementById('{section}').getBoundingClientRect();"
+                            " return {x: Math.max(0, r.left - 4), y: Math.max(0, r.top + window.scrollY - 4), width: r.width + 8, height: r.height + 8}; })()")
+
+
+def load(browser, page):
+    browser.open_page()
+    browser.send("Page.navigate", {"url": "file://" + os.path.abspath(page)})
+    browser.wait_for("Page.loadEventFired")
+    for _ in range(100):
+        if browser.evaluate("document.body && document.body.dataset.ready === 'true'"):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def picture(page, section, step, file):
+    browser = Browser()
+    try:
+        if not load(browser, page):
+            print("the page never finished setting itself up", file=sys.stderr)
+            return 1
+        browser.evaluate(f"window.aoplanReport.show({step})")
+        time.sleep(0.3)
+        with open(file, "wb") as f:
+            f.write(browser.screenshot(section_clip(browser, section)))
+        errors = browser.errors()
+    finally:
+        browser.close()
+    for e in errors:
+        print("FAIL: " + e, file=sys.stderr)
+    return 1 if errors else 0
+
+
 def main():
+    if len(sys.argv) == 6 and sys.argv[1] == "--picture":
+        return picture(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])
     if len(sys.argv) < 4:
         print(__doc__, file=sys.stderr)
         return 2
@@ -209,14 +246,7 @@ def main():
     failures = []
     browser = Browser()
     try:
-        browser.open_page()
-        browser.send("Page.navigate", {"url": "file://" + page})
-        browser.wait_for("Page.loadEventFired")
-        for _ in range(100):
-            if browser.evaluate("document.body && document.body.dataset.ready === 'true'"):
-                break
-            time.sleep(0.1)
-        else:
+        if not load(browser, page):
             failures.append("the page never finished setting itself up (body[data-ready])")
         steps = browser.evaluate("window.aoplanReport ? window.aoplanReport.steps : -1")
         rows = browser.evaluate("document.querySelectorAll('#work-order tbody tr').length")
@@ -227,8 +257,7 @@ def main():
         has_3d = browser.evaluate("window.aoplanReport.has3d")
         if want_3d and not has_3d:
             failures.append("the page has no 3D view (no meshes in it, or no WebGL in this browser)")
-        clip = browser.evaluate("(() => { const r = document.getElementById('steps-section').getBoundingClientRect();"
-                                " return {x: r.left, y: r.top + window.scrollY, width: r.width, height: r.height}; })()")
+        clip = section_clip(browser, "steps-section")
         shots = {}
         for name, step in (("first", 1), ("last", expected_steps)):
             browser.evaluate(f"window.aoplanReport.show({step})")

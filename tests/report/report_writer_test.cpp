@@ -313,8 +313,10 @@ TEST_F(ReportCli, WritesTheBestPlanOrSaysWhyNot) {
     const std::string satellite = example("satellite.json");
     Outcome r = run("report " + satellite + " --part M -o " + path("m.html"));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, "");
     const json data = page_data(testing::slurp(path("m.html")));
+    EXPECT_EQ(r.out, path("m.html") + ": Replace M in satellite equipment: 5 steps; the graph around the plan: " +
+                         std::to_string(data["graph"]["nodes"].size()) + " nodes, " +
+                         std::to_string(data["graph"]["arcs"].size()) + " hyperarcs\n");
     const json best = json::parse(run("replace " + satellite + " --part M --best --json").out);
     EXPECT_EQ(data["steps"].size(),
               best["plan"]["disassembly"].size() + best["plan"]["replacements"].size() + best["plan"]["reassembly"].size());
@@ -364,6 +366,7 @@ TEST_F(ReportCli, AModelWithMeshesGetsTheThreeDimensionalView) {
     const json meshes = page_data(html)["meshes"];
     ASSERT_TRUE(meshes.is_object());
     EXPECT_EQ(meshes["triangles"], 24);
+    EXPECT_NE(r.out.find("; 3D view: 2 meshes, 24 triangles\n"), std::string::npos) << r.out;
     EXPECT_NE(html.find("OrbitControls"), std::string::npos);
     r = run("report " + path("model/two.json") + " --part b --no-3d -o " + path("flat.html"));
     ASSERT_EQ(r.status, 0) << r.err;

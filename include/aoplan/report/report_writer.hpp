@@ -41,11 +41,23 @@ struct ReportOptions {
     std::size_t max_graph_hyperarcs = 3000;
 };
 
+// What a page holds, for the command's summary line.
+struct ReportSummary {
+    std::size_t steps = 0;
+    std::size_t graph_nodes = 0;
+    std::size_t graph_hyperarcs = 0;
+    std::size_t mesh_parts = 0;  // 0: no 3D view
+    std::size_t triangles = 0;   // in the page, after thinning
+    double thinning_cell = 0;    // the clustering grid's cell (0: the meshes as they are)
+};
+
 // The HTML page of a repair plan or of a full plan. The schedule and the times are the plan's
 // under the `time` reading of DESIGN §9 (seconds), whatever criterion chose it. The graph is
 // `feasibility`'s AND/OR graph in assembly mode for a repair (the one `--draw` draws) and in
 // the plan's mode for a full plan; building it obeys the feasibility's limits (LimitExceeded).
-void write_report(std::ostream& out, const Feasibility& feasibility, const RepairPlan& plan, const ReportOptions& options);
-void write_report(std::ostream& out, const Feasibility& feasibility, const AssemblyPlan& plan, const ReportOptions& options);
+ReportSummary write_report(std::ostream& out, const Feasibility& feasibility, const RepairPlan& plan,
+                           const ReportOptions& options);
+ReportSummary write_report(std::ostream& out, const Feasibility& feasibility, const AssemblyPlan& plan,
+                           const ReportOptions& options);
 
 }  // namespace aoplan
