@@ -47,7 +47,7 @@ class Browser:
             os.close(high_r)
             os.close(high_w)
         args = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                "--disable-background-networking", "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
                 "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--use-gl=angle",
                 "--user-data-dir=" + self.profile, "--remote-debugging-pipe", "--window-size=1200,900",
                 "about:blank"]

@@ -32,7 +32,7 @@ struct ReportOptions {
     // `max_mesh_triangles` triangles in all are thinned by vertex clustering (mesh_thinning.hpp),
     // and every vertex is stored in 16 bits per coordinate over the product's bounding box.
     std::vector<ReportMesh> meshes;
-    std::size_t max_mesh_triangles = 200000;
+    std::size_t max_mesh_triangles = 100000;
     // three.js and its OrbitControls, the text of the files: inlined into the page when there
     // are meshes.
     std::string three_js;
