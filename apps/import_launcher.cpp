@@ -13,6 +13,7 @@
 #include <string>
 #include <system_error>
 
+#include "aoplan/errors.hpp"
 #include "import_commands.hpp"
 
 namespace {
@@ -49,9 +50,16 @@ std::function<int()> add_import_commands(CLI::App& app, char** argv) {
 // A report of a model with meshes is written by `aoplan-import`, which reads them; nothing of
 // this process's work is lost, since only the model has been read so far.
 ReportMeshReader report_mesh_reader(char** argv) {
-    return [argv](const aoplan::Model& model, const std::string&) -> std::vector<aoplan::ReportMesh> {
-        for (const aoplan::Part& p : model.parts)
-            if (!p.mesh.empty()) std::exit(hand_over(argv, "reports with meshes"));
+    return [argv](const aoplan::Model& model, const std::string& model_file) -> std::vector<aoplan::ReportMesh> {
+        for (const aoplan::Part& p : model.parts) {
+            if (p.mesh.empty()) continue;
+            // Standard input has been read: aoplan-import would find it empty.
+            if (model_file == "-")
+                throw aoplan::InputError("standard input", "",
+                                         "the model names mesh files, which are read by aoplan-import: give the model as a "
+                                         "file, or --no-3d for a report without the 3D view");
+            std::exit(hand_over(argv, "reports with meshes"));
+        }
         return {};
     };
 }

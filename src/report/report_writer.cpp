@@ -41,9 +41,19 @@ std::string html_escaped(const std::string& text) {
     return out;
 }
 
-std::string base64(const void* data, std::size_t bytes) {
+// The page reads the numbers as typed arrays, which are little-endian on every browser's host.
+std::vector<unsigned char> little_endian(const std::vector<std::uint32_t>& values, int bytes) {
+    std::vector<unsigned char> out;
+    out.reserve(values.size() * bytes);
+    for (std::uint32_t v : values)
+        for (int b = 0; b < bytes; ++b) out.push_back(static_cast<unsigned char>(v >> (8 * b)));
+    return out;
+}
+
+std::string base64(const std::vector<unsigned char>& data) {
     static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const auto* p = static_cast<const unsigned char*>(data);
+    const unsigned char* p = data.data();
+    const std::size_t bytes = data.size();
     std::string out;
     out.reserve((bytes + 2) / 3 * 4);
     for (std::size_t k = 0; k < bytes; k += 3) {
@@ -147,13 +157,14 @@ private:
         if (added) arcs_.push_back({parent, first, second});
         return it->second;
     }
-    // Lists n's hyperarcs; false when the budget is spent (a plan node's are listed up to it).
+    // Lists n's hyperarcs, all or none; a plan node's up to the budget. False once the budget
+    // is spent.
     bool expand(std::size_t n, bool plan_node) {
         const NodeId g = graph_.node(nodes_[n]);
         const ArcRange range = graph_.hyperarcs(g);
         totals_[n] = range.end - range.begin;
         const std::size_t room = budget_ > arcs_.size() ? budget_ - arcs_.size() : 0;
-        if (!plan_node && totals_[n] > room) return false;
+        if (!plan_node && totals_[n] > room) return true;  // left unexpanded: a smaller one may fit
         for (std::size_t k = range.begin; k < range.end; ++k) {
             if (arcs_.size() >= budget_) return false;
             const Hyperarc& h = graph_.hyperarc(k);
@@ -191,20 +202,15 @@ json meshes_json(std::vector<ReportMesh> meshes, std::size_t max_triangles) {
     json parts = json::array();
     std::size_t triangles = 0;
     for (const ReportMesh& m : meshes) {
-        std::vector<std::uint16_t> q(m.positions.size());
+        std::vector<std::uint32_t> q(m.positions.size());
         for (std::size_t v = 0; v < q.size(); ++v) {
             const double x = std::round((m.positions[v] - lo[v % 3]) / step[v % 3]);
-            q[v] = static_cast<std::uint16_t>(std::clamp(x, 0.0, 65535.0));
+            q[v] = static_cast<std::uint32_t>(std::clamp(x, 0.0, 65535.0));
         }
-        json part = {{"positions", base64(q.data(), q.size() * 2)}};
-        if (m.positions.size() / 3 <= 65536) {
-            std::vector<std::uint16_t> t(m.triangles.begin(), m.triangles.end());
-            part["indices"] = base64(t.data(), t.size() * 2);
-            part["index_bytes"] = 2;
-        } else {
-            part["indices"] = base64(m.triangles.data(), m.triangles.size() * 4);
-            part["index_bytes"] = 4;
-        }
+        json part = {{"positions", base64(little_endian(q, 2))}};
+        const int index_bytes = m.positions.size() / 3 <= 65536 ? 2 : 4;
+        part["indices"] = base64(little_endian(m.triangles, index_bytes));
+        part["index_bytes"] = index_bytes;
         triangles += m.triangles.size() / 3;
         parts.push_back(part);
     }

@@ -371,6 +371,10 @@ TEST_F(ReportCli, AModelWithMeshesGetsTheThreeDimensionalView) {
     r = run("report " + path("model/two.json") + " --part b --no-3d -o " + path("flat.html"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(page_data(testing::slurp(path("flat.html")))["meshes"].is_null());
+    // Standard input, once read, cannot be handed to aoplan-import.
+    r = run("report - --part b -o " + path("stdin.html") + " < " + path("model/two.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("give the model as a file, or --no-3d"), std::string::npos) << r.err;
     // A mesh that is gone is an error naming it.
     std::filesystem::remove(path("meshes/b.obj"));
     r = run("report " + path("model/two.json") + " --part b -o " + path("gone.html"));
