@@ -283,6 +283,11 @@ def main():
             failures.append(f"clicking a graph node with alternatives drew no more nodes ({before} before, {after} after)")
         print(f"graph: {before} nodes shown, {after} after opening a node's alternatives" if opened else
               f"graph: {before} nodes shown, none with alternatives")
+        # Stepping by the buttons animates the step (in the 3D view): it must end at that step.
+        browser.evaluate("window.aoplanReport.show(0); document.getElementById('next').click()")
+        time.sleep(2.0)
+        if browser.evaluate("window.aoplanReport.current()") != 1:
+            failures.append("the Next button did not go to step 1")
         if has_3d:
             browser.evaluate("document.getElementById('make-pictures').click()")
             pictures = browser.evaluate("document.querySelectorAll('#pictures img').length")
