@@ -96,6 +96,14 @@ set(AOPLAN_REPORT_ASSETS src/report/report.js src/report/report.css src/report/r
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AOPLAN_REPORT_ASSETS})
 file(READ src/report/report.js AOPLAN_REPORT_JS)
 file(READ src/report/report.css AOPLAN_REPORT_CSS)
+# One string literal each: C++ compilers need only take 65,536 characters (clang's -Wpedantic says
+# so past it); split the file in two constants before it gets there.
+foreach(asset AOPLAN_REPORT_JS AOPLAN_REPORT_CSS)
+  string(LENGTH "${${asset}}" asset_length)
+  if(asset_length GREATER 65000)
+    message(FATAL_ERROR "${asset} is ${asset_length} characters: too long for one string literal (src/report/report_assets.hpp.in)")
+  endif()
+endforeach()
 configure_file(src/report/report_assets.hpp.in ${PROJECT_BINARY_DIR}/generated/report_assets.hpp @ONLY)
 set_source_files_properties(src/report/report_writer.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
 # aoplan/version.hpp is made from the project's version: one number to change, in project() above.
