@@ -437,7 +437,13 @@
     const camera = new THREE.PerspectiveCamera(40, 1, diagonal / 100, diagonal * 100);
     const center = everything.getCenter(new THREE.Vector3());
     const reach = everything.getSize(new THREE.Vector3()).length();
-    camera.position.copy(center).add(new THREE.Vector3(0.55, 0.5, 1.0).normalize().multiplyScalar(reach * 1.25));
+    // Up is against gravity where the model has it, else +y (as the IKEA meshes have it); the
+    // camera looks from above, a little to the side.
+    const up = new THREE.Vector3().fromArray(data.up || [0, 1, 0]).normalize();
+    const axis = [0, 1, 2].reduce((a, k) => (Math.abs(up.getComponent(k)) > Math.abs(up.getComponent(a)) ? k : a), 0);
+    const side = new THREE.Vector3().setComponent((axis + 2) % 3, 0.55).setComponent((axis + 1) % 3, 1.0);
+    camera.up.copy(up);
+    camera.position.copy(center).add(side.add(up.clone().multiplyScalar(0.5)).normalize().multiplyScalar(reach * 1.25));
     sun.position.copy(camera.position).add(new THREE.Vector3(reach, reach, 0));
     viewer.appendChild(renderer.domElement);
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
@@ -475,7 +481,8 @@
       if (animation) cancelAnimationFrame(animation);
       pose(states[k - 1], k);
       const frame = (now) => {
-        const t = Math.min(1, (now - started) / duration);
+        // A frame's time may come before `started` (it is when the frame began).
+        const t = Math.max(0, Math.min(1, (now - started) / duration));
         for (const { list, points } of path) {
           const segs = points.length - 1;
           const u = t * segs, seg = Math.min(segs - 1, Math.floor(u)), f = u - seg;

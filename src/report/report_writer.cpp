@@ -266,6 +266,10 @@ json head_json(const Feasibility& feasibility, const ReportOptions& o, const Pla
             {"parts", parts},
             {"directions", directions},
             {"fixture", model.fixture ? json(*model.fixture) : json(nullptr)},
+            // Up in the 3D view: against gravity where the model has it.
+            {"up", model.gravity ? json({-model.directions[*model.gravity].vector[0], -model.directions[*model.gravity].vector[1],
+                                         -model.directions[*model.gravity].vector[2]})
+                                 : json(nullptr)},
             {"criterion", to_string(o.criterion)},
             {"cost", o.cost},
             {"proven_optimal", o.proven_optimal},
