@@ -82,15 +82,18 @@ double latest_end(const std::vector<ScheduledTask>& tasks, double from) {
     return from;
 }
 
-Schedule schedule_of(const RepairPlan& plan, const PlanCost& cost) {
+// The schedule is in seconds whatever the criterion (schemas/defs.schema.json): under `tasks`
+// the breakdown counts tasks, but a task still takes its time on the bench.
+Schedule schedule_of(const RepairPlan& plan, const std::vector<double>& disassembly_times,
+                     const std::vector<double>& replacement_times, const std::vector<double>& reassembly_times) {
     Schedule s;
-    s.disassembly = timed(plan.disassembly, cost.disassembly_times, Mode::disassembly, 0);
+    s.disassembly = timed(plan.disassembly, disassembly_times, Mode::disassembly, 0);
     double at = latest_end(s.disassembly, 0);
-    for (double c : cost.replacement_costs) {
+    for (double c : replacement_times) {
         s.replacements.push_back({at, at + c, 0});
         at += c;
     }
-    s.reassembly = timed(plan.reassembly, cost.reassembly_times, Mode::assembly, at);
+    s.reassembly = timed(plan.reassembly, reassembly_times, Mode::assembly, at);
     s.makespan = latest_end(s.reassembly, at);
     // Lanes: tasks by start time (ties in the plan's order), each on the lane free longest.
     std::vector<ScheduledTask*> all;
@@ -153,7 +156,14 @@ PlanCost evaluate(const RepairPlan& plan, Criterion criterion, const CostModel& 
     out.reassembly_times = times_of(plan.reassembly, costs, timing);
     for (const Replacement& r : plan.replacements) out.replacement_costs.push_back(costs.replacement_cost(r, timing));
     const double replacing = sum(out.replacement_costs);
-    out.schedule = schedule_of(plan, out);
+    if (timing == Criterion::time) {
+        out.schedule = schedule_of(plan, out.disassembly_times, out.replacement_costs, out.reassembly_times);
+    } else {
+        std::vector<double> replacement_seconds;
+        for (const Replacement& r : plan.replacements) replacement_seconds.push_back(costs.replacement_cost(r, Criterion::time));
+        out.schedule = schedule_of(plan, times_of(plan.disassembly, costs, Criterion::time), replacement_seconds,
+                                   times_of(plan.reassembly, costs, Criterion::time));
+    }
     out.critical_path = out.schedule.makespan;
     switch (criterion) {
         case Criterion::tasks:

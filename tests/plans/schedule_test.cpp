@@ -44,6 +44,14 @@ TEST(Schedule, SatelliteRepairIsOneLane) {
     ASSERT_EQ(s.reassembly.size(), 2u);
     EXPECT_EQ(s.reassembly[0].end, 182.0);
     EXPECT_EQ(s.reassembly[1].start, 182.0);
+
+    // Counted in tasks, the same plan still takes its seconds on the bench: the breakdown is 4
+    // tasks, the schedule the same 219 s (schemas/defs.schema.json: the schedule is in seconds).
+    const PlanCost by_tasks = evaluate(*plan, Criterion::tasks, costs);
+    EXPECT_EQ(by_tasks.total, 4.0);
+    EXPECT_EQ(by_tasks.schedule.makespan, 219.0);
+    EXPECT_EQ(by_tasks.critical_path, 219.0);
+    EXPECT_EQ(by_tasks.schedule.reassembly[0].end, 182.0);
 }
 
 TEST(Schedule, IndependentJoinsRunInParallel) {
