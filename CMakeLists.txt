@@ -13,6 +13,9 @@ endif()
 option(AOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AOPLAN_BUILD_TESTS "Build the tests" ON)
 option(AOPLAN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Where `aoplan report` finds three.js (three.min.js, examples/js/controls/OrbitControls.js):
+# Debian's libjs-three. Read when a report is written, not compiled in.
+set(AOPLAN_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "three.js for the 3D view of aoplan report")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Subassemblies are bit sets and their sizes are counted all the time: without this, g++ calls a
@@ -82,8 +85,27 @@ add_library(aoplan
   src/io/model_loader.cpp
   src/io/state_loader.cpp
   src/io/text_writer.cpp
+  src/report/mesh_thinning.cpp
+  src/report/report_writer.cpp
 )
 add_library(aoplan::aoplan ALIAS aoplan)
+# The report page's script and style are files of their own (src/report/report.js, .css), compiled
+# into the library as string constants; editing one reconfigures. three.js is not compiled in:
+# the command reads it where Debian's libjs-three puts it (docs/DECISIONS.md, "The repair report").
+set(AOPLAN_REPORT_ASSETS src/report/report.js src/report/report.css src/report/report_assets.hpp.in)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AOPLAN_REPORT_ASSETS})
+file(READ src/report/report.js AOPLAN_REPORT_JS)
+file(READ src/report/report.css AOPLAN_REPORT_CSS)
+# One string literal each: C++ compilers need only take 65,536 characters (clang's -Wpedantic says
+# so past it); split the file in two constants before it gets there.
+foreach(asset AOPLAN_REPORT_JS AOPLAN_REPORT_CSS)
+  string(LENGTH "${${asset}}" asset_length)
+  if(asset_length GREATER 65000)
+    message(FATAL_ERROR "${asset} is ${asset_length} characters: too long for one string literal (src/report/report_assets.hpp.in)")
+  endif()
+endforeach()
+configure_file(src/report/report_assets.hpp.in ${PROJECT_BINARY_DIR}/generated/report_assets.hpp @ONLY)
+set_source_files_properties(src/report/report_writer.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
 # aoplan/version.hpp is made from the project's version: one number to change, in project() above.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/aoplan/version.hpp @ONLY)
 target_include_directories(aoplan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -126,6 +148,7 @@ endif()
 # `aoplan-import`, beside it, to carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
 add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
             apps/output_file.cpp apps/suggest.cpp)
+target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_THREE_JS_DIR="${AOPLAN_THREE_JS_DIR}")
 target_link_libraries(aoplan_cli_common PUBLIC aoplan CLI11::CLI11)
 add_executable(aoplan_cli apps/import_launcher.cpp)
 set_target_properties(aoplan_cli PROPERTIES OUTPUT_NAME aoplan)
