@@ -65,6 +65,7 @@ add_library(aoplan
   src/plan.cpp
   src/replace_part.cpp
   src/repair_ranker.cpp
+  src/repair_session.cpp
   src/repair_state.cpp
   src/requirement.cpp
   src/search_space.cpp
@@ -121,7 +122,8 @@ endif()
 # start-up; it knows the import commands' options (for --help and checking) and runs
 # `aoplan-import`, beside it, to carry them out. The two differ only in apps/import_launcher.cpp against apps/import_commands.cpp.
 add_library(aoplan_cli_common OBJECT apps/aoplan.cpp apps/import_options.cpp apps/limits.cpp apps/line_stream.cpp
-            apps/output_file.cpp apps/suggest.cpp)
+            apps/output_file.cpp apps/suggest.cpp service/serve_options.cpp service/serve_launcher.cpp)
+target_include_directories(aoplan_cli_common PUBLIC service)
 # `aoplan --version` prints the project's version: one number to change, in project() above.
 target_compile_definitions(aoplan_cli_common PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(aoplan_cli_common PUBLIC aoplan CLI11::CLI11)
@@ -131,8 +133,17 @@ target_link_libraries(aoplan_cli PRIVATE aoplan_cli_common)
 add_executable(aoplan_import_cli apps/import_commands.cpp)
 set_target_properties(aoplan_import_cli PROPERTIES OUTPUT_NAME aoplan-import)
 target_link_libraries(aoplan_import_cli PRIVATE aoplan_cli_common aoplan_import)
-# Whatever builds the tool builds its helper: `aoplan import-*` needs it at run time.
-add_dependencies(aoplan_cli aoplan_import_cli)
+# The service (DESIGN §13, docs/SERVICE.md), a program of its own for the same reason:
+# `aoplan serve` runs `aoplan-serve`, which links the HTTP library and SQLite (Debian's
+# cpp-httplib, a compiled library whose flags come from its pkg-config file, and sqlite3).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+add_executable(aoplan_serve service/main.cpp service/service.cpp service/store.cpp service/serve_options.cpp)
+set_target_properties(aoplan_serve PROPERTIES OUTPUT_NAME aoplan-serve)
+target_compile_definitions(aoplan_serve PRIVATE AOPLAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(aoplan_serve PRIVATE aoplan CLI11::CLI11 PkgConfig::HTTPLIB PkgConfig::SQLITE3)
+# Whatever builds the tool builds its helpers: `aoplan import-*` and `aoplan serve` need them at run time.
+add_dependencies(aoplan_cli aoplan_import_cli aoplan_serve)
 
 # The C++ package (docs/API.md): `cmake --install build --prefix P` installs the tool, the static
 # libraries, their headers, a CMake package (find_package(aoplan): aoplan::aoplan, aoplan::import)
@@ -140,7 +151,7 @@ add_dependencies(aoplan_cli aoplan_import_cli)
 # needs neither FCL nor assimp (cmake/aoplanConfig.cmake.in).
 include(CMakePackageConfigHelpers)
 set(AOPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aoplan)
-install(TARGETS aoplan_cli aoplan_import_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS aoplan_cli aoplan_import_cli aoplan_serve RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS aoplan EXPORT aoplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aoplan_import EXPORT aoplanImportTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/aoplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

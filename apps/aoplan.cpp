@@ -43,6 +43,7 @@
 #include "limits.hpp"
 #include "line_stream.hpp"
 #include "output_file.hpp"
+#include "serve_options.hpp"
 #include "suggest.hpp"
 
 namespace {
@@ -819,6 +820,7 @@ int main(int argc, char** argv) {
     output_format(check, false);
 
     auto run_import = add_import_commands(app, argv);
+    auto run_serve = add_serve_command(app, argv);
     // `aoplan` alone: the usage, on standard output as git does (it is what was asked for), but
     // with the status of a usage error, since no command ran.
     if (argc <= 1) {
@@ -850,6 +852,7 @@ int main(int argc, char** argv) {
     cli::catch_interrupts();
     const int rc = run_command([&] {
         if (int import_rc = run_import(); import_rc >= 0) return import_rc;
+        if (int serve_rc = run_serve(); serve_rc >= 0) return serve_rc;
         one_standard_input(o);
         if (*count) return run_count(o);
         if (*plan) return run_plan(o);

@@ -1,0 +1,127 @@
+#pragma once
+// A repair in progress, kept warm for a controller in the loop (DESIGN §13, docs/SERVICE.md):
+// the model compiled once, where the work stands (a RepairState, the same that `replan --state`
+// reads), and the best plan from there. Events (a task done, a task failed, attachments found
+// seized, tools lost) are checked against the state as it stands and refused with an
+// InputError, the state unchanged, when they make no sense now. An event that leaves the plan
+// standing keeps it (microseconds); any other replans from the bench as it lies.
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aoplan/cost_model.hpp"
+#include "aoplan/feasibility.hpp"
+#include "aoplan/model.hpp"
+#include "aoplan/repair_ranker.hpp"
+#include "aoplan/repair_state.hpp"
+
+namespace aoplan {
+
+// What a repair is asked for: `replace --part ... [--modules] [--resources R] --best --criterion C`.
+struct RepairSetup {
+    PartSet faulty;
+    Criterion criterion = Criterion::time;
+    bool use_modules = false;
+    std::optional<Resources> resources;  // the robot's resources; none: the model's own
+};
+
+// A task as a client names it: the two sides (either may be the moving one) and the mode.
+struct BenchTask {
+    PartSet moving;
+    PartSet fixed;
+    Mode mode = Mode::disassembly;
+};
+
+// One thing that happened at the bench: a task or the replacements done, or a task that
+// failed, with the attachments found seized and the tools lost meanwhile.
+struct RepairEvent {
+    std::string file;  // where it was read from, for messages ("request body")
+    std::optional<BenchTask> done;
+    bool replacements_done = false;
+    std::vector<PartSet> replaced_pieces;  // with replacements_done: the pieces replaced
+    std::optional<BenchTask> failed;
+    std::vector<std::size_t> seized;  // attachment indices
+    std::vector<std::string> lost_tools;
+};
+
+// How long one replan may take, and a flag that stops it from outside (a server shutting down).
+struct ReplanLimits {
+    double time_limit = 0;  // seconds; 0: none
+    const std::atomic<bool>* stop = nullptr;
+};
+
+// Readers for what a client sends; messages name `file` (e.g. "request body") and a JSON pointer,
+// as the model and state loaders do. The text of a request: repeated keys refused, syntax errors
+// with line and column.
+[[nodiscard]] nlohmann::json parse_request(const std::string& text, const std::string& file);
+// {"faulty": [ids] or id, "criterion": ..., "modules": bool, "resources": {...}}; a "model" key
+// (which model: the caller's business) is let through.
+[[nodiscard]] RepairSetup parse_setup(const nlohmann::json& doc, const std::string& file, const Model& model);
+// {"done": TASK} or {"done": {"replacements": [...]}} or {"failed": TASK, "seized": [...],
+// "lost_tools": [...]} (each of the three optional, at least one). TASK: {"moving": [...],
+// "fixed": [...], "mode": ...}, the shape of a plan's task, whose other keys are accepted.
+[[nodiscard]] RepairEvent parse_event(const nlohmann::json& doc, const std::string& file, const Model& model);
+// A setup or event as text again (what a journal stores).
+[[nodiscard]] nlohmann::json to_json(const Model& model, const RepairSetup& setup);
+[[nodiscard]] nlohmann::json to_json(const Model& model, const RepairEvent& event);
+// A state in the shape of schemas/state.schema.json, which `aoplan replan --state` reads.
+[[nodiscard]] nlohmann::json to_json(const Model& model, const RepairState& state);
+
+// The best plan from where the work stands, or why there is none (the CLI's message).
+struct RepairOutcome {
+    std::optional<RankedPlan> best;
+    bool proven_optimal = true;
+    std::string no_plan;
+};
+
+class RepairSession {
+public:
+    // The model must outlive the session (a service shares one model among its repairs).
+    RepairSession(std::shared_ptr<const Model> model, RepairSetup setup, ReplanLimits limits = {});
+    ~RepairSession();
+    RepairSession(const RepairSession&) = delete;
+    RepairSession& operator=(const RepairSession&) = delete;
+
+    // Applies the event, or throws InputError (the session unchanged) when it makes no sense now.
+    void apply(const RepairEvent& event);
+
+    [[nodiscard]] const Model& model() const { return *model_; }
+    [[nodiscard]] const RepairSetup& setup() const { return setup_; }
+    [[nodiscard]] const RepairState& state() const { return state_; }
+    [[nodiscard]] const RepairOutcome& outcome() const { return outcome_; }
+    [[nodiscard]] std::size_t events() const { return events_; }
+    // Whether the last event replanned (false: it kept the plan).
+    [[nodiscard]] bool replanned() const { return replanned_; }
+    // The plan's tasks that can start now: disassembly tasks of bench pieces, then the
+    // replacements once the disassembly is done, then reassembly tasks of two bench pieces.
+    [[nodiscard]] nlohmann::json next() const;
+    // The whole repair: its state, the best plan as `replan --best --json` gives it (the same
+    // keys but "aoplan_version", which the front end adds; "plan": null and "reason" when there
+    // is none) and the next tasks.
+    [[nodiscard]] nlohmann::json to_json() const;
+
+private:
+    struct Compiled;
+
+    [[nodiscard]] std::vector<PartSet> bench() const;  // the untouched product as one piece
+    void check(const BenchTask& task, const std::string& file, const char* key) const;
+    [[nodiscard]] bool plan_stands(const RepairEvent& event) const;
+    [[nodiscard]] RepairOutcome replan(Compiled& compiled, const RepairState& state) const;
+    [[nodiscard]] std::unique_ptr<Compiled> compile(const RepairState& state) const;
+
+    std::shared_ptr<const Model> model_;
+    RepairSetup setup_;
+    ReplanLimits limits_;
+    RepairState state_;
+    std::unique_ptr<Compiled> compiled_;
+    RepairOutcome outcome_;
+    std::size_t events_ = 0;
+    bool replanned_ = true;
+};
+
+}  // namespace aoplan

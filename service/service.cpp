@@ -1,0 +1,230 @@
+#include "service.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/io/json_writer.hpp"
+#include "aoplan/io/model_loader.hpp"
+
+namespace aoplan::service {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* request_body = "request body";
+
+// The same text gives the same id, so a client that posts its model again (after a restart of
+// its own) finds it: FNV-1a, 64 bits.
+std::string model_id(const std::string& text) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return fmt::format("m-{:016x}", h);
+}
+
+Reply json_reply(int status, const json& doc) { return {status, doc.dump()}; }
+
+}  // namespace
+
+Reply error_reply(int status, const std::string& message) { return json_reply(status, {{"error", message}, {"status", status}}); }
+
+struct Service::StoredModel {
+    std::string id;
+    std::string text;
+    std::shared_ptr<const aoplan::Model> model;
+};
+
+struct Service::Repair {
+    std::string id;
+    std::shared_ptr<const StoredModel> model;
+    std::mutex mutex;  // one event at a time, in order
+    std::unique_ptr<RepairSession> session;
+    bool unstored = false;  // an event was applied but could not be stored
+};
+
+Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std::move(store)), limits_(limits) {
+    if (!store_) return;
+    const std::string file = store_->path();
+    for (auto& [id, text] : store_->models()) {
+        auto m = std::make_shared<StoredModel>();
+        m->id = id;
+        m->model = std::make_shared<const aoplan::Model>(parse_model(text, fmt::format("{} (model {})", file, id)));
+        m->text = std::move(text);
+        models_[id] = std::move(m);
+    }
+    for (StoredRepair& stored : store_->repairs()) {
+        const std::string where = fmt::format("{} (repair {})", file, stored.id);
+        auto it = models_.find(stored.model);
+        if (it == models_.end()) throw InputError(where, "", fmt::format("the repair's model {} is missing: the file is damaged", stored.model));
+        auto r = std::make_shared<Repair>();
+        r->id = stored.id;
+        r->model = it->second;
+        const aoplan::Model& model = *r->model->model;
+        r->session = std::make_unique<RepairSession>(r->model->model, parse_setup(parse_request(stored.setup, where), where, model), limits_);
+        for (std::size_t k = 0; k < stored.events.size(); ++k) {
+            const std::string at = fmt::format("{} (repair {}, event {})", file, stored.id, k + 1);
+            r->session->apply(parse_event(parse_request(stored.events[k], at), at, model));
+        }
+        repairs_[stored.id] = std::move(r);
+    }
+    last_seq_ = store_->last_repair_seq();
+}
+
+Service::~Service() = default;
+
+std::size_t Service::repair_count() const {
+    std::shared_lock lock(mutex_);
+    return repairs_.size();
+}
+
+Reply Service::health() const {
+    std::shared_lock lock(mutex_);
+    return json_reply(200, {{"status", "ok"}, {"models", models_.size()}, {"repairs", repairs_.size()}, {"durable", store_ != nullptr}});
+}
+
+Reply Service::add_model(const std::string& body) {
+    aoplan::Model model;
+    try {
+        model = parse_model(body, request_body);
+    } catch (const InputError& e) {
+        return error_reply(400, e.what());
+    }
+    const std::string id = model_id(body);
+    {
+        std::shared_lock lock(mutex_);
+        if (auto it = models_.find(id); it != models_.end()) {
+            if (it->second->text != body) return error_reply(409, "another model has the same id " + id + ": post it with a change of spacing");
+            return json_reply(200, {{"id", id}, {"parts", it->second->model->part_ids()}});
+        }
+    }
+    auto m = std::make_shared<StoredModel>();
+    m->id = id;
+    m->text = body;
+    m->model = std::make_shared<const aoplan::Model>(std::move(model));
+    if (store_) store_->add_model(id, body);
+    std::unique_lock lock(mutex_);
+    models_.emplace(id, m);
+    return json_reply(201, {{"id", id}, {"parts", m->model->part_ids()}});
+}
+
+Reply Service::get_model(const std::string& id) const {
+    std::shared_lock lock(mutex_);
+    auto it = models_.find(id);
+    if (it == models_.end()) return error_reply(404, fmt::format("unknown model \"{}\"", id));
+    return {200, fmt::format("{{\"id\":{},\"model\":{}}}", json(id).dump(), it->second->text)};
+}
+
+std::string Service::answer(const Repair& r) {
+    json doc = r.session->to_json();
+    doc["aoplan_version"] = AOPLAN_VERSION;
+    doc["id"] = r.id;
+    doc["model"] = r.model->id;
+    return doc.dump();
+}
+
+Reply Service::add_repair(const std::string& body) {
+    json doc;
+    try {
+        doc = parse_request(body, request_body);
+    } catch (const InputError& e) {
+        return error_reply(400, e.what());
+    }
+    if (!doc.is_object() || !doc.contains("model") || !doc["model"].is_string())
+        return error_reply(400, "request body: /model: expected the id of a model (POST /v1/models gives it)");
+    std::shared_ptr<const StoredModel> model;
+    {
+        std::shared_lock lock(mutex_);
+        auto it = models_.find(doc["model"].get<std::string>());
+        if (it == models_.end()) return error_reply(404, fmt::format("request body: /model: unknown model \"{}\"", doc["model"].get<std::string>()));
+        model = it->second;
+    }
+    auto r = std::make_shared<Repair>();
+    r->model = model;
+    try {
+        RepairSetup setup = parse_setup(doc, request_body, *model->model);
+        const std::string setup_text = to_json(*model->model, setup).dump();
+        r->session = std::make_unique<RepairSession>(model->model, std::move(setup), limits_);
+        std::unique_lock lock(mutex_);
+        const std::int64_t seq = ++last_seq_;
+        r->id = fmt::format("r-{}", seq);
+        // Stored under the maps' lock, so that sequence numbers reach the file in order.
+        if (store_) store_->add_repair(r->id, seq, model->id, setup_text);
+        repairs_.emplace(r->id, r);
+    } catch (const InputError& e) {
+        return error_reply(400, e.what());
+    }
+    std::lock_guard lock(r->mutex);
+    return {201, answer(*r)};
+}
+
+std::shared_ptr<Service::Repair> Service::find_repair(const std::string& id) const {
+    std::shared_lock lock(mutex_);
+    auto it = repairs_.find(id);
+    return it == repairs_.end() ? nullptr : it->second;
+}
+
+Reply Service::get_repair(const std::string& id) const {
+    auto r = find_repair(id);
+    if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
+    std::lock_guard lock(r->mutex);
+    return {200, answer(*r)};
+}
+
+Reply Service::list_repairs() const {
+    std::vector<std::shared_ptr<Repair>> all;
+    {
+        std::shared_lock lock(mutex_);
+        for (const auto& [id, r] : repairs_) all.push_back(r);
+    }
+    json list = json::array();
+    for (const auto& r : all) {
+        std::lock_guard lock(r->mutex);
+        list.push_back({{"id", r->id}, {"model", r->model->id}, {"events", r->session->events()},
+                        {"part", faulty_json(r->session->model(), r->session->state().faulty)}});
+    }
+    return json_reply(200, {{"repairs", list}});
+}
+
+Reply Service::add_event(const std::string& id, const std::string& body) {
+    auto r = find_repair(id);
+    if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
+    std::lock_guard lock(r->mutex);
+    if (r->unstored)
+        return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", id));
+    const aoplan::Model& model = r->session->model();
+    RepairEvent event;
+    try {
+        event = parse_event(parse_request(body, request_body), request_body, model);
+    } catch (const InputError& e) {
+        return error_reply(400, e.what());
+    }
+    try {
+        r->session->apply(event);
+    } catch (const InputError& e) {
+        return error_reply(409, e.what());
+    }
+    if (store_) {
+        try {
+            store_->add_event(id, static_cast<std::int64_t>(r->session->events()), to_json(model, event).dump());
+        } catch (const InputError& e) {
+            r->unstored = true;
+            return error_reply(503, std::string("the event was not stored: ") + e.what());
+        }
+    }
+    return {200, answer(*r)};
+}
+
+Reply Service::remove_repair(const std::string& id) {
+    auto r = find_repair(id);
+    if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
+    std::lock_guard repair_lock(r->mutex);
+    std::unique_lock lock(mutex_);
+    if (store_) store_->remove_repair(id);
+    repairs_.erase(id);
+    return json_reply(200, {{"id", id}, {"removed", true}});
+}
+
+}  // namespace aoplan::service

@@ -1,0 +1,54 @@
+#pragma once
+// The service's durable state (DESIGN §13): models, repairs and every event, in one SQLite file
+// (WAL, synchronous=FULL: a commit is on disk when it returns), each write one transaction,
+// committed before the answer is sent. Reading it back gives everything acknowledged, in order.
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace aoplan::service {
+
+struct StoredRepair {
+    std::string id;
+    std::string model;
+    std::string setup;                // JSON text
+    std::vector<std::string> events;  // JSON texts, in order
+};
+
+class Store {
+public:
+    // Opens or creates DIR/aoplan-serve.sqlite; InputError naming the file when it is damaged,
+    // not ours, or in use by another server.
+    explicit Store(const std::string& dir);
+    ~Store();
+    Store(const Store&) = delete;
+    Store& operator=(const Store&) = delete;
+
+    [[nodiscard]] const std::string& path() const { return path_; }
+
+    void add_model(const std::string& id, const std::string& text);
+    void add_repair(const std::string& id, std::int64_t seq, const std::string& model, const std::string& setup);
+    // The event numbered n (1, 2, ...) of the repair.
+    void add_event(const std::string& repair, std::int64_t n, const std::string& event);
+    void remove_repair(const std::string& id);
+
+    [[nodiscard]] std::vector<std::pair<std::string, std::string>> models() const;
+    [[nodiscard]] std::vector<StoredRepair> repairs() const;  // in the order they were made
+    [[nodiscard]] std::int64_t last_repair_seq() const;
+
+private:
+    void exec(const char* sql) const;
+    void write(const char* sql, const std::vector<std::string>& texts, const std::vector<std::int64_t>& numbers);
+    [[noreturn]] void fail(const std::string& what) const;
+
+    std::string path_;
+    sqlite3* db_ = nullptr;
+    int lock_fd_ = -1;
+    mutable std::mutex mutex_;
+};
+
+}  // namespace aoplan::service

@@ -1,0 +1,481 @@
+#include "aoplan/repair_session.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/io/json_writer.hpp"
+#include "aoplan/replace_part.hpp"
+#include "aoplan/sequence_search.hpp"
+#include "aoplan/suggest.hpp"
+#include "io/json_reader.hpp"
+
+namespace aoplan {
+namespace {
+
+using io::json;
+
+PartSet parts_of(const io::Reader& in, const json& j, const std::string& at, const Model& model) {
+    in.require_array(j, at);
+    PartSet out;
+    for (std::size_t k = 0; k < j.size(); ++k) {
+        const std::string place = at + "/" + std::to_string(k);
+        const std::string id = in.require_string(j[k], place);
+        const auto p = model.find_part(id);
+        if (!p) in.fail(place, fmt::format("unknown part \"{}\"{}", id, did_you_mean(id, model.part_ids())));
+        if (out.contains(*p)) in.fail(place, "part \"" + id + "\" listed twice");
+        out.insert(*p);
+    }
+    if (out.empty()) in.fail(at, "no part");
+    return out;
+}
+
+Mode mode_of(const io::Reader& in, const json& j, const std::string& at) {
+    const std::string m = in.require_string(j, at);
+    if (m != "assembly" && m != "disassembly") in.fail(at, fmt::format("expected assembly or disassembly, found \"{}\"", m));
+    return m == "assembly" ? Mode::assembly : Mode::disassembly;
+}
+
+// A task in the shape of a plan's task (so that a client can send back an element of "next"),
+// or of a state's "failed" entry ({"split": [A, B], "mode": ...}).
+BenchTask task_of(const io::Reader& in, const json& j, const std::string& at, const Model& model) {
+    in.require_object(j, at, {"moving", "fixed", "split", "mode", "node", "directions", "releases", "fastens", "requires",
+                              "declared_feasible"});
+    BenchTask t;
+    if (j.contains("split")) {
+        const json& split = j["split"];
+        if (!split.is_array() || split.size() != 2) in.fail(at + "/split", "expected two lists of part ids");
+        t.moving = parts_of(in, split[0], at + "/split/0", model);
+        t.fixed = parts_of(in, split[1], at + "/split/1", model);
+    } else {
+        if (!j.contains("moving") || !j.contains("fixed"))
+            in.fail(at, "a task needs \"moving\" and \"fixed\" (as in a plan), or \"split\"");
+        t.moving = parts_of(in, j["moving"], at + "/moving", model);
+        t.fixed = parts_of(in, j["fixed"], at + "/fixed", model);
+    }
+    if (t.moving.intersects(t.fixed)) in.fail(at, "the two sides must be disjoint");
+    if (!j.contains("mode")) in.fail(at, "missing \"mode\": assembly or disassembly");
+    t.mode = mode_of(in, j["mode"], at + "/mode");
+    if (j.contains("node") && parts_of(in, j["node"], at + "/node", model) != (t.moving | t.fixed))
+        in.fail(at + "/node", "the node is not the two sides together");
+    return t;
+}
+
+std::string task_label(const Model& model, const BenchTask& t) {
+    return fmt::format("{} {} {}", model.braced(t.moving), t.mode == Mode::disassembly ? "from" : "to", model.braced(t.fixed));
+}
+
+json task_json(const Model& model, const BenchTask& t) {
+    return {{"moving", model.ids(t.moving)}, {"fixed", model.ids(t.fixed)}, {"mode", to_string(t.mode)}};
+}
+
+bool same_split(const BenchTask& t, const TaskStep& step, Mode mode) {
+    if (t.mode != mode) return false;
+    const PartSet& a = step.details.moving;
+    const PartSet& b = step.details.fixed;
+    return (t.moving == a && t.fixed == b) || (t.moving == b && t.fixed == a);
+}
+
+bool uses_tool(const TaskStep& step, const std::string& tool) { return step.details.requirement.tools.count(tool) != 0; }
+
+bool on(const std::vector<PartSet>& bench, const PartSet& piece) {
+    return std::find(bench.begin(), bench.end(), piece) != bench.end();
+}
+
+// Criteria under which what remains of a best plan is a best plan from where it leaves the
+// work: a plan's cost is the sum of its steps', each independent of the others.
+bool additive(Criterion c) { return c == Criterion::tasks || c == Criterion::time; }
+
+std::string braced_list(const Model& model, const std::vector<PartSet>& pieces) {
+    std::vector<std::string> names;
+    for (const PartSet& p : pieces) names.push_back(model.braced(p));
+    return fmt::format("{}", fmt::join(names, " "));
+}
+
+std::string trimmed(std::string s) {
+    while (!s.empty() && s.back() == '\n') s.pop_back();
+    return s;
+}
+
+}  // namespace
+
+json parse_request(const std::string& text, const std::string& file) {
+    if (const std::size_t bad = io::invalid_utf8(text); bad != std::string::npos)
+        throw InputError(file, io::line_column(text, bad), "not UTF-8 text");
+    return io::parse_json(text, file);
+}
+
+RepairSetup parse_setup(const json& doc, const std::string& file, const Model& model) {
+    io::Reader in(file);
+    in.require_object(doc, "", {"model", "faulty", "criterion", "modules", "resources"});
+    RepairSetup s;
+    if (!doc.contains("faulty")) in.fail("", "missing \"faulty\": the faulty part ids");
+    const json& faulty = doc["faulty"];
+    s.faulty = faulty.is_string() ? parts_of(in, json::array({faulty}), "/faulty", model) : parts_of(in, faulty, "/faulty", model);
+    if (doc.contains("criterion")) {
+        const std::string c = in.require_string(doc["criterion"], "/criterion");
+        const auto parsed = parse_criterion(c);
+        if (!parsed) in.fail("/criterion", fmt::format("unknown criterion \"{}\" (tasks, time, makespan or changes)", c));
+        s.criterion = *parsed;
+    }
+    if (doc.contains("modules")) s.use_modules = in.require_bool(doc["modules"], "/modules");
+    if (doc.contains("resources")) s.resources = in.requirement(doc["resources"], "/resources");
+    return s;
+}
+
+RepairEvent parse_event(const json& doc, const std::string& file, const Model& model) {
+    io::Reader in(file);
+    in.require_object(doc, "", {"done", "failed", "seized", "lost_tools"});
+    RepairEvent e;
+    e.file = file;
+    if (doc.empty()) in.fail("", "an event needs \"done\", \"failed\", \"seized\" or \"lost_tools\"");
+    if (doc.contains("done") && doc.size() > 1)
+        in.fail("", "\"done\" comes alone: a task done changes nothing else (report failures and findings in their own event)");
+    if (doc.contains("done")) {
+        const json& done = doc["done"];
+        if (done.is_object() && done.contains("replacements")) {
+            in.require_object(done, "/done", {"replacements"});
+            const json& list = in.require_array(done["replacements"], "/done/replacements");
+            if (list.empty()) in.fail("/done/replacements", "no piece");
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                const std::string at = "/done/replacements/" + std::to_string(k);
+                in.require_object(list[k], at, {"kind", "piece"});
+                if (!list[k].contains("piece")) in.fail(at, "missing \"piece\"");
+                e.replaced_pieces.push_back(parts_of(in, list[k]["piece"], at + "/piece", model));
+            }
+            e.replacements_done = true;
+        } else {
+            e.done = task_of(in, done, "/done", model);
+        }
+    }
+    if (doc.contains("failed")) e.failed = task_of(in, doc["failed"], "/failed", model);
+    if (doc.contains("seized")) {
+        const json& list = in.require_array(doc["seized"], "/seized");
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string at = "/seized/" + std::to_string(k);
+            const std::string id = in.require_string(list[k], at);
+            const auto& as = model.attachments;
+            auto it = std::find_if(as.begin(), as.end(), [&](const Attachment& a) { return a.id == id; });
+            if (it == as.end()) {
+                std::vector<std::string> ids;
+                for (const Attachment& a : as) ids.push_back(a.id);
+                in.fail(at, fmt::format("unknown attachment \"{}\"{}", id, did_you_mean(id, ids)));
+            }
+            e.seized.push_back(static_cast<std::size_t>(it - as.begin()));
+        }
+    }
+    if (doc.contains("lost_tools")) {
+        const json& list = in.require_array(doc["lost_tools"], "/lost_tools");
+        for (std::size_t k = 0; k < list.size(); ++k) e.lost_tools.push_back(in.require_string(list[k], "/lost_tools/" + std::to_string(k)));
+    }
+    return e;
+}
+
+json to_json(const Model& model, const RepairSetup& setup) {
+    json doc = {{"faulty", model.ids(setup.faulty)}, {"criterion", to_string(setup.criterion)}, {"modules", setup.use_modules}};
+    if (setup.resources) doc["resources"] = to_json(*setup.resources);
+    return doc;
+}
+
+json to_json(const Model& model, const RepairEvent& event) {
+    json doc = json::object();
+    if (event.done) doc["done"] = task_json(model, *event.done);
+    if (event.replacements_done) {
+        json pieces = json::array();
+        for (const PartSet& p : event.replaced_pieces) pieces.push_back({{"piece", model.ids(p)}});
+        doc["done"] = {{"replacements", pieces}};
+    }
+    if (event.failed) doc["failed"] = task_json(model, *event.failed);
+    if (!event.seized.empty()) {
+        json ids = json::array();
+        for (std::size_t k : event.seized) ids.push_back(model.attachments[k].id);
+        doc["seized"] = ids;
+    }
+    if (!event.lost_tools.empty()) doc["lost_tools"] = event.lost_tools;
+    return doc;
+}
+
+json to_json(const Model& model, const RepairState& state) {
+    json doc = {{"faulty", model.ids(state.faulty)}};
+    if (!state.bench.empty()) {
+        json bench = json::array();
+        for (const PartSet& p : state.bench) bench.push_back(model.ids(p));
+        doc["bench"] = bench;
+    }
+    doc["replaced"] = state.replaced;
+    json seized = json::array();
+    for (std::size_t k : state.seized) seized.push_back(model.attachments[k].id);
+    doc["seized"] = seized;
+    doc["lost_tools"] = state.lost_tools;
+    if (state.resources) doc["resources"] = to_json(*state.resources);
+    json failed = json::array();
+    for (const FailedTask& t : state.failed)
+        failed.push_back({{"split", {model.ids(t.first), model.ids(t.second)}}, {"mode", to_string(t.mode)}});
+    doc["failed"] = failed;
+    return doc;
+}
+
+// The model as it is now (seized attachments marked) compiled under the resources now, with
+// the failed tasks ruled out: what `replan` builds from a state file.
+struct RepairSession::Compiled {
+    Compiled(Model m, std::optional<Resources> resources) : model(std::move(m)), feasibility(model, std::move(resources)), costs(feasibility) {}
+    Model model;
+    Feasibility feasibility;
+    CostModel costs;
+};
+
+RepairSession::RepairSession(std::shared_ptr<const Model> model, RepairSetup setup, ReplanLimits limits)
+    : model_(std::move(model)), setup_(std::move(setup)), limits_(limits) {
+    if (setup_.faulty.empty()) throw InputError("", "/faulty", "no faulty part");
+    state_.faulty = setup_.faulty;
+    state_.resources = setup_.resources;
+    compiled_ = compile(state_);
+    outcome_ = replan(*compiled_, state_);
+}
+
+RepairSession::~RepairSession() = default;
+
+std::unique_ptr<RepairSession::Compiled> RepairSession::compile(const RepairState& state) const {
+    auto c = std::make_unique<Compiled>(model_now(*model_, state), resources_now(model_->resources, state));
+    forbid_failed(c->feasibility, state);
+    return c;
+}
+
+RepairOutcome RepairSession::replan(Compiled& c, const RepairState& state) const {
+    const Deadline deadline = limits_.time_limit > 0 ? Deadline(std::chrono::duration<double>(limits_.time_limit)) : Deadline();
+    GraphSettings settings = c.feasibility.graph_settings();
+    settings.stop = TerminationCondition(deadline, limits_.stop);
+    settings.time_limit = limits_.time_limit;
+    c.feasibility.set_graph_settings(settings);
+    RepairOutcome out;
+    try {
+        ReplacePart repair(c.feasibility, request_from(state, {}, setup_.use_modules));
+        if (setup_.criterion == Criterion::changes) {
+            SequenceSearchResult r = best_repair_sequences(repair, c.costs, 1, deadline);
+            out.proven_optimal = r.proven_optimal;
+            if (!r.plans.empty()) out.best = std::move(r.plans.front());
+        } else {
+            RepairRanker ranker(repair, c.costs, setup_.criterion);
+            out.best = ranker.next();
+        }
+        if (!out.best)
+            out.no_plan = out.proven_optimal ? "no plan replaces " + c.model.brief_label(state.faulty, ",") + ": " + trimmed(repair.why_no_plan())
+                                             : "the time limit was reached before the search found a plan";
+    } catch (const LimitExceeded& e) {
+        out.best.reset();
+        out.proven_optimal = false;
+        out.no_plan = trimmed(e.what());
+    }
+    return out;
+}
+
+std::vector<PartSet> RepairSession::bench() const {
+    return state_.bench.empty() ? std::vector<PartSet>{model_->all_parts()} : state_.bench;
+}
+
+// A task makes sense now when it is one of the tasks the bench allows: a disassembly of a
+// piece before the replacements are in, an assembly of two pieces after, feasible now.
+void RepairSession::check(const BenchTask& task, const std::string& file, const char* key) const {
+    const Model& m = *model_;
+    const std::string at = std::string("/") + key;
+    const std::vector<PartSet> pieces = bench();
+    const std::string on_bench = braced_list(m, pieces);
+    if (task.mode == Mode::disassembly) {
+        if (state_.replaced)
+            throw InputError(file, at, fmt::format("{}: the replacements are in, only reassembly remains", task_label(m, task)));
+        if (!on(pieces, task.moving | task.fixed))
+            throw InputError(file, at, fmt::format("{}: {} is not a piece on the bench (the bench: {})", task_label(m, task),
+                                                   m.braced(task.moving | task.fixed), on_bench));
+    } else {
+        if (!state_.replaced)
+            throw InputError(file, at, fmt::format("{}: the replacements are not in yet, reassembly comes after them", task_label(m, task)));
+        for (const PartSet* side : {&task.moving, &task.fixed})
+            if (!on(pieces, *side))
+                throw InputError(file, at, fmt::format("{}: {} is not a piece on the bench (the bench: {})", task_label(m, task),
+                                                       m.braced(*side), on_bench));
+    }
+    const std::string why = compiled_->feasibility.explain(task.moving, task.fixed, task.mode);
+    if (!why.empty()) throw InputError(file, at, fmt::format("{}: not a task now: {}", task_label(m, task), why));
+}
+
+// Whether the plan in force is still a best plan after the event (then it is kept): a task of
+// "next" done under an additive criterion, the replacements done, or a failure, seizure or
+// lost tool that touches none of its remaining tasks (ruling tasks out never makes a plan
+// cheaper). With no plan, or one the time limit cut short, every event replans.
+bool RepairSession::plan_stands(const RepairEvent& event) const {
+    if (!outcome_.best || !outcome_.proven_optimal) return false;
+    const RepairPlan& plan = outcome_.best->plan;
+    if ((event.done || event.replacements_done) && !additive(setup_.criterion)) return false;
+    if (event.done) {
+        const std::vector<TaskStep>& list = event.done->mode == Mode::disassembly ? plan.disassembly : plan.reassembly;
+        const std::vector<PartSet> pieces = bench();
+        for (const TaskStep& s : list) {
+            if (!same_split(*event.done, s, event.done->mode)) continue;
+            // In "next": its inputs lie on the bench.
+            return event.done->mode == Mode::disassembly ? on(pieces, s.node)
+                                                         : on(pieces, s.details.moving) && on(pieces, s.details.fixed);
+        }
+        return false;
+    }
+    if (event.failed)
+        for (const auto* list : {&plan.disassembly, &plan.reassembly})
+            for (const TaskStep& s : *list)
+                if (same_split(*event.failed, s, s.details.mode)) return false;
+    for (std::size_t k : event.seized)
+        for (const TaskStep& s : plan.disassembly)
+            if (std::find(s.details.attachments.begin(), s.details.attachments.end(), k) != s.details.attachments.end()) return false;
+    for (const std::string& tool : event.lost_tools)
+        for (const auto* list : {&plan.disassembly, &plan.reassembly})
+            for (const TaskStep& s : *list)
+                if (uses_tool(s, tool)) return false;
+    return true;
+}
+
+void RepairSession::apply(const RepairEvent& event) {
+    const Model& m = *model_;
+    const std::string file = event.file.empty() ? std::string("event") : event.file;
+    // Check everything before changing anything.
+    if (event.done) check(*event.done, file, "done");
+    if (event.failed) check(*event.failed, file, "failed");
+    if (event.replacements_done) {
+        if (state_.replaced) throw InputError(file, "/done", "the replacements are in already");
+        if (!outcome_.best) throw InputError(file, "/done", "there is no plan to replace by: " + outcome_.no_plan);
+        const RepairPlan& plan = outcome_.best->plan;
+        if (!plan.disassembly.empty())
+            throw InputError(file, "/done", fmt::format("the replacements cannot be in yet: {} disassembly task{} of the plan remain{}",
+                                                         plan.disassembly.size(), plan.disassembly.size() == 1 ? "" : "s",
+                                                         plan.disassembly.size() == 1 ? "s" : ""));
+        std::vector<PartSet> planned;
+        for (const Replacement& r : plan.replacements) planned.push_back(r.piece);
+        std::vector<PartSet> given = event.replaced_pieces;
+        auto order = [](const PartSet& a, const PartSet& b) { return a.lowest() < b.lowest(); };
+        std::sort(planned.begin(), planned.end(), order);
+        std::sort(given.begin(), given.end(), order);
+        if (planned != given) {
+            throw InputError(file, "/done/replacements", "the plan replaces " + braced_list(m, planned) + ", and only all of them together");
+        }
+    }
+    std::optional<Resources> in_force = state_.resources ? state_.resources : model_->resources;
+    if (!event.lost_tools.empty()) {
+        if (!in_force)
+            throw InputError(file, "/lost_tools",
+                             "no resources are in force to lose a tool from: give the robot's resources (in the model or the "
+                             "repair's \"resources\")");
+        Resources now = *resources_now(model_->resources, state_);
+        for (std::size_t k = 0; k < event.lost_tools.size(); ++k) {
+            const std::string& tool = event.lost_tools[k];
+            if (!now.tools.count(tool)) {
+                const std::vector<std::string> have(now.tools.begin(), now.tools.end());
+                const std::string list = fmt::format("{}", fmt::join(have, ", "));
+                throw InputError(file, "/lost_tools/" + std::to_string(k),
+                                 fmt::format("tool \"{}\" is not at hand{} (at hand: {})", tool, did_you_mean(tool, have),
+                                             list.empty() ? std::string("none") : list));
+            }
+            now.tools.erase(tool);
+        }
+    }
+
+    RepairState next_state = state_;
+    std::vector<PartSet> pieces = bench();
+    if (event.done) {
+        const BenchTask& t = *event.done;
+        if (t.mode == Mode::disassembly) {
+            auto it = std::find(pieces.begin(), pieces.end(), t.moving | t.fixed);
+            const bool moving_first = t.moving.lowest() < t.fixed.lowest();
+            *it = moving_first ? t.moving : t.fixed;
+            pieces.insert(it + 1, moving_first ? t.fixed : t.moving);
+        } else {
+            auto first = std::find(pieces.begin(), pieces.end(), t.moving.lowest() < t.fixed.lowest() ? t.moving : t.fixed);
+            const PartSet other = *first == t.moving ? t.fixed : t.moving;
+            *first = t.moving | t.fixed;
+            pieces.erase(std::find(pieces.begin(), pieces.end(), other));
+        }
+        next_state.bench = pieces;
+    }
+    if (event.replacements_done) next_state.replaced = true;
+    if (event.failed) next_state.failed.push_back({event.failed->moving, event.failed->fixed, event.failed->mode});
+    bool recompile = false;
+    for (std::size_t k : event.seized)
+        if (std::find(next_state.seized.begin(), next_state.seized.end(), k) == next_state.seized.end()) {
+            next_state.seized.push_back(k);
+            recompile = true;
+        }
+    for (const std::string& tool : event.lost_tools) {
+        next_state.lost_tools.push_back(tool);
+        recompile = true;
+    }
+
+    const bool stands = plan_stands(event);
+    std::unique_ptr<Compiled> compiled = recompile ? compile(next_state) : nullptr;
+    Compiled& c = compiled ? *compiled : *compiled_;
+    if (!compiled && event.failed) c.feasibility.forbid(event.failed->moving, event.failed->fixed, event.failed->mode);
+    RepairOutcome outcome;
+    if (stands) {
+        outcome = outcome_;
+        RepairPlan& plan = outcome.best->plan;
+        if (event.done) {
+            std::vector<TaskStep>& list = event.done->mode == Mode::disassembly ? plan.disassembly : plan.reassembly;
+            auto it = std::find_if(list.begin(), list.end(), [&](const TaskStep& s) { return same_split(*event.done, s, event.done->mode); });
+            if (event.done->mode == Mode::disassembly) plan.removed.erase(plan.removed.begin() + (it - list.begin()));
+            list.erase(it);
+        }
+        if (event.replacements_done) plan.replacements.clear();
+        outcome.best->cost = evaluate(plan, setup_.criterion, c.costs);
+    } else {
+        outcome = replan(c, next_state);
+    }
+    // Nothing below throws: the event is applied whole or not at all.
+    state_ = std::move(next_state);
+    if (compiled) compiled_ = std::move(compiled);
+    outcome_ = std::move(outcome);
+    replanned_ = !stands;
+    ++events_;
+}
+
+json RepairSession::next() const {
+    json out = json::array();
+    if (!outcome_.best) return out;
+    const RepairPlan& plan = outcome_.best->plan;
+    const std::vector<PartSet> pieces = bench();
+    if (!state_.replaced) {
+        for (const TaskStep& s : plan.disassembly)
+            if (on(pieces, s.node)) out.push_back(aoplan::to_json(*model_, s));
+        if (plan.disassembly.empty() && !plan.replacements.empty()) {
+            json list = json::array();
+            for (const Replacement& r : plan.replacements) list.push_back({{"kind", to_string(r.kind)}, {"piece", model_->ids(r.piece)}});
+            out.push_back({{"replacements", list}});
+        }
+        return out;
+    }
+    for (const TaskStep& s : plan.reassembly)
+        if (on(pieces, s.details.moving) && on(pieces, s.details.fixed)) out.push_back(aoplan::to_json(*model_, s));
+    return out;
+}
+
+json RepairSession::to_json() const {
+    json doc = json::object();
+    doc["schema"] = "urn:aoplan:repair:1";
+    doc["part"] = faulty_json(*model_, state_.faulty);
+    doc["criterion"] = aoplan::to_string(setup_.criterion);
+    doc["modules"] = setup_.use_modules;
+    doc["proven_optimal"] = outcome_.proven_optimal;
+    if (outcome_.best) {
+        doc["cost"] = outcome_.best->cost.total;
+        doc["breakdown"] = aoplan::to_json(outcome_.best->cost);
+        doc["plan"] = aoplan::to_json(*model_, outcome_.best->plan);
+    } else {
+        doc["plan"] = nullptr;
+        doc["reason"] = outcome_.no_plan;
+    }
+    doc["next"] = next();
+    doc["complete"] = state_.replaced && bench().size() == 1;
+    doc["events"] = events_;
+    doc["replanned"] = replanned_;
+    doc["state"] = aoplan::to_json(*model_, state_);
+    return doc;
+}
+
+}  // namespace aoplan
