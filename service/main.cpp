@@ -107,7 +107,8 @@ int serve(const ServeOptions& o) {
     server.set_read_timeout(5, 0);
     server.set_write_timeout(5, 0);
     server.set_keep_alive_max_count(100000);
-    server.set_keep_alive_timeout(30);
+    // An idle kept-alive connection holds a worker, and shutdown waits for it: closed after 2 s.
+    server.set_keep_alive_timeout(2);
     server.set_tcp_nodelay(true);
     server.set_pre_routing_handler([&tokens](const httplib::Request& req, httplib::Response& res) {
         if (tokens.required() && !tokens.accepts(req.get_header_value("Authorization"))) {

@@ -136,3 +136,8 @@ foreach(step install cmake import pkg-config headers)
     set_tests_properties(package_${step} PROPERTIES FIXTURES_REQUIRED aoplan_package)
   endif()
 endforeach()
+
+# aoplan serve (DESIGN §13, docs/SERVICE.md): the service against the CLI, durability under
+# SIGKILL, bad input, tokens and concurrent repairs (tests/service/, Debian's python3-pytest).
+add_test(NAME service_pytest COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/service)
+set_tests_properties(service_pytest PROPERTIES ENVIRONMENT "AOPLAN_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 900)
