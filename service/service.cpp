@@ -6,6 +6,7 @@
 #include "aoplan/errors.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "aoplan/io/session_json.hpp"
 
 namespace aoplan::service {
 namespace {
@@ -118,8 +119,7 @@ Reply Service::get_model(const std::string& id) const {
 }
 
 std::string Service::answer(const Repair& r) {
-    json doc = r.session->to_json();
-    doc["aoplan_version"] = AOPLAN_VERSION;
+    json doc = to_json(*r.session);
     doc["id"] = r.id;
     doc["model"] = r.model->id;
     return doc.dump();

@@ -14,8 +14,8 @@
 #include <shared_mutex>
 #include <string>
 
-#include "aoplan/model.hpp"
-#include "aoplan/repair_session.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/repair/repair_session.hpp"
 #include "store.hpp"
 
 namespace aoplan::service {
