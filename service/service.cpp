@@ -105,7 +105,11 @@ Reply Service::add_model(const std::string& body) {
     m->id = id;
     m->text = body;
     m->model = std::make_shared<const aoplan::Model>(std::move(model));
-    if (store_) store_->add_model(id, body);
+    try {
+        if (store_) store_->add_model(id, body);
+    } catch (const InputError& e) {
+        return error_reply(503, std::string("the model was not stored: ") + e.what());
+    }
     std::unique_lock lock(mutex_);
     models_.emplace(id, m);
     return json_reply(201, {{"id", id}, {"parts", m->model->part_ids()}});
@@ -143,10 +147,15 @@ Reply Service::add_repair(const std::string& body) {
     }
     auto r = std::make_shared<Repair>();
     r->model = model;
+    std::string setup_text;
     try {
         RepairSetup setup = parse_setup(doc, request_body, *model->model);
-        const std::string setup_text = to_json(*model->model, setup).dump();
+        setup_text = to_json(*model->model, setup).dump();
         r->session = std::make_unique<RepairSession>(model->model, std::move(setup), limits_);
+    } catch (const InputError& e) {
+        return error_reply(400, e.what());
+    }
+    try {
         std::unique_lock lock(mutex_);
         const std::int64_t seq = ++last_seq_;
         r->id = fmt::format("r-{}", seq);
@@ -154,7 +163,7 @@ Reply Service::add_repair(const std::string& body) {
         if (store_) store_->add_repair(r->id, seq, model->id, setup_text);
         repairs_.emplace(r->id, r);
     } catch (const InputError& e) {
-        return error_reply(400, e.what());
+        return error_reply(503, std::string("the repair was not stored: ") + e.what());
     }
     std::lock_guard lock(r->mutex);
     return {201, answer(*r)};
@@ -222,7 +231,11 @@ Reply Service::remove_repair(const std::string& id) {
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard repair_lock(r->mutex);
     std::unique_lock lock(mutex_);
-    if (store_) store_->remove_repair(id);
+    try {
+        if (store_) store_->remove_repair(id);
+    } catch (const InputError& e) {
+        return error_reply(503, std::string("the repair was not removed: ") + e.what());
+    }
     repairs_.erase(id);
     return json_reply(200, {{"id", id}, {"removed", true}});
 }

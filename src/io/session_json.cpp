@@ -195,7 +195,7 @@ json to_json(const RepairSession& session) {
     const RepairOutcome& outcome = session.outcome();
     json doc = json::object();
     doc["aoplan_version"] = version;
-    doc["schema"] = "urn:aoplan:repair:1";
+    doc["schema"] = schema_id::repair;
     doc["part"] = faulty_json(model, session.state().faulty);
     doc["criterion"] = to_string(session.setup().criterion);
     doc["modules"] = session.setup().use_modules;

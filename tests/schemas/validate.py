@@ -38,6 +38,8 @@ KINDS = {
     "model", "resources", "state",
     # --json documents
     "count", "repair-count", "plans", "repair-plans", "best", "top", "graph", "check",
+    # aoplan serve (tests/service validates its answers)
+    "repair",
     # --jsonl lines
     "assembly-plan", "repair-plan",
     # shared definitions

@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 import pytest
+from jsonschema import Draft202012Validator, RefResolver
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("AOPLAN_BUILD_DIR", ROOT / "build"))
@@ -16,6 +17,16 @@ AOPLAN = str(BUILD / "aoplan")
 sys.path.insert(0, str(ROOT / "service" / "client"))
 
 from aoplan_client import Client  # noqa: E402
+
+
+_STORE = {s["$id"]: s for s in (json.loads(p.read_text()) for p in (ROOT / "schemas").glob("*.schema.json"))}
+_REPAIR = Draft202012Validator(_STORE["urn:aoplan:repair:1"], resolver=RefResolver.from_schema(_STORE["urn:aoplan:repair:1"], store=_STORE))
+
+
+def valid_repair(doc):
+    """The answer validates against schemas/repair.schema.json (and is returned)."""
+    _REPAIR.validate(doc)
+    return doc
 
 
 class Server:

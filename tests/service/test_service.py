@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from conftest import ROOT, cli_replan, run_cli
+from conftest import ROOT, cli_replan, run_cli, valid_repair
 from aoplan_client import ServiceError
 
 SATELLITE = str(ROOT / "examples" / "satellite.json")
@@ -36,6 +36,7 @@ def walk(client, tmp_path, model_path, repair, criterion="time", modules=False, 
     Returns the answers."""
     answers = [repair]
     for step in range(60):
+        valid_repair(repair)
         rc, cli = cli_replan(tmp_path, model_path, repair["state"], criterion, modules)
         if repair["plan"] is None:
             assert rc == 1 and cli == repair["reason"]
@@ -274,7 +275,7 @@ def reference_stream(client, plan):
             live.remove(rid)
             continue
         event = {"seized": [attachment_to_seize(last)]} if step == 5 and attachment_to_seize(last) else {"done": last["next"][0]}
-        answers[rid].append(client.event(rid, **event))
+        answers[rid].append(valid_repair(client.event(rid, **event)))
         stream.append((rid, event))
         step += 1
     return [r["id"] for r in repairs], stream, answers

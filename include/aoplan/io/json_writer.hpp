@@ -30,6 +30,7 @@ inline constexpr const char* best = "urn:aoplan:best:1";
 inline constexpr const char* top = "urn:aoplan:top:1";
 inline constexpr const char* graph = "urn:aoplan:graph:1";
 inline constexpr const char* check = "urn:aoplan:check:1";
+inline constexpr const char* repair = "urn:aoplan:repair:1";  // aoplan serve (io/session_json.hpp)
 }  // namespace schema_id
 
 // Tools and quantities: {"tools": [...], QUANTITY: number, ...}, as the model writes them.
