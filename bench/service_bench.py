@@ -9,7 +9,7 @@
 3. Soak (--soak N): N events over many repairs (each removed when complete); the server's
    resident memory before and after.
 
-Usage: bench/service_bench.py BUILD_DIR [--soak 100000]"""
+Usage: bench/service_bench.py BUILD_DIR [--soak 100000] [--no-journal]"""
 import json
 import multiprocessing
 import os
@@ -133,7 +133,8 @@ def main():
                   f"aoplan replan as a process p50 {percentile(cli, .5) * 1e3:.2f} ms, p99 {percentile(cli, .99) * 1e3:.2f} ms "
                   f"({len(cli)} runs); ratio at the median {percentile(cli, .5) / percentile(service, .5):.1f}x")
             events, slowest, wall = throughput(url)
-            print(f"8 clients sending done events, journal on: {events} events in {slowest:.2f} s "
+            journal = "off" if "--no-journal" in sys.argv else "on"
+            print(f"8 clients sending done events, journal {journal}: {events} events in {slowest:.2f} s "
                   f"(slowest client) = {events / slowest:.0f} events/s")
             if soak_events:
                 before, samples, after, made, errors = soak(url, server.pid, soak_events)
