@@ -1,11 +1,13 @@
 #pragma once
-// A repair in progress, kept warm for a controller in the loop (DESIGN §13, docs/SERVICE.md;
-// its JSON, what a client sends and is sent, is io/session_json.hpp):
+// A repair in progress, kept warm for a controller in the loop (DESIGN §13, docs/SERVICE.md):
 // the model compiled once, where the work stands (a RepairState, the same that `replan --state`
-// reads), and the best plan from there. Events (a task done, a task failed, attachments found
+// reads), and the best plan from there. Its JSON (what a client sends and is sent) is
+// io/session_json.hpp. Events (a task done, a task failed, attachments found
 // seized, tools lost) are checked against the state as it stands and refused with an
 // InputError, the state unchanged, when they make no sense now. An event that leaves the plan
-// standing keeps it (microseconds); any other replans from the bench as it lies.
+// standing keeps it (microseconds); any other replans from the bench as it lies, with the
+// compiled model kept unless attachments seized or tools were lost (the graphs below the bench
+// pieces are built again: docs/PERFORMANCE.md, "Service").
 
 #include <atomic>
 #include <memory>
@@ -68,7 +70,7 @@ struct NextTasks {
 
 class RepairSession {
 public:
-    // The model must outlive the session (a service shares one model among its repairs).
+    // The model is shared: a service keeps one for all the repairs of a product.
     RepairSession(std::shared_ptr<const Model> model, RepairSetup setup, ReplanLimits limits = {});
     ~RepairSession();
     RepairSession(const RepairSession&) = delete;
