@@ -145,3 +145,12 @@ endforeach()
 # SIGKILL, bad input, tokens and concurrent repairs (tests/service/, Debian's python3-pytest).
 add_test(NAME service_pytest COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/service)
 set_tests_properties(service_pytest PROPERTIES ENVIRONMENT "AOPLAN_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 900)
+# The repair report: its data against the plan, the schedule and the reference; `aoplan report`.
+aoplan_test(report_writer_test report/report_writer_test.cpp)
+target_link_libraries(report_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
+add_dependencies(report_writer_test aoplan_cli)
+# The same reports opened in headless Chromium (tests/browser): skipped (77) without chromium.
+add_test(NAME report_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test $<TARGET_FILE:aoplan_cli>
+                 ${PROJECT_SOURCE_DIR}/../shared/data/ikea ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

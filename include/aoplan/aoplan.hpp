@@ -46,3 +46,6 @@
 #include "aoplan/io/session_json.hpp"
 #include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
+
+#include "aoplan/report/mesh_thinning.hpp"
+#include "aoplan/report/report_writer.hpp"
