@@ -34,6 +34,7 @@
 #include "aoplan/plans/plan.hpp"
 
 #include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/repair_session.hpp"
 #include "aoplan/repair/repair_state.hpp"
 #include "aoplan/repair/replace_part.hpp"
 #include "aoplan/repair/sequence_search.hpp"
@@ -42,6 +43,7 @@
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "aoplan/io/session_json.hpp"
 #include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
 

@@ -1,0 +1,114 @@
+#pragma once
+// A repair in progress, kept warm for a controller in the loop (DESIGN §13, docs/SERVICE.md):
+// the model compiled once, where the work stands (a RepairState, the same that `replan --state`
+// reads), and the best plan from there. Its JSON (what a client sends and is sent) is
+// io/session_json.hpp. Events (a task done, a task failed, attachments found
+// seized, tools lost) are checked against the state as it stands and refused with an
+// InputError, the state unchanged, when they make no sense now. An event that leaves the plan
+// standing keeps it (microseconds); any other replans from the bench as it lies, with the
+// compiled model kept unless attachments seized or tools were lost (the graphs below the bench
+// pieces are built again: docs/PERFORMANCE.md, "Service").
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aoplan/feasibility/feasibility.hpp"
+#include "aoplan/model/model.hpp"
+#include "aoplan/plans/cost_model.hpp"
+#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/repair_state.hpp"
+
+namespace aoplan {
+
+// What a repair is asked for: `replace --part ... [--modules] [--resources R] --best --criterion C`.
+struct RepairSetup {
+    PartSet faulty;
+    Criterion criterion = Criterion::time;
+    bool use_modules = false;
+    std::optional<Resources> resources;  // the robot's resources; none: the model's own
+};
+
+// A task as a client names it: the two sides (either may be the moving one) and the mode.
+struct BenchTask {
+    PartSet moving;
+    PartSet fixed;
+    Mode mode = Mode::disassembly;
+};
+
+// One thing that happened at the bench: a task or the replacements done, or a task that
+// failed, with the attachments found seized and the tools lost meanwhile.
+struct RepairEvent {
+    std::string file;  // where it was read from, for messages ("request body")
+    std::optional<BenchTask> done;
+    bool replacements_done = false;
+    std::vector<PartSet> replaced_pieces;  // with replacements_done: the pieces replaced
+    std::optional<BenchTask> failed;
+    std::vector<std::size_t> seized;  // attachment indices
+    std::vector<std::string> lost_tools;
+};
+
+// How long one replan may take, and a flag that stops it from outside (a server shutting down).
+struct ReplanLimits {
+    double time_limit = 0;  // seconds; 0: none
+    const std::atomic<bool>* stop = nullptr;
+};
+
+// The best plan from where the work stands, or why there is none (the CLI's message).
+struct RepairOutcome {
+    std::optional<RankedPlan> best;
+    bool proven_optimal = true;
+    std::string no_plan;
+};
+
+struct NextTasks {
+    std::vector<TaskStep> tasks;
+    std::vector<Replacement> replacements;  // the replacements, when they are next
+};
+
+class RepairSession {
+public:
+    // The model is shared: a service keeps one for all the repairs of a product.
+    RepairSession(std::shared_ptr<const Model> model, RepairSetup setup, ReplanLimits limits = {});
+    ~RepairSession();
+    RepairSession(const RepairSession&) = delete;
+    RepairSession& operator=(const RepairSession&) = delete;
+
+    // Applies the event, or throws InputError (the session unchanged) when it makes no sense now.
+    void apply(const RepairEvent& event);
+
+    [[nodiscard]] const Model& model() const { return *model_; }
+    [[nodiscard]] const RepairSetup& setup() const { return setup_; }
+    [[nodiscard]] const RepairState& state() const { return state_; }
+    [[nodiscard]] const RepairOutcome& outcome() const { return outcome_; }
+    [[nodiscard]] std::size_t events() const { return events_; }
+    // Whether the last event replanned (false: it kept the plan).
+    [[nodiscard]] bool replanned() const { return replanned_; }
+    // The plan's tasks that can start now: disassembly tasks of bench pieces, then the
+    // replacements once the disassembly is done, then reassembly tasks of two bench pieces.
+    [[nodiscard]] NextTasks next() const;
+    // The replacements are in and the product is whole again.
+    [[nodiscard]] bool complete() const;
+
+private:
+    struct Compiled;
+
+    [[nodiscard]] std::vector<PartSet> bench() const;  // the untouched product as one piece
+    void check(const BenchTask& task, const std::string& file, const char* key) const;
+    [[nodiscard]] bool plan_stands(const RepairEvent& event) const;
+    [[nodiscard]] RepairOutcome replan(Compiled& compiled, const RepairState& state) const;
+    [[nodiscard]] std::unique_ptr<Compiled> compile(const RepairState& state) const;
+
+    std::shared_ptr<const Model> model_;
+    RepairSetup setup_;
+    ReplanLimits limits_;
+    RepairState state_;
+    std::unique_ptr<Compiled> compiled_;
+    RepairOutcome outcome_;
+    std::size_t events_ = 0;
+    bool replanned_ = true;
+};
+
+}  // namespace aoplan
