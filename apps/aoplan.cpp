@@ -834,7 +834,7 @@ int main(int argc, char** argv) {
         c->add_option("--max-nodes", o.max_nodes, "stop with status 3 past N nodes of a graph (0: no limit)")->check(node_count);
         c->add_option("--max-memory", o.max_memory_mb, "megabytes a graph may take (default: 4/5 of the machine's)")
             ->check(finite_amount);
-        c->add_option("--threads", o.threads, "threads that count the whole graph (default: every core, at most 256); the output is the same")
+        c->add_option("--threads", o.threads, "threads that count the whole graph or a repair's benches (default: every core, at most 256); the output is the same")
             ->check(thread_count);
         if (time)
             c->add_option("--time-limit", o.time_limit, "seconds the command may take (then status 3; 0: no limit)")

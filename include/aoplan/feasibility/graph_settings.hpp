@@ -49,8 +49,9 @@ private:
 
 struct GraphSettings {
     SplitGenerator generator = SplitGenerator::fast;
-    // Threads that count the full graph (count_full_graph); the counts are the same whatever
-    // the number. Graphs that are built and searches run on the calling thread.
+    // Threads that count the full graph (count_full_graph) and a repair's benches
+    // (ReplacePart::count); the counts are the same whatever the number. Graphs that are built
+    // and searches run on the calling thread.
     std::size_t threads = 1;
     std::size_t max_nodes = 0;  // 0: no limit
     TerminationCondition stop;
