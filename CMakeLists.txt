@@ -52,10 +52,12 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(aoplan
   src/model/model.cpp
+  src/model/part_lookup.cpp
   src/model/part_set.cpp
   src/model/requirement.cpp
   src/model/suggest.cpp
   src/feasibility/feasibility.cpp
+  src/feasibility/graph_settings.cpp
   src/feasibility/model_check.cpp
   src/feasibility/pieces.cpp
   src/graph/and_or_graph.cpp
@@ -71,10 +73,12 @@ add_library(aoplan
   src/search/tree_ranker.cpp
   src/plans/cost_model.cpp
   src/plans/plan.cpp
+  src/repair/plan_ranking.cpp
   src/repair/repair_ranker.cpp
   src/repair/repair_state.cpp
   src/repair/replace_part.cpp
   src/repair/sequence_search.cpp
+  src/io/documents.cpp
   src/io/dot_writer.cpp
   src/io/json_reader.cpp
   src/io/json_writer.cpp

@@ -23,23 +23,23 @@
 #include "aoplan/feasibility/model_check.hpp"
 #include "aoplan/graph/and_or_graph.hpp"
 #include "aoplan/graph/search_space.hpp"
+#include "aoplan/io/documents.hpp"
 #include "aoplan/io/dot_writer.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
 #include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
+#include "aoplan/model/part_lookup.hpp"
 #include "aoplan/model/suggest.hpp"
 #include "aoplan/plans/cost_model.hpp"
-#include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/plan_ranking.hpp"
 #include "aoplan/repair/repair_state.hpp"
 #include "aoplan/repair/replace_part.hpp"
-#include "aoplan/repair/sequence_search.hpp"
 #include "aoplan/search/diagnosis.hpp"
 #include "aoplan/search/graph_counter.hpp"
 #include "aoplan/search/tree_counter.hpp"
 #include "aoplan/search/tree_enumerator.hpp"
-#include "aoplan/search/tree_ranker.hpp"
 #include "aoplan/version.hpp"
 #include "import_commands.hpp"
 #include "limits.hpp"
@@ -118,14 +118,7 @@ struct Loaded {
 };
 
 PartIndex part_named(const Model& model, const std::string& id, const std::string& option) {
-    auto p = model.find_part(id);
-    if (p) return *p;
-    std::string hint = did_you_mean(id, model.part_ids());
-    if (hint.empty())
-        hint = model.part_count() > Model::brief_parts
-                   ? fmt::format(" (the model has {} parts: {})", model.part_count(), model.brief_label(model.all_parts(), ", "))
-                   : fmt::format(" (the model has {})", model.label(model.all_parts(), ", "));
-    throw InputError("command line", option, fmt::format("unknown part \"{}\"{}", id, hint));
+    return aoplan::part_named(model, id, "command line", option);
 }
 
 // Standard input can be read once: two inputs named "-" would leave the second empty.
@@ -138,16 +131,6 @@ void one_standard_input(const Options& o) {
         throw InputError("command line", "", fmt::format("{} and {} both read standard input (\"-\"): give one of them a file",
                                                          named[0], named[1]));
 }
-
-// What every --json document starts with: the version that wrote it and the $id of its schema
-// (schemas/; docs/DECISIONS.md, "JSON outputs and schemas"). --jsonl lines carry neither: each is
-// an element of the document's "plans", and repeating them on millions of lines would only
-// slow the stream.
-std::vector<JsonField> envelope(const char* schema) {
-    return {json_string("aoplan_version", aoplan::version), json_string("schema", schema)};
-}
-
-std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
 
 // SVG through Graphviz's dot, fed on a pipe; dot writes the file (the temporary one, until the
 // drawing is complete) or standard output.
@@ -186,45 +169,22 @@ void write_drawing(const Model& model, const Drawing& drawing, cli::OutputFile& 
 // The files a command reads, which its -o or --draw may not name.
 std::vector<std::string> inputs_of(const Options& o) { return {o.model, o.resources, o.state}; }
 
-// Ranked plans (--best, --top K) in the shapes of DESIGN §9. `part` is null for full plans.
-template <class Plan>
-struct Ranked {
-    Plan plan;
-    PlanCost cost;
-};
-
-template <class Plan>
-int write_ranked(const Options& o, const Model& model, const nlohmann::json* part, const std::vector<Ranked<Plan>>& plans,
-                 bool proven_optimal) {
-    const Criterion c = *parse_criterion(o.criterion);
+// Ranked plans (--best, --top K) in the shapes of DESIGN §9: the document, or the text.
+template <class Ranking>
+void write_ranked(const Options& o, const Model& model, const Ranking& ranking, const nlohmann::json& document) {
     if (o.json) {
-        nlohmann::json doc = nlohmann::json::object();
-        doc["aoplan_version"] = aoplan::version;
-        doc["schema"] = o.best ? schema_id::best : schema_id::top;
-        if (part) doc["part"] = *part;
-        doc["criterion"] = to_string(c);
-        doc["proven_optimal"] = proven_optimal;
-        if (o.best) {
-            doc["cost"] = plans.front().cost.total;
-            doc["breakdown"] = to_json(plans.front().cost);
-            doc["plan"] = to_json(model, plans.front().plan);
-        } else {
-            doc["plans"] = nlohmann::json::array();
-            for (const auto& p : plans)
-                doc["plans"].push_back({{"cost", p.cost.total}, {"breakdown", to_json(p.cost)}, {"plan", to_json(model, p.plan)}});
-        }
-        std::cout << doc.dump() << '\n';
-        return 0;
+        std::cout << document.dump() << '\n';
+        return;
     }
+    const auto& plans = ranking.plans;
     for (std::size_t k = 0; k < plans.size(); ++k) {
         if (k) std::cout << '\n';
         write_text(std::cout, model, plans[k].plan, k + 1);
-        write_text(std::cout, plans[k].cost, model.costs, proven_optimal);
+        write_text(std::cout, plans[k].cost, model.costs, ranking.proven_optimal);
     }
     if (!o.best && plans.size() < o.wanted())
         std::cout << fmt::format("\n({} plan{} {})\n", plans.size(), plans.size() == 1 ? "" : "s",
-                                 proven_optimal ? "in all" : "found before the time limit");
-    return 0;
+                                 ranking.proven_optimal ? "in all" : "found before the time limit");
 }
 
 // The whole AND/OR graph, when it has at most max_drawn_hyperarcs; built under a node cap (a
@@ -261,45 +221,6 @@ void draw_plan(const Loaded& l, const RepairPlan& plan, cli::OutputFile& out) {
     write_drawing(l.model, drawing, out, svg);
 }
 
-// The names of schemas/check.schema.json, in the order of StockKind.
-const char* stock_kind_name(StockKind k) {
-    static constexpr const char* names[] = {"part", "part_type", "attachment_type"};
-    static_assert(std::size(names) == static_cast<std::size_t>(StockKind::attachment_type) + 1);
-    return names[static_cast<std::size_t>(k)];
-}
-
-// `check --json`: what the text summary says, in full (every part, every stock entry).
-std::string check_json(const Options& o, const Model& m, std::size_t permanent, const std::vector<Warning>& warnings) {
-    using nlohmann::json;
-    json directions = json::array();
-    for (const Direction& d : m.directions) directions.push_back({{"name", d.name}, {"vector", d.vector}});
-    json stock = json::array();
-    for (const StockItem& item : m.stock) stock.push_back({{"name", item.name}, {"kind", stock_kind_name(item.kind)}, {"count", item.count}});
-    json found = json::array();
-    for (const Warning& w : warnings) found.push_back({{"place", w.place}, {"message", w.message}});
-    json doc = {{"aoplan_version", aoplan::version},
-                {"schema", schema_id::check},
-                {"file", input_name(o.model)},
-                {"valid", true},
-                {"name", m.name},
-                {"parts", m.part_ids()},
-                {"directions", directions},
-                {"contacts", m.contacts.size()},
-                {"blocking", m.blocking.size()},
-                {"attachments", m.attachments.size()},
-                {"permanent_attachments", permanent},
-                {"tasks", m.tasks.size()},
-                {"unstable", m.unstable.size()},
-                {"spares", m.ids(m.spares)},
-                {"spare_modules", m.spare_modules.size()},
-                {"stock", stock},
-                {"gravity", m.gravity ? json(m.directions[*m.gravity].name) : json(nullptr)},
-                {"fixture", m.fixture ? json(m.parts[*m.fixture].id) : json(nullptr)},
-                {"resources", m.resources ? to_json(*m.resources) : json(nullptr)},
-                {"warnings", found}};
-    return doc.dump();
-}
-
 int run_check(const Options& o) {
     Loaded l(o);
     const Model& m = l.model;
@@ -309,7 +230,7 @@ int run_check(const Options& o) {
     // Standard error says the same whatever the format: the warnings are for people there.
     for (const Warning& w : warnings) std::cerr << fmt::format("warning: {}: {}: {}\n", input_name(o.model), w.place, w.message);
     if (o.json) {
-        std::cout << check_json(o, m, permanent, warnings) << '\n';
+        std::cout << check_document(input_name(o.model), m, warnings).dump() << '\n';
         return 0;
     }
     std::cout << fmt::format("{}: {} is valid\n", input_name(o.model), title_of(m));
@@ -340,64 +261,27 @@ int run_count(const Options& o) {
     const GraphCounts counts = count_full_graph(l.feasibility, o.parsed_mode());
     cli::end_progress();
     if (o.json) {
-        std::vector<JsonField> fields = envelope(schema_id::count);
-        fields.insert(fields.end(), {json_string("mode", o.mode), json_count("nodes", counts.nodes),
-                                     json_count("hyperarcs", counts.hyperarcs), json_count("trees", counts.trees),
-                                     json_count("sequences", counts.sequences)});
-        std::cout << json_object(fields) << '\n';
+        std::cout << count_document(o.parsed_mode(), counts) << '\n';
     } else {
         std::cout << fmt::format("mode: {}\nnodes: {}\nhyperarcs: {}\ntrees: {}\nsequences: {}\n", o.mode,
                                  counts.nodes, counts.hyperarcs, counts.trees.get_str(), counts.sequences.get_str());
     }
     if (counts.trees == 0) {
-        // The diagnosis expands the graph lazily, from the root down to the dead ends.
-        AndOrGraph graph(l.feasibility, o.parsed_mode());
-        SinglePartGoals goals;
-        SearchSpace space(graph, goals);
-        std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
-                                 explain_no_solution(space, graph.root()));
+        std::cerr << no_full_plan_reason(l.feasibility, o.parsed_mode());
         return no_plan;
     }
     return 0;
 }
 
-// A ranking that found no plan: no plan exists, unless the time limit stopped the search first
-// (the changes search, which keeps its own deadline; other rankings stop in their graphs).
-void stop_if_cut_short(bool proven, const Options& o) {
-    if (!proven)
-        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached before the search found a plan", 0, 0,
-                            o.time_limit);
-}
-
 int rank_full_plans(const Options& o, const Loaded& l) {
     const Criterion c = *parse_criterion(o.criterion);
-    const Mode mode = o.parsed_mode();
-    const CostModel costs(l.feasibility);
-    std::vector<Ranked<AssemblyPlan>> plans;
-    bool proven = true;
-    AndOrGraph graph(l.feasibility, mode);
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    if (c == Criterion::changes) {
-        AssemblySequenceResult r = best_assembly_sequences(l.feasibility, mode, costs, o.wanted(), o.deadline());
-        proven = r.proven_optimal;
-        for (auto& p : r.plans) plans.push_back({std::move(p.plan), std::move(p.cost)});
-    } else {
-        TreeRanker ranker(space, [&](const PartSet& a, const PartSet& b) { return costs.task_weight(a, b, mode, c); },
-                          c == Criterion::makespan ? Combine::max : Combine::sum);
-        for (std::size_t k = 0; k < o.wanted() && ranker.cost(graph.root(), k); ++k) {
-            AssemblyPlan plan{mode, task_steps(ranker.tree(graph.root(), k), graph)};
-            PlanCost cost = evaluate(plan, c, costs);
-            plans.push_back({std::move(plan), std::move(cost)});
-        }
-    }
-    if (plans.empty()) {
-        stop_if_cut_short(proven, o);
-        std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
-                                 explain_no_solution(space, graph.root()));
+    const FullPlanRanking ranking = rank_full_plans(l.feasibility, o.parsed_mode(), c, o.wanted(), o.deadline(), o.time_limit);
+    if (ranking.plans.empty()) {
+        std::cerr << no_full_plan_reason(l.feasibility, o.parsed_mode());
         return no_plan;
     }
-    return write_ranked(o, l.model, nullptr, plans, proven);
+    write_ranked(o, l.model, ranking, ranking_document(l.model, c, o.best, ranking));
+    return 0;
 }
 
 // Listing plans: the first Ctrl-C, or the time limit, stops the list with what was listed (the
@@ -406,15 +290,11 @@ int rank_full_plans(const Options& o, const Loaded& l) {
 // list go on once standard output fails (a full disk, or a reader that is gone while SIGPIPE
 // is ignored): nobody would see the rest.
 void stop_at_limits(const Feasibility& feasibility, std::size_t listed, bool output_ok) {
-    const GraphSettings& settings = feasibility.graph_settings();
-    auto plans = [&] { return fmt::format("{} plan{}", listed, listed == 1 ? "" : "s"); };
     if (!output_ok)
         throw InputError("standard output", "",
-                         fmt::format("could not be written after {} (a full disk, or a reader that is gone); the list stops here", plans()));
-    if (settings.stop.interrupted())
-        throw LimitExceeded(LimitExceeded::Kind::interrupted, "interrupted after " + plans(), 0, 0, 0);
-    if (settings.stop.out_of_time())
-        throw LimitExceeded(LimitExceeded::Kind::time, "the time limit was reached after " + plans(), 0, 0, settings.time_limit);
+                         fmt::format("could not be written after {} plan{} (a full disk, or a reader that is gone); the list stops here",
+                                     listed, listed == 1 ? "" : "s"));
+    stop_listing_at_limits(feasibility.graph_settings(), listed);
 }
 
 // --jsonl streams (DESIGN §5): each plan written straight into large buffered chunks of
@@ -443,11 +323,7 @@ int run_plan(const Options& o) {
     TreeEnumerator trees(space, graph.root());
     const Format format = o.format();
     std::ostream& out = std::cout;
-    if (format == Format::json) {
-        std::vector<JsonField> head = envelope(schema_id::plans);
-        head.push_back(json_string("mode", o.mode));
-        out << '{' << json_fields(head) << ",\"plans\":[";
-    }
+    if (format == Format::json) out << plan_list_head(o.parsed_mode());
     std::size_t listed = 0;
     if (format == Format::jsonl) listed = stream_full_plans(o, l.model, graph, trees);
     while (format != Format::jsonl && o.within_limit(listed)) {
@@ -463,10 +339,9 @@ int run_plan(const Options& o) {
             out << (listed > 1 ? "," : "") << to_json(l.model, plan).dump();
         }
     }
-    if (format == Format::json) out << "]}\n";
+    if (format == Format::json) out << plan_list_tail << '\n';
     if (listed == 0 && !space.solvable(graph.root())) {
-        std::cerr << fmt::format("no feasible {} plan for {}:\n{}", o.mode, title_of(l.model),
-                                 explain_no_solution(space, graph.root()));
+        std::cerr << no_full_plan_reason(l.feasibility, o.parsed_mode());
         return no_plan;
     }
     return 0;
@@ -536,13 +411,8 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         const RepairCounts c = repair.count();
         cli::end_progress();
         if (o.json) {
-            std::vector<JsonField> fields = envelope(schema_id::repair_count);
-            fields.insert(fields.end(), {json_value("part", faulty_json(l.model, request.faulty)),
-                                         json_count("disassembly_trees", c.disassembly_trees), json_count("plans", c.plans),
-                                         json_count("sequences", c.sequences)});
-            std::cout << json_object(fields) << '\n';
-        }
-        else
+            std::cout << repair_count_document(l.model, request.faulty, c) << '\n';
+        } else
             std::cout << fmt::format("part: {}\ndisassembly trees: {}\nplans: {}\nsequences: {}\n", part,
                                      c.disassembly_trees.get_str(), c.plans.get_str(), c.sequences.get_str());
         if (c.plans == 0) {
@@ -555,38 +425,19 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     ReplacePart repair(l.feasibility, request);
     if (o.ranking()) {
         const Criterion c = *parse_criterion(o.criterion);
-        const CostModel costs(l.feasibility);
-        std::vector<Ranked<RepairPlan>> plans;
-        bool proven = true;
-        if (c == Criterion::changes) {
-            SequenceSearchResult r = best_repair_sequences(repair, costs, o.wanted(), o.deadline());
-            proven = r.proven_optimal;
-            for (auto& p : r.plans) plans.push_back({std::move(p.plan), std::move(p.cost)});
-        } else {
-            RepairRanker ranker(repair, costs, c);
-            while (plans.size() < o.wanted()) {
-                auto p = ranker.next();
-                if (!p) break;
-                plans.push_back({std::move(p->plan), std::move(p->cost)});
-            }
-        }
-        if (plans.empty()) {
-            stop_if_cut_short(proven, o);
+        const RepairPlanRanking ranking =
+            rank_repair_plans(repair, CostModel(l.feasibility), c, o.wanted(), o.deadline(), o.time_limit);
+        if (ranking.plans.empty()) {
             std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
             return no_plan;
         }
-        const nlohmann::json faulty = faulty_json(l.model, request.faulty);
-        const int status = write_ranked(o, l.model, &faulty, plans, proven);
-        if (drawing) draw_plan(l, plans.front().plan, *drawing);
-        return status;
+        write_ranked(o, l.model, ranking, ranking_document(l.model, request.faulty, c, o.best, ranking));
+        if (drawing) draw_plan(l, ranking.plans.front().plan, *drawing);
+        return 0;
     }
     const Format format = o.format();
     std::ostream& out = std::cout;
-    if (format == Format::json) {
-        std::vector<JsonField> head = envelope(schema_id::repair_plans);
-        head.push_back(json_value("part", faulty_json(l.model, request.faulty)));
-        out << '{' << json_fields(head) << ",\"plans\":[";
-    }
+    if (format == Format::json) out << repair_plan_list_head(l.model, request.faulty);
     std::size_t listed = 0;
     std::optional<RepairPlan> first;
     if (format == Format::jsonl) listed = stream_repair_plans(o, l, repair, first);
@@ -603,7 +454,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         }
         if (!first && !o.draw.empty()) first = std::move(plan);
     }
-    if (format == Format::json) out << "]}\n";
+    if (format == Format::json) out << plan_list_tail << '\n';
     // With --limit 0 nothing is listed, but whether a plan exists still decides the status.
     if (listed == 0 && (o.limit != 0 || !repair.next_plan())) {
         std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
@@ -633,7 +484,7 @@ int run_graph(const Options& o) {
     graph.expand_all();
     cli::end_progress();
     if (o.graph_format == "json") {
-        write_graph_json(out.stream(), graph, CostModel(l.feasibility), envelope(schema_id::graph));
+        write_graph_json(out.stream(), graph, CostModel(l.feasibility), document_envelope(schema_id::graph));
         out.commit();
         return 0;
     }

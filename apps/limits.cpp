@@ -5,7 +5,6 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -26,30 +25,14 @@ extern "C" void on_interrupt(int) {
     interrupted.store(true);
 }
 
-std::size_t physical_memory() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long page = ::sysconf(_SC_PAGE_SIZE);
-    if (pages <= 0 || page <= 0) return 0;
-    return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
-}
-
 }  // namespace
 
 void catch_interrupts() { std::signal(SIGINT, on_interrupt); }
 
 GraphSettings graph_settings(const std::string& generator, std::size_t max_nodes, double time_limit, double max_memory_mb,
                              std::size_t threads) {
-    GraphSettings s;
-    s.threads = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-    s.generator = generator == "naive" ? SplitGenerator::naive
-                  : generator == "connected" ? SplitGenerator::connected
-                                              : SplitGenerator::fast;
-    s.max_nodes = max_nodes;
-    s.time_limit = time_limit;
-    s.stop = TerminationCondition(time_limit > 0 ? Deadline(std::chrono::duration<double>(time_limit)) : Deadline(),
-                                  &interrupted);
-    s.memory_limit = max_memory_mb > 0 ? static_cast<std::size_t>(max_memory_mb * 1024 * 1024)
-                                       : physical_memory() / 10 * 8;  // leave a fifth to the rest of the machine
+    GraphSettings s = aoplan::graph_settings(parse_split_generator(generator).value_or(SplitGenerator::fast), max_nodes,
+                                             time_limit, max_memory_mb, threads, &interrupted);
     if (::isatty(STDERR_FILENO)) {
         s.progress = [](const BuildProgress& p) {
             if (p.work.empty())

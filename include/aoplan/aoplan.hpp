@@ -8,6 +8,7 @@
 #include "aoplan/version.hpp"
 
 #include "aoplan/model/model.hpp"
+#include "aoplan/model/part_lookup.hpp"
 #include "aoplan/model/part_set.hpp"
 #include "aoplan/model/requirement.hpp"
 #include "aoplan/model/suggest.hpp"
@@ -33,11 +34,13 @@
 #include "aoplan/plans/cost_model.hpp"
 #include "aoplan/plans/plan.hpp"
 
+#include "aoplan/repair/plan_ranking.hpp"
 #include "aoplan/repair/repair_ranker.hpp"
 #include "aoplan/repair/repair_state.hpp"
 #include "aoplan/repair/replace_part.hpp"
 #include "aoplan/repair/sequence_search.hpp"
 
+#include "aoplan/io/documents.hpp"
 #include "aoplan/io/dot_writer.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"

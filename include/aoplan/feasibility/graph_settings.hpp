@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "aoplan/deadline.hpp"
@@ -21,6 +22,9 @@ enum class SplitGenerator {
     connected,  // the half holding the lowest part grown as a connected set, the other half tested
     fast,       // only halves whose complement stays connected are grown (MinCutBranch-style)
 };
+
+// "naive", "connected" or "fast"; nothing for any other name.
+[[nodiscard]] std::optional<SplitGenerator> parse_split_generator(const std::string& name);
 
 // How far a build has got.
 struct BuildProgress {
@@ -61,5 +65,16 @@ struct GraphSettings {
     // Called about every 1/4 s of building, with how far it got (for a progress line).
     std::function<void(const BuildProgress&)> progress;
 };
+
+// The settings a front end's options ask for: `max_nodes` and `time_limit` 0 for no limit,
+// `max_memory_mb` 0 for four fifths of the machine's memory, `threads` 0 for every core. The
+// time limit starts now. `interrupted` (may be null) is the front end's Ctrl-C flag, which must
+// outlive the settings.
+[[nodiscard]] GraphSettings graph_settings(SplitGenerator generator, std::size_t max_nodes, double time_limit,
+                                           double max_memory_mb, std::size_t threads, const std::atomic<bool>* interrupted);
+
+// Work past building (listing plans one by one) stops at the first interruption or at the
+// deadline like a build, throwing LimitExceeded that says how many plans were listed.
+void stop_listing_at_limits(const GraphSettings& settings, std::size_t listed);
 
 }  // namespace aoplan
