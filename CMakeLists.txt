@@ -44,6 +44,10 @@ if(AOPLAN_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Debian's python3, named by path: a python3 earlier on PATH (pyenv, a virtual environment) may
+# lack its packages (pybind11, pytest, jsonschema, dask).
+set(AOPLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python for the module and the Python tests")
+
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -166,6 +170,30 @@ foreach(pc aoplan aoplan-import)
   configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
+
+# The Python module (python/): on when Debian's pybind11 is there. Not in the sanitizer and fuzz
+# builds: an instrumented extension needs the sanitizers' runtimes preloaded into python3
+# (docs/DECISIONS.md, "The Python module").
+if(NOT AOPLAN_SANITIZE AND NOT AOPLAN_FUZZ)
+  set(Python_EXECUTABLE ${AOPLAN_PYTHON})
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  option(AOPLAN_BUILD_PYTHON "Build the Python module (python/)" ON)
+else()
+  option(AOPLAN_BUILD_PYTHON "Build the Python module (python/)" OFF)
+endif()
+if(AOPLAN_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "AOPLAN_BUILD_PYTHON needs Debian's pybind11-dev and python3-dev (scripts/install-deps), and no sanitizers")
+  endif()
+  set_target_properties(aoplan PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into a shared module
+  add_subdirectory(python)
+endif()
 
 if(AOPLAN_FUZZ)
   # The fuzz build is for the harnesses alone: the test suite runs in the normal builds, where

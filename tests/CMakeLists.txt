@@ -100,9 +100,7 @@ aoplan_test(schedule_test plans/schedule_test.cpp)
 target_link_libraries(schedule_test PRIVATE aoplan_reference)
 
 # The JSON Schemas of schemas/ against the loaders and every document and line the command line
-# writes (tests/schemas/validate.py). Debian's python3 with python3-jsonschema, named by path: a
-# python3 earlier on PATH (pyenv, a virtual environment) may lack it.
-set(AOPLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with jsonschema, for the schema tests")
+# writes (tests/schemas/validate.py). Debian's python3 (AOPLAN_PYTHON) with python3-jsonschema.
 set(schema_test ${AOPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate.py)
 set(schema_dir ${PROJECT_SOURCE_DIR}/schemas)
 add_test(NAME schemas_are_complete COMMAND ${schema_test} schemas ${schema_dir} ${PROJECT_SOURCE_DIR})
