@@ -416,7 +416,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
             std::cout << fmt::format("part: {}\ndisassembly trees: {}\nplans: {}\nsequences: {}\n", part,
                                      c.disassembly_trees.get_str(), c.plans.get_str(), c.sequences.get_str());
         if (c.plans == 0) {
-            std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
+            std::cerr << no_repair_plan_reason(l.model, request.faulty, repair);
             return no_plan;
         }
         return 0;
@@ -428,7 +428,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
         const RepairPlanRanking ranking =
             rank_repair_plans(repair, CostModel(l.feasibility), c, o.wanted(), o.deadline(), o.time_limit);
         if (ranking.plans.empty()) {
-            std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
+            std::cerr << no_repair_plan_reason(l.model, request.faulty, repair);
             return no_plan;
         }
         write_ranked(o, l.model, ranking, ranking_document(l.model, request.faulty, c, o.best, ranking));
@@ -457,7 +457,7 @@ int run_repair(const Options& o, const Loaded& l, const RepairRequest& request) 
     if (format == Format::json) out << plan_list_tail << '\n';
     // With --limit 0 nothing is listed, but whether a plan exists still decides the status.
     if (listed == 0 && (o.limit != 0 || !repair.next_plan())) {
-        std::cerr << "no plan replaces " << part << ": " << repair.why_no_plan();
+        std::cerr << no_repair_plan_reason(l.model, request.faulty, repair);
         return no_plan;
     }
     if (drawing && first) draw_plan(l, *first, *drawing);

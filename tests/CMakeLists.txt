@@ -137,3 +137,15 @@ foreach(step install cmake import pkg-config headers)
     set_tests_properties(package_${step} PROPERTIES FIXTURES_REQUIRED aoplan_package)
   endif()
 endforeach()
+
+# The Python module against the tool (python/tests, Debian's python3-pytest): the same JSON on
+# the examples and random models, errors, limits and Ctrl-C; and the Dask fleet example on a
+# 2-worker LocalCluster (python3-distributed). Not in the sanitizer build (CMakeLists.txt).
+if(AOPLAN_BUILD_PYTHON)
+  foreach(suite against_cli errors_and_interrupts fleet)
+    add_test(NAME python_${suite}
+             COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AOPLAN_CLI=$<TARGET_FILE:aoplan_cli>;AOPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -246,7 +246,7 @@ Answer repair_count(const Source& model, const std::optional<Source>& resources,
         ReplacePart repair(l.feasibility, r.request);
         const RepairCounts c = repair.count();
         std::optional<std::string> reason;
-        if (c.plans == 0) reason = repair.why_no_plan();
+        if (c.plans == 0) reason = no_repair_plan_reason(l.model, r.request.faulty, repair);
         return {repair_count_document(l.model, r.request.faulty, c), reason};
     });
 }
@@ -261,7 +261,7 @@ Answer rank_repair(const Source& model, const std::optional<Source>& resources, 
         const RepairPlanRanking ranking =
             rank_repair_plans(repair, CostModel(l.feasibility), c, wanted, l.limits.deadline(), l.limits.time_limit);
         std::optional<std::string> reason;
-        if (ranking.plans.empty()) reason = repair.why_no_plan();
+        if (ranking.plans.empty()) reason = no_repair_plan_reason(l.model, r.request.faulty, repair);
         return {ranking_document(l.model, r.request.faulty, c, best, ranking).dump(), reason};
     });
 }
@@ -305,7 +305,8 @@ public:
     std::string why_no_plan() {
         return interruptible(*loaded_->interrupted, [&] {
             start();
-            return request_ ? repair_->why_no_plan() : no_full_plan_reason(loaded_->feasibility, mode_);
+            return request_ ? no_repair_plan_reason(loaded_->model, request_->faulty, *repair_)
+                            : no_full_plan_reason(loaded_->feasibility, mode_);
         });
     }
 

@@ -133,6 +133,10 @@ std::string no_full_plan_reason(const Feasibility& feasibility, Mode mode) {
                        explain_no_solution(space, graph.root()));
 }
 
+std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair) {
+    return "no plan replaces " + model.brief_label(faulty, ",") + ": " + repair.why_no_plan();
+}
+
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
 
 }  // namespace aoplan

@@ -50,6 +50,9 @@ inline constexpr const char* plan_list_tail = "]}";
 // the root ("no feasible assembly plan for NAME:\n...").
 [[nodiscard]] std::string no_full_plan_reason(const Feasibility& feasibility, Mode mode);
 
+// Why no plan replaces the faulty parts of `repair` ("no plan replaces M: ...").
+[[nodiscard]] std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair);
+
 // The model's name, or "the product": how messages name it.
 [[nodiscard]] std::string title_of(const Model& model);
 
