@@ -67,7 +67,8 @@ def test_check_count_graph_and_full_plans(models):
 
 def test_repairs_of_every_part(models):
     for path in models:
-        for part in part_ids(path)[:4]:
+        parts = part_ids(path)
+        for part in parts[:4] if len(parts) <= 12 else parts[:1]:  # sparse40: one part, whose count takes seconds
             same_answer(aoplan.replace(path, part, count=True), ["replace", path, "--part", part, "--count", "--json"])
             same_answer(aoplan.replace(path, [part], limit=10), ["replace", path, "--part", part, "--limit", 10, "--json"])
             same_answer(aoplan.replace(path, part, modules=True, best=True, criterion="changes"),
