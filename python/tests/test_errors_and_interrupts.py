@@ -3,6 +3,7 @@
 
 import json
 import os
+import re
 import signal
 import threading
 import time
@@ -57,13 +58,15 @@ def test_bad_arguments_name_the_argument():
 
 def test_limits_raise_limit_exceeded():
     big = complete_product(20)
-    status, _, err = run_cli_input(["count", "-", "--max-nodes", 50, "--json"], json.dumps(big))
+    # One thread: with several, how many hyperarcs were built by the limit varies.
+    status, _, err = run_cli_input(["count", "-", "--max-nodes", 50, "--threads", 1, "--json"], json.dumps(big))
     assert status == 3
     with pytest.raises(aoplan.LimitExceeded) as raised:
-        aoplan.count(big, max_nodes=50)
+        aoplan.count(big, max_nodes=50, threads=1)
     e = raised.value
-    assert (e.kind, e.place) == ("nodes", "max_nodes")
-    assert e.message in err
+    assert (e.kind, e.place, e.nodes) == ("nodes", "max_nodes", 50)
+    seconds = re.compile(r" in [0-9.]+ s")
+    assert seconds.sub("", e.message) in seconds.sub("", err)
     start = time.monotonic()
     with pytest.raises(aoplan.LimitExceeded) as raised:
         aoplan.count(big, time_limit=0.5, threads=1)
