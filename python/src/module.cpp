@@ -90,23 +90,27 @@ Limits limits_from(const py::dict& d) {
     return l;
 }
 
-// The model and what is compiled from it, with the resources in force, and the call's own
-// interruption flag (which the graph settings point at, so it lives as long as they do).
+// A call's own interruption flag, which the graph settings point at: shared by the call and
+// what it loads, so that it lives as long as both.
+using Flag = std::shared_ptr<std::atomic<bool>>;
+Flag new_flag() { return std::make_shared<std::atomic<bool>>(false); }
+
+// The model and what is compiled from it, with the resources in force.
 struct Loaded {
-    Loaded(Model m, std::optional<Resources> resources, const Limits& limits)
-        : model(std::move(m)), feasibility(model, std::move(resources)), limits(limits) {
+    Loaded(Model m, std::optional<Resources> resources, const Limits& limits, Flag flag)
+        : interrupted(std::move(flag)), model(std::move(m)), feasibility(model, std::move(resources)), limits(limits) {
         feasibility.set_graph_settings(limits.settings(interrupted.get()));
     }
-    std::unique_ptr<std::atomic<bool>> interrupted = std::make_unique<std::atomic<bool>>(false);
+    Flag interrupted;
     Model model;
     Feasibility feasibility;
     Limits limits;
 };
 
-std::unique_ptr<Loaded> load(const Source& model, const std::optional<Source>& resources, const Limits& limits) {
+std::unique_ptr<Loaded> load(const Source& model, const std::optional<Source>& resources, const Limits& limits, Flag flag) {
     Model m = model_from(model);
     std::optional<Resources> in_force = resources ? std::optional<Resources>(resources_from(*resources)) : m.resources;
-    return std::make_unique<Loaded>(std::move(m), std::move(in_force), limits);
+    return std::make_unique<Loaded>(std::move(m), std::move(in_force), limits, std::move(flag));
 }
 
 // Runs `work` on a thread of its own with the GIL released, checking for signals meanwhile; on
@@ -149,15 +153,22 @@ auto interruptible(std::atomic<bool>& interrupted, F&& work) -> decltype(work())
 // says on standard error with status 1).
 using Answer = std::pair<std::string, std::optional<std::string>>;
 
+// Loading runs on the work thread too: a large model takes a while to read.
 std::string check(const Source& model) {
-    const std::unique_ptr<Loaded> l = load(model, std::nullopt, Limits{});
-    return check_document(model.is_path ? input_name(model.value) : model.name, l->model, model_warnings(l->feasibility)).dump();
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&] {
+        const std::unique_ptr<Loaded> l = load(model, std::nullopt, Limits{}, flag);
+        return check_document(model.is_path ? input_name(model.value) : model.name, l->model, model_warnings(l->feasibility))
+            .dump();
+    });
 }
 
 Answer count(const Source& model, const std::optional<Source>& resources, const std::string& mode, const py::dict& limits) {
-    const std::unique_ptr<Loaded> l = load(model, resources, limits_from(limits));
+    const Limits settings = limits_from(limits);
     const Mode m = mode_named(mode);
-    return interruptible(*l->interrupted, [&]() -> Answer {
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&]() -> Answer {
+        const std::unique_ptr<Loaded> l = load(model, resources, settings, flag);
         const GraphCounts counts = count_full_graph(l->feasibility, m);
         std::optional<std::string> reason;
         if (counts.trees == 0) reason = no_full_plan_reason(l->feasibility, m);
@@ -166,9 +177,11 @@ Answer count(const Source& model, const std::optional<Source>& resources, const 
 }
 
 std::string graph(const Source& model, const std::optional<Source>& resources, const std::string& mode, const py::dict& limits) {
-    const std::unique_ptr<Loaded> l = load(model, resources, limits_from(limits));
+    const Limits settings = limits_from(limits);
     const Mode m = mode_named(mode);
-    return interruptible(*l->interrupted, [&] {
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&] {
+        const std::unique_ptr<Loaded> l = load(model, resources, settings, flag);
         check_memory_estimate(l->feasibility, m, graph_node_bytes, graph_hyperarc_bytes);
         AndOrGraph g(l->feasibility, m);
         g.expand_all();
@@ -180,10 +193,12 @@ std::string graph(const Source& model, const std::optional<Source>& resources, c
 
 Answer rank_full(const Source& model, const std::optional<Source>& resources, const std::string& mode,
                  const std::string& criterion, bool best, std::size_t wanted, const py::dict& limits) {
-    const std::unique_ptr<Loaded> l = load(model, resources, limits_from(limits));
+    const Limits settings = limits_from(limits);
     const Mode m = mode_named(mode);
     const Criterion c = criterion_named(criterion);
-    return interruptible(*l->interrupted, [&]() -> Answer {
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&]() -> Answer {
+        const std::unique_ptr<Loaded> l = load(model, resources, settings, flag);
         const FullPlanRanking r = rank_full_plans(l->feasibility, m, c, wanted, l->limits.deadline(), l->limits.time_limit);
         std::optional<std::string> reason;
         if (r.plans.empty()) reason = no_full_plan_reason(l->feasibility, m);
@@ -215,7 +230,8 @@ struct Repair {
     RepairRequest request;
 };
 
-Repair repair_of(const Source& model, const std::optional<Source>& resources, const RepairArgs& a, const Limits& limits) {
+Repair repair_of(const Source& model, const std::optional<Source>& resources, const RepairArgs& a, const Limits& limits,
+                 Flag flag) {
     Repair r;
     auto spares = [&](const Model& m) {
         PartSet out;
@@ -223,7 +239,7 @@ Repair repair_of(const Source& model, const std::optional<Source>& resources, co
         return out;
     };
     if (!a.state) {
-        r.loaded = load(model, resources, limits);
+        r.loaded = load(model, resources, limits, std::move(flag));
         for (const std::string& id : a.parts) r.request.faulty.insert(part_named(r.loaded->model, id, arguments, "parts"));
         if (r.request.faulty.empty()) throw InputError(arguments, "parts", "no faulty part given");
         r.request.extra_spares = spares(r.loaded->model);
@@ -233,16 +249,19 @@ Repair repair_of(const Source& model, const std::optional<Source>& resources, co
     const Model original = model_from(model);
     const RepairState state = state_from(*a.state, original);
     std::optional<Resources> in_force = resources ? std::optional<Resources>(resources_from(*resources)) : original.resources;
-    r.loaded = std::make_unique<Loaded>(model_now(original, state), resources_now(in_force, state), limits);
+    r.loaded = std::make_unique<Loaded>(model_now(original, state), resources_now(in_force, state), limits, std::move(flag));
     forbid_failed(r.loaded->feasibility, state);
     r.request = request_from(state, spares(r.loaded->model), a.modules);
     return r;
 }
 
 Answer repair_count(const Source& model, const std::optional<Source>& resources, const py::dict& args, const py::dict& limits) {
-    Repair r = repair_of(model, resources, repair_args_from(args), limits_from(limits));
-    const Loaded& l = *r.loaded;
-    return interruptible(*l.interrupted, [&]() -> Answer {
+    const RepairArgs a = repair_args_from(args);
+    const Limits settings = limits_from(limits);
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&]() -> Answer {
+        const Repair r = repair_of(model, resources, a, settings, flag);
+        const Loaded& l = *r.loaded;
         ReplacePart repair(l.feasibility, r.request);
         const RepairCounts c = repair.count();
         std::optional<std::string> reason;
@@ -253,10 +272,13 @@ Answer repair_count(const Source& model, const std::optional<Source>& resources,
 
 Answer rank_repair(const Source& model, const std::optional<Source>& resources, const py::dict& args,
                    const std::string& criterion, bool best, std::size_t wanted, const py::dict& limits) {
-    Repair r = repair_of(model, resources, repair_args_from(args), limits_from(limits));
-    const Loaded& l = *r.loaded;
+    const RepairArgs a = repair_args_from(args);
+    const Limits settings = limits_from(limits);
     const Criterion c = criterion_named(criterion);
-    return interruptible(*l.interrupted, [&]() -> Answer {
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&]() -> Answer {
+        const Repair r = repair_of(model, resources, a, settings, flag);
+        const Loaded& l = *r.loaded;
         ReplacePart repair(l.feasibility, r.request);
         const RepairPlanRanking ranking =
             rank_repair_plans(repair, CostModel(l.feasibility), c, wanted, l.limits.deadline(), l.limits.time_limit);
@@ -272,7 +294,7 @@ Answer rank_repair(const Source& model, const std::optional<Source>& resources, 
 class PlanStream {
 public:
     PlanStream(std::unique_ptr<Loaded> loaded, Mode mode) : loaded_(std::move(loaded)), mode_(mode) {}
-    PlanStream(Repair repair) : loaded_(std::move(repair.loaded)), request_(std::move(repair.request)) {}
+    explicit PlanStream(Repair repair) : loaded_(std::move(repair.loaded)), request_(std::move(repair.request)) {}
 
     [[nodiscard]] std::string head() const {
         return request_ ? repair_plan_list_head(loaded_->model, request_->faulty) : plan_list_head(mode_);
@@ -343,12 +365,18 @@ private:
 
 std::unique_ptr<PlanStream> full_plans(const Source& model, const std::optional<Source>& resources, const std::string& mode,
                                        const py::dict& limits) {
-    return std::make_unique<PlanStream>(load(model, resources, limits_from(limits)), mode_named(mode));
+    const Limits settings = limits_from(limits);
+    const Mode m = mode_named(mode);
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&] { return std::make_unique<PlanStream>(load(model, resources, settings, flag), m); });
 }
 
 std::unique_ptr<PlanStream> repair_plans(const Source& model, const std::optional<Source>& resources, const py::dict& args,
                                          const py::dict& limits) {
-    return std::make_unique<PlanStream>(repair_of(model, resources, repair_args_from(args), limits_from(limits)));
+    const RepairArgs a = repair_args_from(args);
+    const Limits settings = limits_from(limits);
+    const Flag flag = new_flag();
+    return interruptible(*flag, [&] { return std::make_unique<PlanStream>(repair_of(model, resources, a, settings, flag)); });
 }
 
 const char* kind_name(LimitExceeded::Kind k) {
