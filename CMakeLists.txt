@@ -174,7 +174,9 @@ endforeach()
 # The Python module (python/): on when Debian's pybind11 is there. Not in the sanitizer and fuzz
 # builds: an instrumented extension needs the sanitizers' runtimes preloaded into python3
 # (docs/DECISIONS.md, "The Python module").
-if(NOT AOPLAN_SANITIZE AND NOT AOPLAN_FUZZ)
+if(AOPLAN_SANITIZE OR AOPLAN_FUZZ)
+  message(STATUS "The Python module and its tests are left out of sanitizer and fuzz builds (docs/DECISIONS.md, \"The Python module\")")
+else()
   set(Python_EXECUTABLE ${AOPLAN_PYTHON})
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
   if(Python_FOUND)

@@ -105,3 +105,31 @@ def test_ctrl_c_stops_a_repair_count_and_a_list():
     big = complete_product(20)
     assert interrupted_within(lambda: aoplan.replace(big, "p3", count=True)) < 1.0
     assert interrupted_within(lambda: sum(1 for _ in aoplan.plans(complete_product(14)))) < 1.0
+
+
+def test_long_calls_let_other_threads_run():
+    # A count of several seconds on one thread: a thread beside it must keep running meanwhile,
+    # which it cannot while the count holds the GIL.
+    big = complete_product(18)
+    ticks = []
+    done = threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+
+    ticker = threading.Thread(target=tick)
+    start = time.monotonic()
+    ticker.start()
+    try:
+        aoplan.count(big, threads=1, time_limit=1.5)
+    except aoplan.LimitExceeded:
+        pass
+    finally:
+        end = time.monotonic()
+        done.set()
+        ticker.join()
+    assert end - start > 1.0
+    during = [t for t in ticks if start + 0.2 < t < end - 0.2]
+    assert len(during) > 10
