@@ -47,3 +47,6 @@
 #include "aoplan/io/model_loader.hpp"
 #include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
+
+#include "aoplan/report/mesh_thinning.hpp"
+#include "aoplan/report/report_writer.hpp"
