@@ -82,6 +82,7 @@ target_link_libraries(tree_ranker_test PRIVATE aoplan_reference)
 aoplan_test(best_plans_vs_reference_test best_plans_vs_reference_test.cpp)
 target_link_libraries(best_plans_vs_reference_test PRIVATE aoplan_reference)
 aoplan_test(repair_state_test repair/repair_state_test.cpp)
+aoplan_test(repair_session_test repair/repair_session_test.cpp)
 target_link_libraries(repair_state_test PRIVATE aoplan_reference)
 aoplan_test(split_enumerator_test graph/split_enumerator_test.cpp)
 target_link_libraries(split_enumerator_test PRIVATE aoplan_reference)
@@ -150,6 +151,10 @@ if(AOPLAN_BUILD_PYTHON)
   endforeach()
 endif()
 
+# aoplan serve (DESIGN §13, docs/SERVICE.md): the service against the CLI, durability under
+# SIGKILL, bad input, tokens and concurrent repairs (tests/service/, Debian's python3-pytest).
+add_test(NAME service_pytest COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/service)
+set_tests_properties(service_pytest PROPERTIES ENVIRONMENT "AOPLAN_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 900)
 # The repair report: its data against the plan, the schedule and the reference; `aoplan report`.
 aoplan_test(report_writer_test report/report_writer_test.cpp)
 target_link_libraries(report_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)

@@ -36,6 +36,7 @@
 
 #include "aoplan/repair/plan_ranking.hpp"
 #include "aoplan/repair/repair_ranker.hpp"
+#include "aoplan/repair/repair_session.hpp"
 #include "aoplan/repair/repair_state.hpp"
 #include "aoplan/repair/replace_part.hpp"
 #include "aoplan/repair/sequence_search.hpp"
@@ -45,6 +46,7 @@
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"
+#include "aoplan/io/session_json.hpp"
 #include "aoplan/io/state_loader.hpp"
 #include "aoplan/io/text_writer.hpp"
 
