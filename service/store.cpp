@@ -121,15 +121,69 @@ Store::~Store() {
     ::close(lock_fd_);
 }
 
-// One statement, one transaction (autocommit): on disk when sqlite3_step returns SQLITE_DONE.
+struct Store::PendingWrite {
+    const char* sql;
+    const std::vector<std::string>& texts;
+    const std::vector<std::int64_t>& numbers;
+    bool done = false;
+    std::string error;  // empty: committed
+};
+
+// The caller that finds no commit under way commits everything queued, its own write with it;
+// the others wait for the commit that holds theirs. A write is acknowledged (returns) only once
+// the transaction holding it has committed, so nothing acknowledged is lost.
 void Store::write(const char* sql, const std::vector<std::string>& texts, const std::vector<std::int64_t>& numbers) {
+    PendingWrite w{sql, texts, numbers, false, {}};
+    std::unique_lock lock(queue_mutex_);
+    queue_.push_back(&w);
+    while (!w.done) {
+        if (committing_) {
+            committed_.wait(lock);
+            continue;
+        }
+        committing_ = true;
+        std::vector<PendingWrite*> batch;
+        batch.swap(queue_);
+        lock.unlock();
+        commit(batch);
+        lock.lock();
+        committing_ = false;
+        committed_.notify_all();
+    }
+    if (!w.error.empty()) throw InputError(path_, "", w.error);
+}
+
+// One transaction for the batch. A statement that fails (a constraint) is undone alone, as
+// SQLite undoes a failed statement, and only its caller is told; a failed commit fails them all.
+void Store::commit(const std::vector<PendingWrite*>& batch) {
     std::lock_guard lock(mutex_);
-    Statement s(db_, sql);
-    if (!s.ok()) fail("cannot write the service's state file");
-    int k = 1;
-    for (const std::string& t : texts) sqlite3_bind_text(s.get(), k++, t.data(), static_cast<int>(t.size()), SQLITE_TRANSIENT);
-    for (std::int64_t n : numbers) sqlite3_bind_int64(s.get(), k++, n);
-    if (sqlite3_step(s.get()) != SQLITE_DONE) fail("cannot write the service's state file");
+    const auto error = [&](const char* what) { return fmt::format("{} ({})", what, sqlite3_errmsg(db_)); };
+    const auto fail_all = [&](const std::string& why) {
+        for (PendingWrite* w : batch) {
+            w->error = why;
+            w->done = true;
+        }
+    };
+    if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
+        return fail_all(error("cannot write the service's state file"));
+    for (PendingWrite* w : batch) {
+        Statement s(db_, w->sql);
+        if (!s.ok()) {
+            w->error = error("cannot write the service's state file");
+            continue;
+        }
+        int k = 1;
+        for (const std::string& t : w->texts)
+            sqlite3_bind_text(s.get(), k++, t.data(), static_cast<int>(t.size()), SQLITE_TRANSIENT);
+        for (std::int64_t n : w->numbers) sqlite3_bind_int64(s.get(), k++, n);
+        if (sqlite3_step(s.get()) != SQLITE_DONE) w->error = error("cannot write the service's state file");
+    }
+    if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) {
+        const std::string why = error("cannot commit to the service's state file");
+        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        return fail_all(why);
+    }
+    for (PendingWrite* w : batch) w->done = true;
 }
 
 void Store::add_model(const std::string& id, const std::string& text) {

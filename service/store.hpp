@@ -1,8 +1,14 @@
 #pragma once
 // The service's durable state (DESIGN §13): models, repairs and every event, in one SQLite file
-// (WAL, synchronous=FULL: a commit is on disk when it returns), each write one transaction,
-// committed before the answer is sent. Reading it back gives everything acknowledged, in order.
+// (WAL, synchronous=FULL: a commit is on disk when it returns), every write committed before the
+// answer is sent. Reading it back gives everything acknowledged, in order.
+//
+// Writes that arrive while a commit is on its way to the disk are committed together, in one
+// transaction, by the next commit (group commit): each is still on disk before its caller
+// returns, and each is whole or absent, but concurrent clients share one fsync instead of
+// queueing for one each (docs/DECISIONS.md, "The service's journal").
 
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -41,14 +47,21 @@ public:
     [[nodiscard]] std::int64_t last_repair_seq() const;
 
 private:
+    struct PendingWrite;
     void exec(const char* sql) const;
+    void commit(const std::vector<PendingWrite*>& batch);
     void write(const char* sql, const std::vector<std::string>& texts, const std::vector<std::int64_t>& numbers);
     [[noreturn]] void fail(const std::string& what) const;
 
     std::string path_;
     sqlite3* db_ = nullptr;
     int lock_fd_ = -1;
-    mutable std::mutex mutex_;
+    mutable std::mutex mutex_;  // the connection
+
+    std::mutex queue_mutex_;  // guards queue_ and committing_
+    std::condition_variable committed_;
+    std::vector<PendingWrite*> queue_;  // writes waiting for the next commit
+    bool committing_ = false;          // a caller is committing a batch now
 };
 
 }  // namespace aoplan::service

@@ -281,10 +281,14 @@ def reference_stream(client, plan):
     return [r["id"] for r in repairs], stream, answers
 
 
-def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path):
+@pytest.mark.parametrize("senders", ["one", "per repair"])
+def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path, senders):
+    # With a sender per repair, events of several repairs reach the journal at once and are
+    # committed together (group commit, service/store.hpp): the kill then lands amid batches.
     plan = [(SATELLITE, "M", {"modules": True}), (SPARSE40, "p30", {}), (SPARSE40, "p39", {"criterion": "makespan"})]
     ids, stream, reference = reference_stream(servers().client(), plan)
     assert len(stream) > 25
+    streams = {"all": stream} if senders == "one" else {rid: [e for e in stream if e[0] == rid] for rid in ids}
     rng = random.Random(20261216)
     cut_short = 0
     duration = None
@@ -293,39 +297,57 @@ def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path):
         s = servers("--state-dir", state_dir)
         c = s.client()
         assert ids == [r["id"] for r in reference_stream_setup(c, plan)]
-        acknowledged = [0]
+        acknowledged = {rid: 0 for rid in ids}
 
-        def send():
+        def send(events):
             sender = s.client()
             try:
-                for rid, event in stream:
+                for rid, event in events:
                     sender.event(rid, **event)
-                    acknowledged[0] += 1
+                    acknowledged[rid] += 1
             except (ServiceError, OSError, Exception):
                 pass
 
-        thread = threading.Thread(target=send)
+        threads = [threading.Thread(target=send, args=(events,)) for events in streams.values()]
         started = time.monotonic()
-        thread.start()
+        for t in threads:
+            t.start()
         if duration is None:  # the first trial runs to the end, and times the stream
-            thread.join()
+            for t in threads:
+                t.join()
             duration = time.monotonic() - started
         time.sleep(rng.uniform(0, 0.9 * duration))
         s.kill()
-        thread.join()
-        cut_short += acknowledged[0] < len(stream)
+        for t in threads:
+            t.join()
+        cut_short += sum(acknowledged.values()) < len(stream)
         s = servers("--state-dir", state_dir)
         assert s.resumed == len(ids)
         c = s.client()
-        applied = 0
+        applied = {}
         for rid in ids:
             now = c.repair(rid)
-            applied += now["events"]
+            applied[rid] = now["events"]
             # The stored repair is exactly the reference after that many events: none half-applied.
             assert now == reference[rid][now["events"]]
-        assert acknowledged[0] <= applied <= acknowledged[0] + 1
+            # Every acknowledged event is there; at most the one in flight beyond them.
+            if senders == "per repair":
+                assert acknowledged[rid] <= applied[rid] <= acknowledged[rid] + 1
+        if senders == "one":
+            total = sum(applied.values())
+            assert sum(acknowledged.values()) <= total <= sum(acknowledged.values()) + 1
+            rest = stream[total:]
+        else:
+            rest = [e for e in stream if e[0] in ids]
+            seen = {rid: 0 for rid in ids}
+            pending = []
+            for rid, event in rest:
+                seen[rid] += 1
+                if seen[rid] > applied[rid]:
+                    pending.append((rid, event))
+            rest = pending
         # And it goes on from there to the same end.
-        for rid, event in stream[applied:]:
+        for rid, event in rest:
             c.event(rid, **event)
         for rid in ids:
             assert c.repair(rid) == reference[rid][-1]
