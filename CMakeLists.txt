@@ -47,6 +47,10 @@ if(AOPLAN_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Debian's python3, named by path: a python3 earlier on PATH (pyenv, a virtual environment) may
+# lack its packages (pybind11, pytest, jsonschema, dask).
+set(AOPLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python for the module and the Python tests")
+
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -55,10 +59,12 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_library(aoplan
   src/model/model.cpp
+  src/model/part_lookup.cpp
   src/model/part_set.cpp
   src/model/requirement.cpp
   src/model/suggest.cpp
   src/feasibility/feasibility.cpp
+  src/feasibility/graph_settings.cpp
   src/feasibility/model_check.cpp
   src/feasibility/pieces.cpp
   src/graph/and_or_graph.cpp
@@ -74,11 +80,13 @@ add_library(aoplan
   src/search/tree_ranker.cpp
   src/plans/cost_model.cpp
   src/plans/plan.cpp
+  src/repair/plan_ranking.cpp
   src/repair/repair_ranker.cpp
   src/repair/repair_session.cpp
   src/repair/repair_state.cpp
   src/repair/replace_part.cpp
   src/repair/sequence_search.cpp
+  src/io/documents.cpp
   src/io/dot_writer.cpp
   src/io/json_reader.cpp
   src/io/json_writer.cpp
@@ -196,6 +204,32 @@ foreach(pc aoplan aoplan-import)
   configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
+
+# The Python module (python/): on when Debian's pybind11 is there. Not in the sanitizer and fuzz
+# builds: an instrumented extension needs the sanitizers' runtimes preloaded into python3
+# (docs/DECISIONS.md, "The Python module").
+if(AOPLAN_SANITIZE OR AOPLAN_FUZZ)
+  message(STATUS "The Python module and its tests are left out of sanitizer and fuzz builds (docs/DECISIONS.md, \"The Python module\")")
+else()
+  set(Python_EXECUTABLE ${AOPLAN_PYTHON})
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  option(AOPLAN_BUILD_PYTHON "Build the Python module (python/)" ON)
+else()
+  option(AOPLAN_BUILD_PYTHON "Build the Python module (python/)" OFF)
+endif()
+if(AOPLAN_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "AOPLAN_BUILD_PYTHON needs Debian's pybind11-dev and python3-dev (scripts/install-deps), and no sanitizers")
+  endif()
+  set_target_properties(aoplan PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into a shared module
+  add_subdirectory(python)
+endif()
 
 if(AOPLAN_FUZZ)
   # The fuzz build is for the harnesses alone: the test suite runs in the normal builds, where

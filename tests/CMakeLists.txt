@@ -101,9 +101,7 @@ aoplan_test(schedule_test plans/schedule_test.cpp)
 target_link_libraries(schedule_test PRIVATE aoplan_reference)
 
 # The JSON Schemas of schemas/ against the loaders and every document and line the command line
-# writes (tests/schemas/validate.py). Debian's python3 with python3-jsonschema, named by path: a
-# python3 earlier on PATH (pyenv, a virtual environment) may lack it.
-set(AOPLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with jsonschema, for the schema tests")
+# writes (tests/schemas/validate.py). Debian's python3 (AOPLAN_PYTHON) with python3-jsonschema.
 set(schema_test ${AOPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate.py)
 set(schema_dir ${PROJECT_SOURCE_DIR}/schemas)
 add_test(NAME schemas_are_complete COMMAND ${schema_test} schemas ${schema_dir} ${PROJECT_SOURCE_DIR})
@@ -140,6 +138,18 @@ foreach(step install cmake import pkg-config headers)
     set_tests_properties(package_${step} PROPERTIES FIXTURES_REQUIRED aoplan_package)
   endif()
 endforeach()
+
+# The Python module against the tool (python/tests, Debian's python3-pytest): the same JSON on
+# the examples and random models, errors, limits and Ctrl-C; and the Dask fleet example on a
+# 2-worker LocalCluster (python3-distributed). Not in the sanitizer build (CMakeLists.txt).
+if(AOPLAN_BUILD_PYTHON)
+  foreach(suite against_cli errors_and_interrupts fleet docs)
+    add_test(NAME python_${suite}
+             COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AOPLAN_CLI=$<TARGET_FILE:aoplan_cli>;AOPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
 
 # aoplan serve (DESIGN §13, docs/SERVICE.md): the service against the CLI, durability under
 # SIGKILL, bad input, tokens and concurrent repairs (tests/service/, Debian's python3-pytest).
