@@ -171,7 +171,7 @@ Answer count(const Source& model, const std::optional<Source>& resources, const 
         const std::unique_ptr<Loaded> l = load(model, resources, settings, flag);
         const GraphCounts counts = count_full_graph(l->feasibility, m);
         std::optional<std::string> reason;
-        if (counts.trees == 0) reason = no_full_plan_reason(l->feasibility, m);
+        if (counts.trees == 0) reason = no_full_plan_reason(l->feasibility, m, counts);
         return {count_document(m, counts), reason};
     });
 }
