@@ -291,7 +291,6 @@ def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path, senders):
     streams = {"all": stream} if senders == "one" else {rid: [e for e in stream if e[0] == rid] for rid in ids}
     rng = random.Random(20261216)
     cut_short = 0
-    duration = None
     for trial in range(12):
         state_dir = tmp_path / f"trial{trial}"
         s = servers("--state-dir", state_dir)
@@ -309,14 +308,14 @@ def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path, senders):
                 pass
 
         threads = [threading.Thread(target=send, args=(events,)) for events in streams.values()]
-        started = time.monotonic()
         for t in threads:
             t.start()
-        if duration is None:  # the first trial runs to the end, and times the stream
-            for t in threads:
-                t.join()
-            duration = time.monotonic() - started
-        time.sleep(rng.uniform(0, 0.9 * duration))
+        # The kill comes after a random number of acknowledged events, then a random fraction of
+        # a request later: amid the stream whatever the machine's speed.
+        target = rng.randrange(len(stream))
+        while sum(acknowledged.values()) < target and any(t.is_alive() for t in threads):
+            time.sleep(0.0005)
+        time.sleep(rng.uniform(0, 0.002))
         s.kill()
         for t in threads:
             t.join()
@@ -352,7 +351,7 @@ def test_nothing_acknowledged_is_lost_when_killed(servers, tmp_path, senders):
         for rid in ids:
             assert c.repair(rid) == reference[rid][-1]
         s.stop()
-    assert cut_short >= 5, "most kills must come in the middle of the stream"
+    assert cut_short >= 9, "most kills must come in the middle of the stream"
 
 
 def reference_stream_setup(client, plan):
