@@ -188,5 +188,11 @@ int main(int argc, char** argv) {
     } catch (const aoplan::InputError& e) {
         std::cerr << "error: " << e.what() << '\n';
         return 2;
+    } catch (const aoplan::LimitExceeded& e) {  // Ctrl-C while the stored repairs are replayed
+        std::cerr << "error: " << e.what() << '\n';
+        return e.kind() == aoplan::LimitExceeded::Kind::interrupted ? 130 : 3;
+    } catch (const std::exception& e) {  // out of memory replaying, say: a message, not a core dump
+        std::cerr << "error: the service stopped: " << e.what() << '\n';
+        return 1;
     }
 }

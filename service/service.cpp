@@ -44,6 +44,7 @@ struct Service::Repair {
     std::mutex mutex;  // one event at a time, in order
     std::unique_ptr<RepairSession> session;
     bool unstored = false;  // an event was applied but could not be stored
+    bool removed = false;   // deleted while a request held it: answer as for an unknown id
 };
 
 Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std::move(store)), limits_(limits) {
@@ -64,11 +65,15 @@ Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std
         r->id = stored.id;
         r->model = it->second;
         const aoplan::Model& model = *r->model->model;
-        r->session = std::make_unique<RepairSession>(r->model->model, parse_setup(parse_request(stored.setup, where), where, model), limits_);
+        // Replayed without the time limit: a replan cut short by it now would refuse a stored
+        // event or pick another plan than the answer gave. Ctrl-C still stops the start.
+        const ReplanLimits replay{0, limits_.stop};
+        r->session = std::make_unique<RepairSession>(r->model->model, parse_setup(parse_request(stored.setup, where), where, model), replay);
         for (std::size_t k = 0; k < stored.events.size(); ++k) {
             const std::string at = fmt::format("{} (repair {}, event {})", file, stored.id, k + 1);
             r->session->apply(parse_event(parse_request(stored.events[k], at), at, model));
         }
+        r->session->set_limits(limits_);
         repairs_[stored.id] = std::move(r);
     }
     last_seq_ = store_->last_repair_seq();
@@ -155,15 +160,23 @@ Reply Service::add_repair(const std::string& body) {
     } catch (const InputError& e) {
         return error_reply(400, e.what());
     }
-    try {
+    std::int64_t seq = 0;
+    {
         std::unique_lock lock(mutex_);
-        const std::int64_t seq = ++last_seq_;
-        r->id = fmt::format("r-{}", seq);
-        // Stored under the maps' lock, so that sequence numbers reach the file in order.
+        seq = ++last_seq_;
+    }
+    r->id = fmt::format("r-{}", seq);
+    // Stored outside the maps' lock, so that other clients' requests do not wait for this
+    // fsync: the repair is unknown to them until it is stored (a number lost to a failed
+    // store is never given again; the file keeps the repairs in the order of their numbers).
+    try {
         if (store_) store_->add_repair(r->id, seq, model->id, setup_text);
-        repairs_.emplace(r->id, r);
     } catch (const InputError& e) {
         return error_reply(503, std::string("the repair was not stored: ") + e.what());
+    }
+    {
+        std::unique_lock lock(mutex_);
+        repairs_.emplace(r->id, r);
     }
     std::lock_guard lock(r->mutex);
     return {201, answer(*r)};
@@ -179,6 +192,10 @@ Reply Service::get_repair(const std::string& id) const {
     auto r = find_repair(id);
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard lock(r->mutex);
+    if (r->removed) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
+    // Its last event is applied here but not on disk: what a restart gives is what was stored.
+    if (r->unstored)
+        return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", id));
     return {200, answer(*r)};
 }
 
@@ -201,6 +218,7 @@ Reply Service::add_event(const std::string& id, const std::string& body) {
     auto r = find_repair(id);
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard lock(r->mutex);
+    if (r->removed) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     if (r->unstored)
         return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", id));
     const aoplan::Model& model = r->session->model();
@@ -230,13 +248,17 @@ Reply Service::remove_repair(const std::string& id) {
     auto r = find_repair(id);
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard repair_lock(r->mutex);
-    std::unique_lock lock(mutex_);
+    if (r->removed) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     try {
-        if (store_) store_->remove_repair(id);
+        if (store_) store_->remove_repair(id);  // under the repair's lock only, as events are
     } catch (const InputError& e) {
         return error_reply(503, std::string("the repair was not removed: ") + e.what());
     }
-    repairs_.erase(id);
+    {
+        std::unique_lock lock(mutex_);
+        repairs_.erase(id);
+    }
+    r->removed = true;  // requests that found it before the erase wait on its mutex
     return json_reply(200, {{"id", id}, {"removed", true}});
 }
 

@@ -109,6 +109,10 @@ Store::Store(const std::string& dir) {
         Statement version(db_, "SELECT value FROM meta WHERE key = 'version'");
         if (!version.ok() || sqlite3_step(version.get()) != SQLITE_ROW || version.text(0) != format_version)
             throw InputError(path_, "", fmt::format("an aoplan-serve state file of another format version (this server reads version {})", format_version));
+        // Repair ids are never given twice, even after the newest repair is deleted: the last
+        // sequence number is kept apart from the rows.
+        exec("CREATE TRIGGER IF NOT EXISTS last_repair_seq AFTER INSERT ON repairs BEGIN "
+             "INSERT OR REPLACE INTO meta(key, value) VALUES('last_repair_seq', NEW.seq); END");
     } catch (...) {
         sqlite3_close(db_);
         ::close(lock_fd_);
@@ -145,7 +149,14 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
         std::vector<PendingWrite*> batch;
         batch.swap(queue_);
         lock.unlock();
-        commit(batch);
+        try {
+            commit(batch);
+        } catch (const std::exception& e) {  // out of memory, say: the batch fails, the queue goes on
+            for (PendingWrite* p : batch) {
+                p->error = std::string("cannot write the service's state file (") + e.what() + ")";
+                p->done = true;
+            }
+        }
         lock.lock();
         committing_ = false;
         committed_.notify_all();
@@ -176,7 +187,12 @@ void Store::commit(const std::vector<PendingWrite*>& batch) {
         for (const std::string& t : w->texts)
             sqlite3_bind_text(s.get(), k++, t.data(), static_cast<int>(t.size()), SQLITE_TRANSIENT);
         for (std::int64_t n : w->numbers) sqlite3_bind_int64(s.get(), k++, n);
-        if (sqlite3_step(s.get()) != SQLITE_DONE) w->error = error("cannot write the service's state file");
+        if (sqlite3_step(s.get()) != SQLITE_DONE) {
+            // A full disk or an I/O error can undo the whole transaction, the batch's earlier
+            // writes with it: then every write of the batch failed, and none may run outside it.
+            if (sqlite3_get_autocommit(db_)) return fail_all(error("cannot write the service's state file"));
+            w->error = error("cannot write the service's state file");
+        }
     }
     if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) {
         const std::string why = error("cannot commit to the service's state file");
@@ -239,7 +255,8 @@ std::vector<StoredRepair> Store::repairs() const {
 
 std::int64_t Store::last_repair_seq() const {
     std::lock_guard lock(mutex_);
-    Statement s(db_, "SELECT coalesce(max(seq), 0) FROM repairs");
+    Statement s(db_, "SELECT max(coalesce((SELECT CAST(value AS INTEGER) FROM meta WHERE key = 'last_repair_seq'), 0), "
+                     "coalesce((SELECT max(seq) FROM repairs), 0))");
     if (!s.ok() || sqlite3_step(s.get()) != SQLITE_ROW) fail("cannot read the service's state file");
     return sqlite3_column_int64(s.get(), 0);
 }

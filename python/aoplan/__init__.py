@@ -7,7 +7,8 @@ with status 1 (no plan exists), the function returns the same document with "rea
 what the tool says on standard error; ``best``/``top``, where the tool prints no document,
 return one with ``"plan": None`` / ``"plans": []``.
 
-The long functions release the GIL; Ctrl-C raises KeyboardInterrupt within about 50 ms. Bad
+The long functions release the GIL; Ctrl-C raises KeyboardInterrupt within about 50 ms of the
+library's next poll (searches and counts poll all the time; reading a model does not). Bad
 input raises InputError, a limit LimitExceeded (aoplan.errors).
 
 Limits, accepted by every function that builds a graph: ``generator`` ("fast", "connected",

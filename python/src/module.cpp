@@ -12,6 +12,7 @@
 #include <chrono>
 #include <future>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -301,6 +302,7 @@ public:
     }
 
     std::vector<std::string> next(std::size_t most) {
+        const std::unique_lock busy = claim();
         return interruptible(*loaded_->interrupted, [&] {
             std::vector<std::string> lines;
             start();
@@ -325,6 +327,7 @@ public:
 
     // Why no plan exists (once the stream has given none).
     std::string why_no_plan() {
+        const std::unique_lock busy = claim();
         return interruptible(*loaded_->interrupted, [&] {
             start();
             return request_ ? no_repair_plan_reason(loaded_->model, request_->faulty, *repair_)
@@ -333,6 +336,14 @@ public:
     }
 
 private:
+    // The stream runs without the GIL: a second Python thread on the same iterator is refused,
+    // as a generator refuses it, instead of driving one enumerator from two threads.
+    std::unique_lock<std::mutex> claim() {
+        std::unique_lock lock(busy_, std::try_to_lock);
+        if (!lock.owns_lock()) throw py::value_error("this plans() iterator is already running in another thread");
+        return lock;
+    }
+
     void start() {
         if (writer_) return;
         writer_.emplace(loaded_->model);
@@ -351,6 +362,7 @@ private:
     Mode mode_ = Mode::assembly;
     std::optional<RepairRequest> request_;
     std::size_t listed_ = 0;
+    std::mutex busy_;  // claim()
     std::optional<JsonlWriter> writer_;
     // Full plans.
     std::optional<AndOrGraph> graph_;

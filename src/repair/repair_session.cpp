@@ -241,21 +241,29 @@ void RepairSession::apply(const RepairEvent& event) {
     const bool stands = plan_stands(event);
     std::unique_ptr<Compiled> compiled = recompile ? compile(next_state) : nullptr;
     Compiled& c = compiled ? *compiled : *compiled_;
-    if (!compiled && event.failed) c.feasibility.forbid(event.failed->moving, event.failed->fixed, event.failed->mode);
+    const bool forbade_in_place = !compiled && event.failed;
+    if (forbade_in_place) c.feasibility.forbid(event.failed->moving, event.failed->fixed, event.failed->mode);
     RepairOutcome outcome;
-    if (stands) {
-        outcome = outcome_;
-        RepairPlan& plan = outcome.best->plan;
-        if (event.done) {
-            std::vector<TaskStep>& list = event.done->mode == Mode::disassembly ? plan.disassembly : plan.reassembly;
-            auto it = std::find_if(list.begin(), list.end(), [&](const TaskStep& s) { return same_split(*event.done, s, event.done->mode); });
-            if (event.done->mode == Mode::disassembly) plan.removed.erase(plan.removed.begin() + (it - list.begin()));
-            list.erase(it);
+    try {
+        if (stands) {
+            outcome = outcome_;
+            RepairPlan& plan = outcome.best->plan;
+            if (event.done) {
+                std::vector<TaskStep>& list = event.done->mode == Mode::disassembly ? plan.disassembly : plan.reassembly;
+                auto it = std::find_if(list.begin(), list.end(), [&](const TaskStep& s) { return same_split(*event.done, s, event.done->mode); });
+                if (event.done->mode == Mode::disassembly) plan.removed.erase(plan.removed.begin() + (it - list.begin()));
+                list.erase(it);
+            }
+            if (event.replacements_done) plan.replacements.clear();
+            outcome.best->cost = evaluate(plan, setup_.criterion, c.costs);
+        } else {
+            outcome = replan(c, next_state);
         }
-        if (event.replacements_done) plan.replacements.clear();
-        outcome.best->cost = evaluate(plan, setup_.criterion, c.costs);
-    } else {
-        outcome = replan(c, next_state);
+    } catch (...) {
+        // The forbidden task must not outlive the refused event: compiled again from the state
+        // as it was, the session is as before.
+        if (forbade_in_place) compiled_ = compile(state_);
+        throw;
     }
     // Nothing below throws: the event is applied whole or not at all.
     state_ = std::move(next_state);

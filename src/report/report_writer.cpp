@@ -284,6 +284,19 @@ void add_meshes(Page& page, const Model& model, const ReportOptions& o) {
     }
     if (o.meshes.size() != model.part_count())
         throw std::invalid_argument(fmt::format("write_report: {} meshes for {} parts", o.meshes.size(), model.part_count()));
+    // Library callers hand in plain arrays: the quantisation and the thinning index and scale
+    // them, so they must be whole, finite and in range (the mesh reader's are).
+    for (std::size_t p = 0; p < o.meshes.size(); ++p) {
+        const ReportMesh& mesh = o.meshes[p];
+        if (mesh.positions.size() % 3 != 0 || mesh.triangles.size() % 3 != 0)
+            throw std::invalid_argument(fmt::format("write_report: mesh {}: positions and triangles come in threes", p));
+        for (float x : mesh.positions)
+            if (!std::isfinite(x)) throw std::invalid_argument(fmt::format("write_report: mesh {}: a coordinate is not finite", p));
+        const std::size_t vertices = mesh.positions.size() / 3;
+        for (std::uint32_t v : mesh.triangles)
+            if (v >= vertices)
+                throw std::invalid_argument(fmt::format("write_report: mesh {}: vertex {} of {}", p, v, vertices));
+    }
     page.data["meshes"] = meshes_json(o.meshes, o.max_mesh_triangles);
     page.three = true;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -269,6 +270,33 @@ TEST(Report, MeshesAreQuantisedToSixteenBitsOverTheProductsBox) {
     // The box of both is [0, 3] x [0, 1] x [0, 1].
     EXPECT_EQ(meshes["origin"], json::array({0.0, 0.0, 0.0}));
     EXPECT_DOUBLE_EQ(meshes["step"][0].get<double>(), 3.0 / 65535);
+}
+
+TEST(Report, MeshesThatAreNotWholeFiniteAndInRangeAreRefused) {
+    testing::Loaded l(testing::chain_product(2));
+    const RankedPlan best = best_repair(l.feasibility, "p1");
+    const auto refused = [&](ReportMesh second) {
+        ReportOptions options;
+        options.meshes = {box(0, 0, 0, 1, 1, 1), std::move(second)};
+        options.three_js = "/* three.js stand-in */";
+        std::ostringstream page;
+        EXPECT_THROW(write_report(page, l.feasibility, best.plan, options), std::invalid_argument);
+    };
+    ReportMesh out_of_range = box(1, 0, 0, 2, 1, 1);
+    out_of_range.triangles[4] = static_cast<std::uint32_t>(out_of_range.positions.size() / 3);  // one past the last
+    refused(out_of_range);
+    ReportMesh not_finite = box(1, 0, 0, 2, 1, 1);
+    not_finite.positions[7] = std::numeric_limits<float>::quiet_NaN();
+    refused(not_finite);
+    ReportMesh torn = box(1, 0, 0, 2, 1, 1);
+    torn.triangles.pop_back();
+    refused(torn);
+    // The same box whole is taken.
+    ReportOptions options;
+    options.meshes = {box(0, 0, 0, 1, 1, 1), box(1, 0, 0, 2, 1, 1)};
+    options.three_js = "/* three.js stand-in */";
+    std::ostringstream page;
+    EXPECT_NO_THROW(write_report(page, l.feasibility, best.plan, options));
 }
 
 TEST(Report, ThinningKeepsSmallMeshesAndBringsLargeOnesUnderTheBudget) {

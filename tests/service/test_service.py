@@ -222,6 +222,26 @@ def test_listens_on_loopback_by_default():
     assert rc == 0 and "127.0.0.1:8080" in out
 
 
+def test_repair_ids_are_never_given_twice(servers, tmp_path):
+    # The newest repair deleted, then a restart: its id must not come back for another repair,
+    # or a controller still holding it would drive someone else's repair.
+    state = tmp_path / "state"
+    s = servers("--state-dir", state)
+    c = s.client()
+    mid = c.add_model(SATELLITE)
+    first = c.start_repair(mid, ["M"])["id"]
+    newest = c.start_repair(mid, ["A"])["id"]
+    c.remove_repair(newest)
+    s.stop()
+    s = servers("--state-dir", state)
+    c = s.client()
+    again = c.start_repair(mid, ["B"])["id"]
+    assert again not in (first, newest)
+    with pytest.raises(ServiceError) as gone:
+        c.repair(newest)
+    assert gone.value.status == 404
+
+
 def test_damaged_and_foreign_state_files_are_reported(servers, tmp_path):
     damaged = tmp_path / "damaged"
     damaged.mkdir()

@@ -79,6 +79,10 @@ public:
     // Applies the event, or throws InputError (the session unchanged) when it makes no sense now.
     void apply(const RepairEvent& event);
 
+    // The limits of the replans to come (the service replays stored events without a time
+    // limit, so that they make the plans the answers gave, then sets its own).
+    void set_limits(ReplanLimits limits) { limits_ = limits; }
+
     [[nodiscard]] const Model& model() const { return *model_; }
     [[nodiscard]] const RepairSetup& setup() const { return setup_; }
     [[nodiscard]] const RepairState& state() const { return state_; }
