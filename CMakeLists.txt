@@ -88,6 +88,7 @@ add_library(aoplan
   src/repair/sequence_search.cpp
   src/io/documents.cpp
   src/io/dot_writer.cpp
+  src/io/html_text.cpp
   src/io/json_reader.cpp
   src/io/json_writer.cpp
   src/io/session_json.cpp

@@ -188,14 +188,20 @@ std::shared_ptr<Service::Repair> Service::find_repair(const std::string& id) con
     return it == repairs_.end() ? nullptr : it->second;
 }
 
+// A repair deleted while the request waited for it is unknown; one whose last event was applied
+// but not stored answers nothing more until a restart gives what was stored.
+std::optional<Reply> Service::unavailable(const Repair& r) {
+    if (r.removed) return error_reply(404, fmt::format("unknown repair \"{}\"", r.id));
+    if (r.unstored)
+        return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", r.id));
+    return std::nullopt;
+}
+
 Reply Service::get_repair(const std::string& id) const {
     auto r = find_repair(id);
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard lock(r->mutex);
-    if (r->removed) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
-    // Its last event is applied here but not on disk: what a restart gives is what was stored.
-    if (r->unstored)
-        return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", id));
+    if (auto refusal = unavailable(*r)) return *refusal;
     return {200, answer(*r)};
 }
 
@@ -218,9 +224,7 @@ Reply Service::add_event(const std::string& id, const std::string& body) {
     auto r = find_repair(id);
     if (!r) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
     std::lock_guard lock(r->mutex);
-    if (r->removed) return error_reply(404, fmt::format("unknown repair \"{}\"", id));
-    if (r->unstored)
-        return error_reply(503, fmt::format("repair {}: an event could not be stored; restart the server to resume from what was stored", id));
+    if (auto refusal = unavailable(*r)) return *refusal;
     const aoplan::Model& model = r->session->model();
     RepairEvent event;
     try {

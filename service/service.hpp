@@ -49,6 +49,7 @@ private:
 
     [[nodiscard]] std::shared_ptr<Repair> find_repair(const std::string& id) const;
     [[nodiscard]] static std::string answer(const Repair& r);
+    [[nodiscard]] static std::optional<Reply> unavailable(const Repair& r);
 
     std::unique_ptr<Store> store_;
     ReplanLimits limits_;

@@ -43,6 +43,7 @@
 
 #include "aoplan/io/documents.hpp"
 #include "aoplan/io/dot_writer.hpp"
+#include "aoplan/io/html_text.hpp"
 #include "aoplan/io/json_writer.hpp"
 #include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/io/model_loader.hpp"

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "aoplan/io/html_text.hpp"
+
 namespace aoplan {
 
 Drawing drawing_of(const AndOrGraph& graph, std::string title) {
@@ -35,20 +37,6 @@ std::string step_note(const Model& model, const TaskStep& step, std::size_t numb
     return note;
 }
 
-// Text inside a Graphviz HTML-like label.
-std::string html_escaped(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aoplan/graph/and_or_graph.hpp"
+#include "aoplan/io/html_text.hpp"
 #include "aoplan/io/text_writer.hpp"
 #include "aoplan/version.hpp"
 #include "aoplan/report/mesh_thinning.hpp"
@@ -27,19 +28,6 @@ json indices(const PartSet& s) {
     return out;
 }
 
-std::string html_escaped(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
 
 // The page reads the numbers as typed arrays, which are little-endian on every browser's host.
 std::vector<unsigned char> little_endian(const std::vector<std::uint32_t>& values, int bytes) {
