@@ -138,10 +138,6 @@ std::string no_full_plan_reason(const Feasibility& feasibility, Mode mode, const
                        explain_dead_ends(feasibility, mode, counts.dead_ends));
 }
 
-std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair) {
-    return "no plan replaces " + model.brief_label(faulty, ",") + ": " + repair.why_no_plan();
-}
-
 std::string title_of(const Model& model) { return model.name.empty() ? std::string("the product") : model.name; }
 
 }  // namespace aoplan

@@ -62,4 +62,8 @@ RepairPlanRanking rank_repair_plans(ReplacePart& repair, const CostModel& costs,
     return out;
 }
 
+std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair) {
+    return "no plan replaces " + model.brief_label(faulty, ",") + ": " + repair.why_no_plan();
+}
+
 }  // namespace aoplan

@@ -8,8 +8,8 @@
 
 #include "aoplan/errors.hpp"
 #include "aoplan/model/suggest.hpp"
+#include "aoplan/repair/plan_ranking.hpp"
 #include "aoplan/repair/replace_part.hpp"
-#include "aoplan/repair/sequence_search.hpp"
 
 namespace aoplan {
 namespace {
@@ -82,18 +82,15 @@ RepairOutcome RepairSession::replan(Compiled& c, const RepairState& state) const
     c.feasibility.set_graph_settings(settings);
     RepairOutcome out;
     try {
+        // The ranking and the reason of `replan --best` (repair/plan_ranking.hpp); a ranking
+        // cut short by the time limit throws, and says so below.
         ReplacePart repair(c.feasibility, request_from(state, {}, setup_.use_modules));
-        if (setup_.criterion == Criterion::changes) {
-            SequenceSearchResult r = best_repair_sequences(repair, c.costs, 1, deadline);
-            out.proven_optimal = r.proven_optimal;
-            if (!r.plans.empty()) out.best = std::move(r.plans.front());
-        } else {
-            RepairRanker ranker(repair, c.costs, setup_.criterion);
-            out.best = ranker.next();
-        }
-        if (!out.best)
-            out.no_plan = out.proven_optimal ? "no plan replaces " + c.model.brief_label(state.faulty, ",") + ": " + trimmed(repair.why_no_plan())
-                                             : "the time limit was reached before the search found a plan";
+        RepairPlanRanking ranking = rank_repair_plans(repair, c.costs, setup_.criterion, 1, deadline, limits_.time_limit);
+        out.proven_optimal = ranking.proven_optimal;
+        if (!ranking.plans.empty())
+            out.best = std::move(ranking.plans.front());
+        else
+            out.no_plan = trimmed(no_repair_plan_reason(c.model, state.faulty, repair));
     } catch (const LimitExceeded& e) {
         out.best.reset();
         out.proven_optimal = false;

@@ -53,8 +53,6 @@ inline constexpr const char* plan_list_tail = "]}";
 // built again.
 [[nodiscard]] std::string no_full_plan_reason(const Feasibility& feasibility, Mode mode, const GraphCounts& counts);
 
-// Why no plan replaces the faulty parts of `repair` ("no plan replaces M: ...").
-[[nodiscard]] std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair);
 
 // The model's name, or "the product": how messages name it.
 [[nodiscard]] std::string title_of(const Model& model);

@@ -39,4 +39,8 @@ struct RepairPlanRanking {
 [[nodiscard]] RepairPlanRanking rank_repair_plans(ReplacePart& repair, const CostModel& costs, Criterion criterion,
                                                   std::size_t wanted, const Deadline& deadline, double time_limit);
 
+// Why no plan replaces the faulty parts of `repair` ("no plan replaces M: ..."), as the command
+// line, the Python module and the service all say it.
+[[nodiscard]] std::string no_repair_plan_reason(const Model& model, const PartSet& faulty, ReplacePart& repair);
+
 }  // namespace aoplan
