@@ -73,6 +73,20 @@ public:
         return free && (held_by_.empty() || (stable(a) && stable(b)));
     }
 
+    // Whether operator() holds for every split, read off the rules it applies: no unstable
+    // set, annotation, stopping or covered attachment, no gravity, and a direction along which
+    // no part is blocked by any other. (Sufficient, not necessary: false says nothing.)
+    [[nodiscard]] bool passes_every_split() const {
+        if (!unstable_.empty() || f_.has_split_notes() || !stopping_.empty() || !covered_.empty() || !held_by_.empty())
+            return false;
+        for (std::size_t d = 0; d < directions_; ++d) {
+            bool blocks_nothing = true;
+            for (PartIndex i = 0; i < parts_ && blocks_nothing; ++i) blocks_nothing = none(by_part_[i * directions_ + d]);
+            if (blocks_nothing) return true;
+        }
+        return false;
+    }
+
 private:
     // Stability is a property of the set, and one set is a side of many splits: the answers are
     // kept in a small direct-mapped cache (a collision only recomputes). This makes a TaskTest

@@ -14,6 +14,7 @@
 
 #include "aoplan/errors.hpp"
 #include "search/counting.hpp"
+#include "search/dense_counter.hpp"
 #include "search/parallel_counter.hpp"
 
 namespace aoplan {
@@ -361,6 +362,7 @@ GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
     const std::size_t n = feasibility.part_count();
     if (n == 0) return {1, 0, 0, 0, {}};
     check_memory_estimate(feasibility, mode, counted_node_bytes, 0);
+    if (detail::dense_counting_fits(feasibility)) return detail::count_full_graph_densely(feasibility, mode);
     if (feasibility.graph_settings().threads > 1)
         return detail::count_full_graph_in_parallel(feasibility, mode, feasibility.graph_settings().threads);
     return count_graph(feasibility, mode, nullptr, true);

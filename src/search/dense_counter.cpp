@@ -1,0 +1,614 @@
+#include "search/dense_counter.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <barrier>
+#include <bit>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "aoplan/errors.hpp"
+#include "search/counting.hpp"
+
+// A node's children are subsets of it, so sizes are a topological order of the graph, and the
+// nodes of one size do not depend on each other: a level of work for the threads, with a
+// barrier between levels. Two sweeps:
+//   Reach, from the whole product down. Each node of a level finds its tasks once (the split
+//   generator and the task test, as the depth-first passes do), marks their halves as nodes
+//   and keeps the tasks for the second sweep: nothing when every split of the node is a task
+//   (its parts all touch each other and every split passes: its tasks are then the sub-mask
+//   loop's, and every subset of it is a node), else the first half of each task in 32 bits,
+//   in blocks up to a cap (a node whose tasks found no room finds them again later).
+//   Tally, from the single parts up. Each node sums, over its tasks, the products of its
+//   children's counts: unchecked in 128 bits (with 64-bit factors where they fit) when a bound
+//   says the sum fits (the largest bit lengths of the counts of smaller nodes, level by level,
+//   and the number of tasks), checked past it; the first overflow redoes the tally in GMP (the
+//   first sweep is kept). A node without a tree keeps the distance to the nearest dead end.
+// The diagnosis (GraphCounts::dead_ends) must choose among equally near children as the
+// depth-first pass does, by the generator's order of the tasks: it finds the tasks of the
+// root and of the nodes along the way again with the generator (the distances do not depend
+// on any order).
+
+namespace aoplan::detail {
+namespace {
+
+constexpr std::uint8_t reached = 1;    // the set is a node of the graph
+constexpr std::uint8_t all_below = 2;  // and so is every non-empty proper subset of it
+
+enum class Kept : std::uint8_t {
+    every_split,  // its tasks are all its splits: the sub-mask loop
+    stored,       // the first half of each task
+    none,         // found again by the generator
+};
+
+// A node of more than one part.
+struct Node {
+    Word set = 0;
+    const std::uint32_t* first_halves = nullptr;  // Kept::stored
+    std::uint32_t tasks = 0;
+    Kept kept = Kept::none;
+};
+
+// Bytes of stored tasks at most (and at most half of what the memory limit leaves after the
+// tables): 64 M tasks, more than the complete product of 17 parts has.
+constexpr std::size_t stored_tasks_cap = std::size_t{256} << 20;
+constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
+
+unsigned bit_length(Wide x) {
+    const auto high = static_cast<std::uint64_t>(x >> 64);
+    return high != 0 ? 64 + static_cast<unsigned>(std::bit_width(high))
+                     : static_cast<unsigned>(std::bit_width(static_cast<std::uint64_t>(x)));
+}
+unsigned bit_length(std::size_t x) { return static_cast<unsigned>(std::bit_width(x)); }
+
+// Every split {A, S - A} of a set S whose parts all touch each other, A holding its lowest part.
+template <class F>
+void each_split_of_clique(Word s, F&& f) {
+    const Word low = s & (~s + 1);
+    const Word rest = s ^ low;
+    for (Word sub = (rest - 1) & rest;; sub = (sub - 1) & rest) {
+        const Word a = low | sub;
+        f(a, s ^ a);
+        if (sub == 0) return;
+    }
+}
+
+struct Aborted {};  // another thread failed: unwind quietly
+
+// Runs steps on a fixed number of threads, the calling thread being thread 0: every thread runs
+// step(s, thread), and step s + 1 starts when all have finished step s and between(s) has run
+// (on one of them). The first exception stops the work (the threads pass through the steps
+// left without working) and is rethrown by run().
+class Team {
+public:
+    explicit Team(std::size_t threads) : threads_(threads) {}
+    [[nodiscard]] std::size_t threads() const { return threads_; }
+    [[nodiscard]] bool failed() const { return failed_.load(std::memory_order_relaxed); }
+
+    template <class Step, class Between>
+    void run(std::size_t steps, const Step& step, const Between& between) {
+        error_ = nullptr;
+        failed_.store(false, std::memory_order_relaxed);
+        std::size_t finished = 0;
+        auto completion = [&]() noexcept {
+            if (!failed()) {
+                try {
+                    between(finished);
+                } catch (...) {
+                    fail();
+                }
+            }
+            ++finished;
+        };
+        std::barrier sync(static_cast<std::ptrdiff_t>(threads_), completion);
+        auto work = [&](std::size_t thread) {
+            for (std::size_t s = 0; s < steps; ++s) {
+                if (!failed()) {
+                    try {
+                        step(s, thread);
+                    } catch (...) {
+                        fail();
+                    }
+                }
+                sync.arrive_and_wait();
+            }
+        };
+        {
+            std::vector<std::jthread> others;
+            for (std::size_t t = 1; t < threads_; ++t) {
+                try {
+                    others.emplace_back(work, t);
+                } catch (...) {  // no thread to be had: the barrier stops waiting for those missing
+                    fail();
+                    for (std::size_t missing = t; missing < threads_; ++missing) sync.arrive_and_drop();
+                    break;
+                }
+            }
+            work(0);
+        }
+        if (error_) std::rethrow_exception(error_);
+    }
+
+private:
+    void fail() {
+        const std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        failed_.store(true, std::memory_order_relaxed);
+    }
+
+    std::size_t threads_;
+    std::atomic<bool> failed_{false};
+    std::mutex mutex_;
+    std::exception_ptr error_;
+};
+
+// The counts of every subset (those of nodes only are ever written or read), side by side: a
+// child's two counts are one cache line.
+template <class Numbers>
+struct Table {
+    using Number = typename Numbers::Number;
+    struct Counts {
+        Number trees;
+        Number sequences;
+    };
+    explicit Table(std::size_t parts) {
+        const std::size_t size = std::size_t{1} << parts;
+        if constexpr (std::is_trivial_v<Number>) counts = std::make_unique_for_overwrite<Counts[]>(size);
+        else counts = std::make_unique<Counts[]>(size);
+        for (std::size_t i = 0; i < parts; ++i) {
+            Numbers::one(counts[std::size_t{1} << i].trees);
+            Numbers::one(counts[std::size_t{1} << i].sequences);
+        }
+    }
+    std::unique_ptr<Counts[]> counts;
+};
+
+// What the tally of the nodes of one size needs.
+template <class Numbers>
+struct Level {
+    std::vector<typename Numbers::Number> interleavings;  // [parts of the first half]
+    unsigned tree_term_bits = 0;      // at most, of one task's product of trees
+    unsigned sequence_term_bits = 0;  // and of sequences (interleavings included)
+    bool narrow = false;              // every child's counts and the interleavings fit 64 bits
+};
+
+// How a node's sums are done.
+enum class Sums { narrow, wide, checked, gmp };
+
+class DensePass {
+public:
+    DensePass(const Feasibility& f, Mode mode)
+        : settings_(f.graph_settings()),
+          graph_(split_graph<Word>(f)),
+          algorithm_(algorithm_of(f.graph_settings().generator)),
+          parts_(f.part_count()),
+          whole_((Word{1} << parts_) - 1),
+          team_(std::max<std::size_t>(1, f.graph_settings().threads)),
+          reached_(std::make_unique<std::uint8_t[]>(std::size_t{1} << parts_)),
+          distance_(std::make_unique_for_overwrite<std::uint8_t[]>(std::size_t{1} << parts_)),
+          block_size_(std::max<std::size_t>(1024, std::size_t{1} << parts_)),
+          started_(std::chrono::steady_clock::now()) {
+        for (std::size_t t = 0; t < team_.threads(); ++t)
+            workers_.push_back(std::make_unique<Worker>(f, mode, t, parts_, started_ + std::chrono::seconds(1)));
+        every_split_is_a_task_ = workers_[0]->test.passes_every_split();
+        for (PartIndex i = 0; i < parts_; ++i) closed_neighbors_.push_back(graph_.neighbors[i] | (Word{1} << i));
+        const std::size_t tables = dense_counter_bytes(parts_);
+        store_cap_ = stored_tasks_cap;
+        if (settings_.memory_limit != 0)
+            store_cap_ = std::min(store_cap_, settings_.memory_limit > tables ? (settings_.memory_limit - tables) / 2 : 0);
+    }
+
+    GraphCounts run() {
+        if (parts_ == 1) return {1, 0, 1, 1, {}};
+        reach();
+        try {
+            return tally<WideNumbers>();
+        } catch (const Overflow&) {
+            return tally<GmpNumbers>();
+        }
+    }
+
+private:
+    struct Worker {
+        Worker(const Feasibility& f, Mode mode, std::size_t id, std::size_t parts, std::chrono::steady_clock::time_point first_report)
+            : id(id), test(f, mode), found(parts + 1), next_progress(first_report) {}
+        std::size_t id;
+        TaskTest<Word> test;
+        std::vector<std::vector<Node>> found;  // [size]: nodes this thread marked first
+        std::vector<std::unique_ptr<std::uint32_t[]>> blocks;  // stored tasks
+        std::size_t used = 0;                                  // of the last block
+        std::size_t polls = 0;
+        unsigned tree_bits = 0;  // the largest bit lengths of the counts of this level's nodes it tallied
+        unsigned sequence_bits = 0;
+        Count scratch;
+        std::chrono::steady_clock::time_point next_progress;
+    };
+
+    // --- limits ---
+
+    [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+        const std::size_t nodes = kind == LimitExceeded::Kind::nodes ? settings_.max_nodes : nodes_.load(std::memory_order_relaxed);
+        const std::size_t arcs = hyperarcs_.load(std::memory_order_relaxed);
+        throw LimitExceeded(kind, fmt::format("{} after {} nodes and {} hyperarcs in {:.1f} s", why, nodes, arcs, seconds), nodes,
+                            arcs, seconds);
+    }
+    void poll(Worker& w) {
+        if (team_.failed()) throw Aborted{};
+        if (settings_.stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
+        if (settings_.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
+        const std::size_t nodes = nodes_.load(std::memory_order_relaxed);
+        if (settings_.memory_limit != 0 && nodes * counted_node_bytes > settings_.memory_limit)
+            stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings_.memory_limit >> 20));
+        if (w.id == 0 && settings_.progress) {  // the calling thread: the callback need not be thread-safe
+            const auto now = std::chrono::steady_clock::now();
+            if (now >= w.next_progress) {
+                w.next_progress = now + std::chrono::milliseconds(250);
+                settings_.progress({nodes, hyperarcs_.load(std::memory_order_relaxed),
+                                    std::chrono::duration<double>(now - started_).count(), {}});
+            }
+        }
+    }
+    void count_polls(Worker& w, std::size_t work) {
+        w.polls += work;
+        if (w.polls > poll_mask) {
+            w.polls = 0;
+            poll(w);
+        }
+    }
+
+    // --- the levels ---
+
+    // The nodes of `level` in chunks, to whichever thread asks first.
+    template <class F>
+    void share(std::vector<Node>& level, const F& f) {
+        for (;;) {
+            const std::size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+            if (begin >= level.size()) return;
+            const std::size_t end = std::min(level.size(), begin + chunk_);
+            for (std::size_t i = begin; i < end; ++i) {
+                if (team_.failed()) throw Aborted{};
+                f(level[i]);
+            }
+        }
+    }
+    void start_level(std::size_t size) {
+        next_.store(0, std::memory_order_relaxed);
+        chunk_ = size <= parts_ ? std::max<std::size_t>(1, levels_[size].size() / (16 * team_.threads())) : 1;
+    }
+
+    // --- the first sweep: which sets are nodes, and their tasks ---
+
+    void reach() {
+        levels_.assign(parts_ + 1, {});
+        levels_[parts_].push_back(Node{whole_});
+        reached_[whole_] = reached;
+        nodes_.store(1, std::memory_order_relaxed);
+        start_level(parts_);
+        team_.run(
+            parts_ - 1, [&](std::size_t step, std::size_t t) { share(levels_[parts_ - step], [&](Node& n) { reach_node(n, *workers_[t]); }); },
+            [&](std::size_t step) {
+                const std::size_t below = parts_ - step - 1;  // the next level: every node of it is marked now
+                std::vector<Node>& level = levels_[below];
+                for (const auto& w : workers_) {
+                    std::vector<Node>& found = w->found[below];
+                    if (level.empty()) level.swap(found);
+                    else level.insert(level.end(), found.begin(), found.end());
+                    std::vector<Node>().swap(found);
+                }
+                start_level(below);
+            });
+    }
+
+    [[nodiscard]] bool clique(Word s) const {
+        Word common = s;
+        each(s, [&](PartIndex i) { common &= closed_neighbors_[i]; });
+        return common == s;
+    }
+
+    void reach_node(Node& node, Worker& w) {
+        const Word s = node.set;
+        const std::size_t size = count(s);
+        const bool below = (std::atomic_ref<std::uint8_t>(reached_[s]).load(std::memory_order_relaxed) & all_below) != 0;
+        const bool all_touch = clique(s);
+        const std::uint32_t splits_of_clique = (std::uint32_t{1} << (size - 1)) - 1;
+        if (all_touch && every_split_is_a_task_) {
+            node.kept = Kept::every_split;
+            node.tasks = splits_of_clique;
+            if (!below) mark_below(s, w);
+        } else {
+            std::uint32_t* out = room(w, size);
+            std::uint32_t tasks = 0;
+            auto emit = [&](Word a, Word b) {
+                if ((++w.polls & poll_mask) == 0) poll(w);
+                if (!w.test(a, b)) return;
+                if (out) out[tasks] = static_cast<std::uint32_t>(a);
+                ++tasks;
+                if (!below) {
+                    mark(a, reached, w);
+                    mark(b, reached, w);
+                }
+            };
+            if (all_touch) each_split_of_clique(s, emit);
+            else splits(graph_, algorithm_, s, emit, s != whole_);  // the whole product may be disconnected
+            node.tasks = tasks;
+            if (all_touch && tasks == splits_of_clique) {
+                node.kept = Kept::every_split;
+            } else if (out) {
+                node.kept = Kept::stored;
+                node.first_halves = out;
+                w.used += tasks;
+            }
+        }
+        hyperarcs_.fetch_add(node.tasks, std::memory_order_relaxed);
+    }
+
+    // Where the tasks of a node of `size` parts go (room for all its splits), or nowhere.
+    std::uint32_t* room(Worker& w, std::size_t size) {
+        const std::size_t most = std::size_t{1} << (size - 1);
+        if (!w.blocks.empty() && w.used + most <= block_size_) return w.blocks.back().get() + w.used;
+        const std::size_t bytes = block_size_ * sizeof(std::uint32_t);
+        if (stored_bytes_.fetch_add(bytes, std::memory_order_relaxed) + bytes > store_cap_) {
+            stored_bytes_.fetch_sub(bytes, std::memory_order_relaxed);
+            return nullptr;
+        }
+        w.blocks.push_back(std::make_unique_for_overwrite<std::uint32_t[]>(block_size_));
+        w.used = 0;
+        return w.blocks.back().get();
+    }
+
+    void mark(Word x, std::uint8_t flags, Worker& w) {
+        std::atomic_ref<std::uint8_t> r(reached_[x]);
+        if ((r.load(std::memory_order_relaxed) & flags) == flags) return;
+        if ((r.fetch_or(flags, std::memory_order_relaxed) & reached) != 0) return;
+        const std::size_t nodes = nodes_.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (settings_.max_nodes != 0 && nodes > settings_.max_nodes)
+            stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
+        const std::size_t size = count(x);
+        if (size > 1) w.found[size].push_back(Node{x});
+    }
+    // Every non-empty proper subset of s (its tasks' halves, when all its splits are tasks).
+    void mark_below(Word s, Worker& w) {
+        for (Word x = (s - 1) & s; x != 0; x = (x - 1) & s) {
+            mark(x, reached | all_below, w);
+            if ((++w.polls & poll_mask) == 0) poll(w);
+        }
+    }
+
+    // --- the second sweep: trees and sequences, children first ---
+
+    template <class F>
+    void each_task(const Node& node, Worker& w, const F& f) {
+        const Word s = node.set;
+        switch (node.kept) {
+            case Kept::every_split: each_split_of_clique(s, f); return;
+            case Kept::stored:
+                for (std::uint32_t i = 0; i < node.tasks; ++i) {
+                    const Word a = node.first_halves[i];
+                    f(a, s ^ a);
+                }
+                return;
+            case Kept::none: {
+                auto emit = [&](Word a, Word b) {
+                    if ((++w.polls & poll_mask) == 0) poll(w);
+                    if (w.test(a, b)) f(a, b);
+                };
+                splits(graph_, algorithm_, s, emit, s != whole_);
+                return;
+            }
+        }
+    }
+
+    template <class Numbers>
+    GraphCounts tally() {
+        Table<Numbers> table(parts_);
+        const Interleavings<Numbers> interleavings(parts_);
+        tree_bits_.assign(parts_ + 1, 0);
+        sequence_bits_.assign(parts_ + 1, 0);
+        tree_bits_[1] = sequence_bits_[1] = 1;
+        Level<Numbers> level = prepare<Numbers>(2, interleavings);
+        start_level(2);
+        team_.run(
+            parts_ - 1,
+            [&](std::size_t step, std::size_t t) {
+                Worker& w = *workers_[t];
+                share(levels_[step + 2], [&](const Node& n) { tally_node<Numbers>(n, w, table, level); });
+            },
+            [&](std::size_t step) {
+                const std::size_t size = step + 2;
+                for (const auto& w : workers_) {
+                    tree_bits_[size] = std::max(tree_bits_[size], w->tree_bits);
+                    sequence_bits_[size] = std::max(sequence_bits_[size], w->sequence_bits);
+                    w->tree_bits = w->sequence_bits = 0;
+                }
+                if (size < parts_) level = prepare<Numbers>(size + 1, interleavings);
+                start_level(size + 1);
+            });
+        const auto& root = table.counts[whole_];
+        GraphCounts out{nodes_.load(), hyperarcs_.load(), Numbers::to_count(root.trees), Numbers::to_count(root.sequences), {}};
+        if (Numbers::zero(root.trees)) out.dead_ends = dead_ends(table);
+        return out;
+    }
+
+    template <class Numbers>
+    Level<Numbers> prepare(std::size_t size, const Interleavings<Numbers>& interleavings) const {
+        Level<Numbers> level;
+        level.interleavings.resize(size);
+        level.narrow = true;
+        for (std::size_t first = 1; first < size; ++first) {
+            level.interleavings[first] = interleavings(first - 1, size - first - 1);
+            if constexpr (std::is_same_v<Numbers, WideNumbers>) {
+                const unsigned c = bit_length(level.interleavings[first]);
+                level.tree_term_bits = std::max(level.tree_term_bits, tree_bits_[first] + tree_bits_[size - first]);
+                level.sequence_term_bits =
+                    std::max(level.sequence_term_bits, sequence_bits_[first] + sequence_bits_[size - first] + c);
+                level.narrow = level.narrow && tree_bits_[first] <= 64 && sequence_bits_[first] <= 64 && c <= 64;
+            }
+        }
+        return level;
+    }
+
+    template <class Numbers>
+    void tally_node(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
+        if constexpr (std::is_same_v<Numbers, WideNumbers>) {
+            const unsigned tasks_bits = bit_length(std::size_t{node.tasks});
+            if (level.tree_term_bits + tasks_bits > 128 || level.sequence_term_bits + tasks_bits > 128)
+                sum_tasks<Numbers, Sums::checked>(node, w, table, level);
+            else if (level.narrow)
+                sum_tasks<Numbers, Sums::narrow>(node, w, table, level);
+            else
+                sum_tasks<Numbers, Sums::wide>(node, w, table, level);
+            w.tree_bits = std::max(w.tree_bits, bit_length(table.counts[node.set].trees));
+            w.sequence_bits = std::max(w.sequence_bits, bit_length(table.counts[node.set].sequences));
+        } else {
+            sum_tasks<Numbers, Sums::gmp>(node, w, table, level);
+        }
+    }
+
+    template <class Numbers, Sums sums>
+    void sum_tasks(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
+        using Number = typename Numbers::Number;
+        const auto* counts = table.counts.get();
+        Number t{}, q{};
+        [[maybe_unused]] Wide scratch = 0;
+        each_task(node, w, [&](Word a, Word b) {
+            const auto& x = counts[a];
+            const auto& y = counts[b];
+            const Number& c = level.interleavings[count(a)];
+            if constexpr (sums == Sums::narrow) {
+                t += static_cast<Wide>(static_cast<std::uint64_t>(x.trees)) * static_cast<std::uint64_t>(y.trees);
+                q += static_cast<Wide>(static_cast<std::uint64_t>(x.sequences)) * static_cast<std::uint64_t>(y.sequences) *
+                     static_cast<std::uint64_t>(c);
+            } else if constexpr (sums == Sums::wide) {
+                t += x.trees * y.trees;
+                q += x.sequences * y.sequences * c;
+            } else if constexpr (sums == Sums::checked) {
+                Numbers::add_product(t, x.trees, y.trees);
+                Numbers::add_product(q, x.sequences, y.sequences, c, scratch);
+            } else {
+                Numbers::add_product(t, x.trees, y.trees);
+                Numbers::add_product(q, x.sequences, y.sequences, c, w.scratch);
+            }
+        });
+        count_polls(w, node.tasks);
+        const Word s = node.set;
+        if (Numbers::zero(t)) {  // the distance to the nearest dead end, through children without a tree
+            unsigned nearest = std::numeric_limits<unsigned>::max();
+            each_task(node, w, [&](Word a, Word b) {
+                for (const Word child : {a, b})
+                    if (Numbers::zero(counts[child].trees)) nearest = std::min<unsigned>(nearest, distance_[child]);
+            });
+            distance_[s] = node.tasks == 0 ? 0 : static_cast<std::uint8_t>(nearest + 1);
+        }
+        table.counts[s].trees = std::move(t);
+        table.counts[s].sequences = std::move(q);
+    }
+
+    // --- the diagnosis ---
+
+    // As the depth-first pass: along each task of the root, in the generator's order, its
+    // child without a tree (the nearer of two), then from child to child the first one, in the
+    // generator's order of the tasks, as near a dead end as any; nearest first, distinct.
+    template <class Numbers>
+    std::vector<PartSet> dead_ends(const Table<Numbers>& table) {
+        TaskTest<Word>& test = workers_[0]->test;
+        auto no_tree = [&](Word s) { return Numbers::zero(table.counts[s].trees); };
+        auto each_task_in_order = [&](Word s, const auto& f) {
+            auto emit = [&](Word a, Word b) {
+                if (test(a, b)) f(a, b);
+            };
+            splits(graph_, algorithm_, s, emit, s != whole_);
+        };
+        std::unordered_map<Word, Word> links;  // node without a tree -> that child (0: a dead end)
+        auto link_of = [&](Word s) {
+            const auto found = links.find(s);
+            if (found != links.end()) return found->second;
+            Word nearest = 0;
+            unsigned distance = std::numeric_limits<unsigned>::max();
+            each_task_in_order(s, [&](Word a, Word b) {
+                for (const Word child : {a, b})
+                    if (no_tree(child) && distance_[child] < distance) {
+                        distance = distance_[child];
+                        nearest = child;
+                    }
+            });
+            links.emplace(s, nearest);
+            return nearest;
+        };
+        auto end_of = [&](Word s) {
+            for (Word next = link_of(s); next != 0; next = link_of(s)) s = next;
+            return s;
+        };
+        std::vector<Word> ends;
+        if (levels_[parts_].front().tasks == 0) {
+            ends.push_back(whole_);
+        } else {
+            std::vector<std::pair<unsigned, Word>> found;  // (distance, dead end)
+            each_task_in_order(whole_, [&](Word a, Word b) {
+                Word via = no_tree(a) ? a : b;
+                if (no_tree(a) && no_tree(b) && distance_[b] < distance_[a]) via = b;
+                found.emplace_back(distance_[via], end_of(via));
+            });
+            std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+            for (const auto& f : found)
+                if (std::find(ends.begin(), ends.end(), f.second) == ends.end()) ends.push_back(f.second);
+        }
+        if (ends.size() > GraphCounts::max_dead_ends) ends.resize(GraphCounts::max_dead_ends);
+        std::vector<PartSet> out;
+        for (const Word e : ends) out.push_back(to_part_set(e));
+        return out;
+    }
+
+    const GraphSettings& settings_;
+    SplitGraph<Word> graph_;
+    Algorithm algorithm_;
+    std::size_t parts_;
+    Word whole_;
+    Team team_;
+    std::vector<std::unique_ptr<Worker>> workers_;
+    bool every_split_is_a_task_ = false;
+    std::vector<Word> closed_neighbors_;            // [part]: its neighbours and itself
+    std::unique_ptr<std::uint8_t[]> reached_;       // [set]: reached, all_below
+    std::unique_ptr<std::uint8_t[]> distance_;      // [node without a tree]: tasks to the nearest dead end
+    std::vector<std::vector<Node>> levels_;         // [size]: the nodes of more than one part
+    std::vector<unsigned> tree_bits_;               // [size]: the largest bit length of a node's trees
+    std::vector<unsigned> sequence_bits_;           // and sequences
+    std::size_t block_size_;                        // stored tasks per block
+    std::size_t store_cap_ = 0;                     // bytes
+    std::atomic<std::size_t> stored_bytes_{0};
+    std::atomic<std::size_t> nodes_{0};
+    std::atomic<std::size_t> hyperarcs_{0};
+    std::atomic<std::size_t> next_{0};  // of the level being worked on: the first node nobody took
+    std::size_t chunk_ = 1;
+    std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace
+
+std::size_t dense_counter_bytes(std::size_t parts) {
+    // Per subset: reached, the distance, trees and sequences in 128 bits.
+    return (2 + 2 * sizeof(Wide)) << parts;
+}
+
+bool dense_counting_fits(const Feasibility& feasibility) {
+    const std::size_t n = feasibility.part_count();
+    if (n == 0 || n > max_dense_parts) return false;
+    const std::size_t limit = feasibility.graph_settings().memory_limit;
+    return limit == 0 || dense_counter_bytes(n) <= limit;
+}
+
+GraphCounts count_full_graph_densely(const Feasibility& feasibility, Mode mode) { return DensePass(feasibility, mode).run(); }
+
+}  // namespace aoplan::detail
