@@ -6,16 +6,20 @@
 #include <bit>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string>
 #include <thread>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include <sys/mman.h>
 
 #include <fmt/format.h>
 
@@ -24,13 +28,15 @@
 
 // A node's children are subsets of it, so sizes are a topological order of the graph, and the
 // nodes of one size do not depend on each other: a level of work for the threads, with a
-// barrier between levels. Two sweeps:
+// barrier between levels. Every subset has a slot in an index (4 bytes: 0, or its node's
+// number and a flag), and the nodes' counts lie in arrays by number, so that they take the
+// room of the nodes only. Two sweeps:
 //   Reach, from the whole product down. Each node of a level finds its tasks once (the split
-//   generator and the task test, as the depth-first passes do), marks their halves as nodes
-//   and keeps the tasks for the second sweep: nothing when every split of the node is a task
-//   (its parts all touch each other and every split passes: its tasks are then the sub-mask
-//   loop's, and every subset of it is a node), else the first half of each task in 32 bits,
-//   in blocks up to a cap (a node whose tasks found no room finds them again later).
+//   generator and the task test, as the depth-first passes do), numbers their halves and keeps
+//   the tasks for the second sweep: nothing when every split of the node is a task (its parts
+//   all touch each other and every split passes: its tasks are then the sub-mask loop's, and
+//   every subset of it is a node), else the numbers of the halves of each, in blocks up to a
+//   cap (a node whose tasks found no room finds them again in the second sweep).
 //   Tally, from the single parts up. Each node sums, over its tasks, the products of its
 //   children's counts: unchecked in 128 bits (with 64-bit factors where they fit) when a bound
 //   says the sum fits (the largest bit lengths of the counts of smaller nodes, level by level,
@@ -44,27 +50,65 @@
 namespace aoplan::detail {
 namespace {
 
-constexpr std::uint8_t reached = 1;    // the set is a node of the graph
-constexpr std::uint8_t all_below = 2;  // and so is every non-empty proper subset of it
+// An index slot: 0 (not a node), busy (being numbered), or the node's number + 1 with the flag
+// all_below when every non-empty proper subset of the set is a node too.
+constexpr std::uint32_t all_below = std::uint32_t{1} << 31;
+constexpr std::uint32_t busy = all_below - 1;
+constexpr std::uint32_t number_bits = all_below - 1;
 
 enum class Kept : std::uint8_t {
     every_split,  // its tasks are all its splits: the sub-mask loop
-    stored,       // the first half of each task
+    stored,       // the numbers of the halves of each task
     none,         // found again by the generator
 };
+
+// A stored task: the halves' numbers, the first with its size in the top bits.
+struct StoredTask {
+    std::uint32_t first;  // size << 24 | number
+    std::uint32_t second;
+};
+constexpr unsigned size_shift = 24;  // numbers are below 2^20
 
 // A node of more than one part.
 struct Node {
     Word set = 0;
-    const std::uint32_t* first_halves = nullptr;  // Kept::stored
+    std::uint32_t number = 0;
     std::uint32_t tasks = 0;
+    const StoredTask* stored = nullptr;  // Kept::stored
     Kept kept = Kept::none;
 };
 
 // Bytes of stored tasks at most (and at most half of what the memory limit leaves after the
-// tables): 64 M tasks, more than the complete product of 17 parts has.
+// index): 32 M tasks.
 constexpr std::size_t stored_tasks_cap = std::size_t{256} << 20;
 constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
+
+// Arrays of a pass in transparent huge pages where the system gives them (madvise): a pass
+// touches each page of its index, counts and stored tasks once, and in 4 KiB pages the page
+// faults took a third of its time (docs/PERFORMANCE.md, "Counting near the bound").
+struct FreeArray {
+    void operator()(void* p) const { std::free(p); }
+};
+template <class T>
+using LargeArray = std::unique_ptr<T[], FreeArray>;
+template <class T>
+LargeArray<T> large_array(std::size_t count) {
+    static_assert(std::is_trivial_v<T>);
+    constexpr std::size_t huge_page = std::size_t{2} << 20;
+    const std::size_t bytes = std::max<std::size_t>(1, count * sizeof(T));
+    void* p = nullptr;
+    if (bytes < huge_page) {
+        p = std::malloc(bytes);
+    } else {
+        const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+        p = std::aligned_alloc(huge_page, rounded);
+#ifdef MADV_HUGEPAGE
+        if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without it, small pages
+#endif
+    }
+    if (!p) throw std::bad_alloc();
+    return LargeArray<T>(static_cast<T*>(p));
+}
 
 unsigned bit_length(Wide x) {
     const auto high = static_cast<std::uint64_t>(x >> 64);
@@ -154,8 +198,7 @@ private:
     std::exception_ptr error_;
 };
 
-// The counts of every subset (those of nodes only are ever written or read), side by side: a
-// child's two counts are one cache line.
+// The counts of every node by number, side by side: a child's two counts are one cache line.
 template <class Numbers>
 struct Table {
     using Number = typename Numbers::Number;
@@ -163,16 +206,18 @@ struct Table {
         Number trees;
         Number sequences;
     };
-    explicit Table(std::size_t parts) {
-        const std::size_t size = std::size_t{1} << parts;
-        if constexpr (std::is_trivial_v<Number>) counts = std::make_unique_for_overwrite<Counts[]>(size);
-        else counts = std::make_unique<Counts[]>(size);
-        for (std::size_t i = 0; i < parts; ++i) {
-            Numbers::one(counts[std::size_t{1} << i].trees);
-            Numbers::one(counts[std::size_t{1} << i].sequences);
+    explicit Table(std::size_t nodes) {
+        if constexpr (std::is_trivial_v<Number>) {
+            large = large_array<Counts>(nodes);
+            counts = large.get();
+        } else {
+            small = std::make_unique<Counts[]>(nodes);
+            counts = small.get();
         }
     }
-    std::unique_ptr<Counts[]> counts;
+    Counts* counts = nullptr;
+    LargeArray<Counts> large;  // 128-bit numbers
+    std::unique_ptr<Counts[]> small;  // GMP
 };
 
 // What the tally of the nodes of one size needs.
@@ -196,23 +241,24 @@ public:
           parts_(f.part_count()),
           whole_((Word{1} << parts_) - 1),
           team_(std::max<std::size_t>(1, f.graph_settings().threads)),
-          reached_(std::make_unique<std::uint8_t[]>(std::size_t{1} << parts_)),
-          distance_(std::make_unique_for_overwrite<std::uint8_t[]>(std::size_t{1} << parts_)),
-          block_size_(std::max<std::size_t>(1024, std::size_t{1} << parts_)),
+          index_(large_array<std::uint32_t>(std::size_t{1} << parts_)),
+          block_size_(std::max<std::size_t>(1024, std::size_t{1} << (parts_ - 1))),
           started_(std::chrono::steady_clock::now()) {
+        std::fill_n(index_.get(), std::size_t{1} << parts_, 0);
         for (std::size_t t = 0; t < team_.threads(); ++t)
             workers_.push_back(std::make_unique<Worker>(f, mode, t, parts_, started_ + std::chrono::seconds(1)));
         every_split_is_a_task_ = workers_[0]->test.passes_every_split();
         for (PartIndex i = 0; i < parts_; ++i) closed_neighbors_.push_back(graph_.neighbors[i] | (Word{1} << i));
-        const std::size_t tables = dense_counter_bytes(parts_);
+        const std::size_t index = dense_counter_bytes(parts_);
         store_cap_ = stored_tasks_cap;
         if (settings_.memory_limit != 0)
-            store_cap_ = std::min(store_cap_, settings_.memory_limit > tables ? (settings_.memory_limit - tables) / 2 : 0);
+            store_cap_ = std::min(store_cap_, settings_.memory_limit > index ? (settings_.memory_limit - index) / 2 : 0);
     }
 
     GraphCounts run() {
         if (parts_ == 1) return {1, 0, 1, 1, {}};
         reach();
+        distance_ = large_array<std::uint8_t>(nodes_.load());
         try {
             return tally<WideNumbers>();
         } catch (const Overflow&) {
@@ -226,9 +272,9 @@ private:
             : id(id), test(f, mode), found(parts + 1), next_progress(first_report) {}
         std::size_t id;
         TaskTest<Word> test;
-        std::vector<std::vector<Node>> found;  // [size]: nodes this thread marked first
-        std::vector<std::unique_ptr<std::uint32_t[]>> blocks;  // stored tasks
-        std::size_t used = 0;                                  // of the last block
+        std::vector<std::vector<Node>> found;                // [size]: nodes this thread numbered
+        std::vector<LargeArray<StoredTask>> blocks;  // stored tasks
+        std::size_t used = 0;                                // of the last block
         std::size_t polls = 0;
         unsigned tree_bits = 0;  // the largest bit lengths of the counts of this level's nodes it tallied
         unsigned sequence_bits = 0;
@@ -289,18 +335,22 @@ private:
         chunk_ = size <= parts_ ? std::max<std::size_t>(1, levels_[size].size() / (16 * team_.threads())) : 1;
     }
 
+    // The number of a set that is a node (after the first sweep, or numbered in it).
+    [[nodiscard]] std::uint32_t number_of(Word s) const { return (index_[s] & number_bits) - 1; }
+
     // --- the first sweep: which sets are nodes, and their tasks ---
 
     void reach() {
         levels_.assign(parts_ + 1, {});
-        levels_[parts_].push_back(Node{whole_});
-        reached_[whole_] = reached;
+        levels_[parts_].push_back(Node{whole_, 0});
+        index_[whole_] = 1;
         nodes_.store(1, std::memory_order_relaxed);
         start_level(parts_);
         team_.run(
-            parts_ - 1, [&](std::size_t step, std::size_t t) { share(levels_[parts_ - step], [&](Node& n) { reach_node(n, *workers_[t]); }); },
+            parts_ - 1,
+            [&](std::size_t step, std::size_t t) { share(levels_[parts_ - step], [&](Node& n) { reach(n, *workers_[t]); }); },
             [&](std::size_t step) {
-                const std::size_t below = parts_ - step - 1;  // the next level: every node of it is marked now
+                const std::size_t below = parts_ - step - 1;  // the next level: every node of it is numbered now
                 std::vector<Node>& level = levels_[below];
                 for (const auto& w : workers_) {
                     std::vector<Node>& found = w->found[below];
@@ -308,6 +358,7 @@ private:
                     else level.insert(level.end(), found.begin(), found.end());
                     std::vector<Node>().swap(found);
                 }
+                std::sort(level.begin(), level.end(), [](const Node& x, const Node& y) { return x.set < y.set; });
                 start_level(below);
             });
     }
@@ -318,28 +369,25 @@ private:
         return common == s;
     }
 
-    void reach_node(Node& node, Worker& w) {
+    void reach(Node& node, Worker& w) {
         const Word s = node.set;
         const std::size_t size = count(s);
-        const bool below = (std::atomic_ref<std::uint8_t>(reached_[s]).load(std::memory_order_relaxed) & all_below) != 0;
         const bool all_touch = clique(s);
         const std::uint32_t splits_of_clique = (std::uint32_t{1} << (size - 1)) - 1;
         if (all_touch && every_split_is_a_task_) {
             node.kept = Kept::every_split;
             node.tasks = splits_of_clique;
-            if (!below) mark_below(s, w);
+            if ((std::atomic_ref<std::uint32_t>(index_[s]).load(std::memory_order_relaxed) & all_below) == 0) number_below(s, w);
         } else {
-            std::uint32_t* out = room(w, size);
+            StoredTask* out = room(w, size);
             std::uint32_t tasks = 0;
             auto emit = [&](Word a, Word b) {
                 if ((++w.polls & poll_mask) == 0) poll(w);
                 if (!w.test(a, b)) return;
-                if (out) out[tasks] = static_cast<std::uint32_t>(a);
+                const std::uint32_t first = number(a, 0, w);
+                const std::uint32_t second = number(b, 0, w);
+                if (out) out[tasks] = {static_cast<std::uint32_t>(count(a)) << size_shift | first, second};
                 ++tasks;
-                if (!below) {
-                    mark(a, reached, w);
-                    mark(b, reached, w);
-                }
             };
             if (all_touch) each_split_of_clique(s, emit);
             else splits(graph_, algorithm_, s, emit, s != whole_);  // the whole product may be disconnected
@@ -348,7 +396,7 @@ private:
                 node.kept = Kept::every_split;
             } else if (out) {
                 node.kept = Kept::stored;
-                node.first_halves = out;
+                node.stored = out;
                 w.used += tasks;
             }
         }
@@ -356,54 +404,71 @@ private:
     }
 
     // Where the tasks of a node of `size` parts go (room for all its splits), or nowhere.
-    std::uint32_t* room(Worker& w, std::size_t size) {
+    StoredTask* room(Worker& w, std::size_t size) {
         const std::size_t most = std::size_t{1} << (size - 1);
         if (!w.blocks.empty() && w.used + most <= block_size_) return w.blocks.back().get() + w.used;
-        const std::size_t bytes = block_size_ * sizeof(std::uint32_t);
+        const std::size_t bytes = block_size_ * sizeof(StoredTask);
         if (stored_bytes_.fetch_add(bytes, std::memory_order_relaxed) + bytes > store_cap_) {
             stored_bytes_.fetch_sub(bytes, std::memory_order_relaxed);
             return nullptr;
         }
-        w.blocks.push_back(std::make_unique_for_overwrite<std::uint32_t[]>(block_size_));
+        w.blocks.push_back(large_array<StoredTask>(block_size_));
         w.used = 0;
         return w.blocks.back().get();
     }
 
-    void mark(Word x, std::uint8_t flags, Worker& w) {
-        std::atomic_ref<std::uint8_t> r(reached_[x]);
-        if ((r.load(std::memory_order_relaxed) & flags) == flags) return;
-        if ((r.fetch_or(flags, std::memory_order_relaxed) & reached) != 0) return;
-        const std::size_t nodes = nodes_.fetch_add(1, std::memory_order_relaxed) + 1;
-        if (settings_.max_nodes != 0 && nodes > settings_.max_nodes)
-            stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
-        const std::size_t size = count(x);
-        if (size > 1) w.found[size].push_back(Node{x});
+    // The number of set x, a node: the next number if it has none yet (its slot is busy while
+    // this thread gives it). `flag`: all_below, or 0.
+    std::uint32_t number(Word x, std::uint32_t flag, Worker& w) {
+        std::atomic_ref<std::uint32_t> slot(index_[x]);
+        std::uint32_t v = slot.load(std::memory_order_relaxed);
+        if (v == 0 && slot.compare_exchange_strong(v, busy, std::memory_order_relaxed)) {
+            const std::size_t n = nodes_.fetch_add(1, std::memory_order_relaxed);
+            if (settings_.max_nodes != 0 && n >= settings_.max_nodes) {
+                slot.store(0, std::memory_order_relaxed);
+                stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
+            }
+            const auto numbered = static_cast<std::uint32_t>(n);
+            slot.store((numbered + 1) | flag, std::memory_order_relaxed);
+            const std::size_t size = count(x);
+            if (size > 1) w.found[size].push_back(Node{x, numbered});
+            return numbered;
+        }
+        for (std::size_t spins = 0; v == busy || v == 0; ++spins) {  // another thread is numbering it
+            if ((spins & 0x3FF) == 0x3FF && team_.failed()) throw Aborted{};
+            v = slot.load(std::memory_order_relaxed);
+        }
+        if (flag != 0 && (v & flag) == 0) slot.fetch_or(flag, std::memory_order_relaxed);
+        return (v & number_bits) - 1;
     }
     // Every non-empty proper subset of s (its tasks' halves, when all its splits are tasks).
-    void mark_below(Word s, Worker& w) {
+    void number_below(Word s, Worker& w) {
         for (Word x = (s - 1) & s; x != 0; x = (x - 1) & s) {
-            mark(x, reached | all_below, w);
+            number(x, all_below, w);
             if ((++w.polls & poll_mask) == 0) poll(w);
         }
     }
 
     // --- the second sweep: trees and sequences, children first ---
 
+    // f(number of the first half, of the second, size of the first) for each task.
     template <class F>
     void each_task(const Node& node, Worker& w, const F& f) {
         const Word s = node.set;
         switch (node.kept) {
-            case Kept::every_split: each_split_of_clique(s, f); return;
+            case Kept::every_split:
+                each_split_of_clique(s, [&](Word a, Word b) { f(number_of(a), number_of(b), count(a)); });
+                return;
             case Kept::stored:
                 for (std::uint32_t i = 0; i < node.tasks; ++i) {
-                    const Word a = node.first_halves[i];
-                    f(a, s ^ a);
+                    const StoredTask& t = node.stored[i];
+                    f(t.first & ((std::uint32_t{1} << size_shift) - 1), t.second, t.first >> size_shift);
                 }
                 return;
             case Kept::none: {
                 auto emit = [&](Word a, Word b) {
                     if ((++w.polls & poll_mask) == 0) poll(w);
-                    if (w.test(a, b)) f(a, b);
+                    if (w.test(a, b)) f(number_of(a), number_of(b), count(a));
                 };
                 splits(graph_, algorithm_, s, emit, s != whole_);
                 return;
@@ -413,7 +478,13 @@ private:
 
     template <class Numbers>
     GraphCounts tally() {
-        Table<Numbers> table(parts_);
+        Table<Numbers> table(nodes_.load());
+        for (PartIndex i = 0; i < parts_; ++i)
+            if (index_[Word{1} << i] != 0) {
+                auto& leaf = table.counts[number_of(Word{1} << i)];
+                Numbers::one(leaf.trees);
+                Numbers::one(leaf.sequences);
+            }
         const Interleavings<Numbers> interleavings(parts_);
         tree_bits_.assign(parts_ + 1, 0);
         sequence_bits_.assign(parts_ + 1, 0);
@@ -424,7 +495,7 @@ private:
             parts_ - 1,
             [&](std::size_t step, std::size_t t) {
                 Worker& w = *workers_[t];
-                share(levels_[step + 2], [&](const Node& n) { tally_node<Numbers>(n, w, table, level); });
+                share(levels_[step + 2], [&](const Node& n) { tally<Numbers>(n, w, table, level); });
             },
             [&](std::size_t step) {
                 const std::size_t size = step + 2;
@@ -436,7 +507,7 @@ private:
                 if (size < parts_) level = prepare<Numbers>(size + 1, interleavings);
                 start_level(size + 1);
             });
-        const auto& root = table.counts[whole_];
+        const auto& root = table.counts[0];
         GraphCounts out{nodes_.load(), hyperarcs_.load(), Numbers::to_count(root.trees), Numbers::to_count(root.sequences), {}};
         if (Numbers::zero(root.trees)) out.dead_ends = dead_ends(table);
         return out;
@@ -461,32 +532,33 @@ private:
     }
 
     template <class Numbers>
-    void tally_node(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
+    void tally(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
         if constexpr (std::is_same_v<Numbers, WideNumbers>) {
             const unsigned tasks_bits = bit_length(std::size_t{node.tasks});
             if (level.tree_term_bits + tasks_bits > 128 || level.sequence_term_bits + tasks_bits > 128)
-                sum_tasks<Numbers, Sums::checked>(node, w, table, level);
+                sum<Numbers, Sums::checked>(node, w, table, level);
             else if (level.narrow)
-                sum_tasks<Numbers, Sums::narrow>(node, w, table, level);
+                sum<Numbers, Sums::narrow>(node, w, table, level);
             else
-                sum_tasks<Numbers, Sums::wide>(node, w, table, level);
-            w.tree_bits = std::max(w.tree_bits, bit_length(table.counts[node.set].trees));
-            w.sequence_bits = std::max(w.sequence_bits, bit_length(table.counts[node.set].sequences));
+                sum<Numbers, Sums::wide>(node, w, table, level);
+            const auto& counts = table.counts[node.number];
+            w.tree_bits = std::max(w.tree_bits, bit_length(counts.trees));
+            w.sequence_bits = std::max(w.sequence_bits, bit_length(counts.sequences));
         } else {
-            sum_tasks<Numbers, Sums::gmp>(node, w, table, level);
+            sum<Numbers, Sums::gmp>(node, w, table, level);
         }
     }
 
     template <class Numbers, Sums sums>
-    void sum_tasks(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
+    void sum(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
         using Number = typename Numbers::Number;
-        const auto* counts = table.counts.get();
+        const auto* counts = table.counts;
         Number t{}, q{};
         [[maybe_unused]] Wide scratch = 0;
-        each_task(node, w, [&](Word a, Word b) {
-            const auto& x = counts[a];
-            const auto& y = counts[b];
-            const Number& c = level.interleavings[count(a)];
+        each_task(node, w, [&](std::uint32_t first, std::uint32_t second, std::size_t first_size) {
+            const auto& x = counts[first];
+            const auto& y = counts[second];
+            const Number& c = level.interleavings[first_size];
             if constexpr (sums == Sums::narrow) {
                 t += static_cast<Wide>(static_cast<std::uint64_t>(x.trees)) * static_cast<std::uint64_t>(y.trees);
                 q += static_cast<Wide>(static_cast<std::uint64_t>(x.sequences)) * static_cast<std::uint64_t>(y.sequences) *
@@ -503,17 +575,16 @@ private:
             }
         });
         count_polls(w, node.tasks);
-        const Word s = node.set;
         if (Numbers::zero(t)) {  // the distance to the nearest dead end, through children without a tree
             unsigned nearest = std::numeric_limits<unsigned>::max();
-            each_task(node, w, [&](Word a, Word b) {
-                for (const Word child : {a, b})
+            each_task(node, w, [&](std::uint32_t first, std::uint32_t second, std::size_t) {
+                for (const std::uint32_t child : {first, second})
                     if (Numbers::zero(counts[child].trees)) nearest = std::min<unsigned>(nearest, distance_[child]);
             });
-            distance_[s] = node.tasks == 0 ? 0 : static_cast<std::uint8_t>(nearest + 1);
+            distance_[node.number] = node.tasks == 0 ? 0 : static_cast<std::uint8_t>(nearest + 1);
         }
-        table.counts[s].trees = std::move(t);
-        table.counts[s].sequences = std::move(q);
+        table.counts[node.number].trees = std::move(t);
+        table.counts[node.number].sequences = std::move(q);
     }
 
     // --- the diagnosis ---
@@ -524,7 +595,8 @@ private:
     template <class Numbers>
     std::vector<PartSet> dead_ends(const Table<Numbers>& table) {
         TaskTest<Word>& test = workers_[0]->test;
-        auto no_tree = [&](Word s) { return Numbers::zero(table.counts[s].trees); };
+        auto no_tree = [&](Word s) { return Numbers::zero(table.counts[number_of(s)].trees); };
+        auto distance = [&](Word s) { return distance_[number_of(s)]; };
         auto each_task_in_order = [&](Word s, const auto& f) {
             auto emit = [&](Word a, Word b) {
                 if (test(a, b)) f(a, b);
@@ -536,11 +608,11 @@ private:
             const auto found = links.find(s);
             if (found != links.end()) return found->second;
             Word nearest = 0;
-            unsigned distance = std::numeric_limits<unsigned>::max();
+            unsigned least = std::numeric_limits<unsigned>::max();
             each_task_in_order(s, [&](Word a, Word b) {
                 for (const Word child : {a, b})
-                    if (no_tree(child) && distance_[child] < distance) {
-                        distance = distance_[child];
+                    if (no_tree(child) && distance(child) < least) {
+                        least = distance(child);
                         nearest = child;
                     }
             });
@@ -558,8 +630,8 @@ private:
             std::vector<std::pair<unsigned, Word>> found;  // (distance, dead end)
             each_task_in_order(whole_, [&](Word a, Word b) {
                 Word via = no_tree(a) ? a : b;
-                if (no_tree(a) && no_tree(b) && distance_[b] < distance_[a]) via = b;
-                found.emplace_back(distance_[via], end_of(via));
+                if (no_tree(a) && no_tree(b) && distance(b) < distance(a)) via = b;
+                found.emplace_back(distance(via), end_of(via));
             });
             std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
             for (const auto& f : found)
@@ -579,16 +651,16 @@ private:
     Team team_;
     std::vector<std::unique_ptr<Worker>> workers_;
     bool every_split_is_a_task_ = false;
-    std::vector<Word> closed_neighbors_;            // [part]: its neighbours and itself
-    std::unique_ptr<std::uint8_t[]> reached_;       // [set]: reached, all_below
-    std::unique_ptr<std::uint8_t[]> distance_;      // [node without a tree]: tasks to the nearest dead end
-    std::vector<std::vector<Node>> levels_;         // [size]: the nodes of more than one part
-    std::vector<unsigned> tree_bits_;               // [size]: the largest bit length of a node's trees
-    std::vector<unsigned> sequence_bits_;           // and sequences
-    std::size_t block_size_;                        // stored tasks per block
-    std::size_t store_cap_ = 0;                     // bytes
+    std::vector<Word> closed_neighbors_;        // [part]: its neighbours and itself
+    LargeArray<std::uint32_t> index_;    // [set]: 0, busy, or its number + 1 (and all_below)
+    LargeArray<std::uint8_t> distance_;  // [node without a tree]: tasks to the nearest dead end
+    std::vector<std::vector<Node>> levels_;     // [size]: the nodes of more than one part
+    std::vector<unsigned> tree_bits_;           // [size]: the largest bit length of a node's trees
+    std::vector<unsigned> sequence_bits_;       // and sequences
+    std::size_t block_size_;                    // stored tasks per block: all the splits of any node
+    std::size_t store_cap_ = 0;                 // bytes
     std::atomic<std::size_t> stored_bytes_{0};
-    std::atomic<std::size_t> nodes_{0};
+    std::atomic<std::size_t> nodes_{0};  // numbered so far
     std::atomic<std::size_t> hyperarcs_{0};
     std::atomic<std::size_t> next_{0};  // of the level being worked on: the first node nobody took
     std::size_t chunk_ = 1;
@@ -597,10 +669,7 @@ private:
 
 }  // namespace
 
-std::size_t dense_counter_bytes(std::size_t parts) {
-    // Per subset: reached, the distance, trees and sequences in 128 bits.
-    return (2 + 2 * sizeof(Wide)) << parts;
-}
+std::size_t dense_counter_bytes(std::size_t parts) { return sizeof(std::uint32_t) << parts; }  // the index
 
 bool dense_counting_fits(const Feasibility& feasibility) {
     const std::size_t n = feasibility.part_count();
