@@ -91,6 +91,10 @@ add_dependencies(limits_test aoplan_cli)
 target_link_libraries(limits_test PRIVATE nlohmann_json::nlohmann_json)
 aoplan_test(threads_test search/threads_test.cpp)
 target_link_libraries(threads_test PRIVATE aoplan_reference)
+# The dense pass against the depth-first one; src/: its private header (search/dense_counter.hpp).
+aoplan_test(dense_counter_test search/dense_counter_test.cpp)
+target_link_libraries(dense_counter_test PRIVATE aoplan_reference)
+target_include_directories(dense_counter_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 aoplan_test(paper_solve_assembly_test paper_solve_assembly_test.cpp ${PROJECT_SOURCE_DIR}/bench/paper_solve_assembly.cpp)
 # The files the command line writes, and standard output that fails.
 aoplan_test(output_file_test apps/output_file_test.cpp)

@@ -1,6 +1,7 @@
 #include "search/dense_counter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <barrier>
 #include <bit>
@@ -38,10 +39,9 @@
 //   every subset of it is a node), else the numbers of the halves of each, in blocks up to a
 //   cap (a node whose tasks found no room finds them again in the second sweep).
 //   Tally, from the single parts up. Each node sums, over its tasks, the products of its
-//   children's counts: unchecked in 128 bits (with 64-bit factors where they fit) when a bound
-//   says the sum fits (the largest bit lengths of the counts of smaller nodes, level by level,
-//   and the number of tasks), checked past it; the first overflow redoes the tally in GMP (the
-//   first sweep is kept). A node without a tree keeps the distance to the nearest dead end.
+//   children's counts in 128 bits, unchecked (no count of a product this size can overflow:
+//   complete_counts_fit below), with 64-bit factors while the counts of the smaller levels fit
+//   64 bits. A node without a tree keeps the distance to the nearest dead end.
 // The diagnosis (GraphCounts::dead_ends) must choose among equally near children as the
 // depth-first pass does, by the generator's order of the tasks: it finds the tasks of the
 // root and of the nodes along the way again with the generator (the distances do not depend
@@ -78,9 +78,6 @@ struct Node {
     Kept kept = Kept::none;
 };
 
-// Bytes of stored tasks at most (and at most half of what the memory limit leaves after the
-// index): 32 M tasks.
-constexpr std::size_t stored_tasks_cap = std::size_t{256} << 20;
 constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
 
 // Arrays of a pass in transparent huge pages where the system gives them (madvise): a pass
@@ -110,12 +107,35 @@ LargeArray<T> large_array(std::size_t count) {
     return LargeArray<T>(static_cast<T*>(p));
 }
 
+// Full plans of a product of n parts never have more trees or sequences than those of the
+// complete product of n parts (every split of every node a task): the tasks of any other
+// node are some of those splits, and by induction on size its children have at most as many.
+// There a node's counts depend on its size only; where they fit 128 bits, so does every term
+// and partial sum of a count of any product as large (each is at most the count).
+constexpr bool complete_counts_fit(std::size_t parts) {
+    std::array<std::array<Wide, max_dense_parts + 1>, max_dense_parts + 1> binomial{};
+    for (std::size_t k = 0; k <= parts; ++k)
+        for (std::size_t j = 0; j <= k; ++j) binomial[k][j] = j == 0 || j == k ? 1 : binomial[k - 1][j - 1] + binomial[k - 1][j];
+    std::array<Wide, max_dense_parts + 1> trees{}, sequences{};
+    trees[1] = sequences[1] = 1;
+    for (std::size_t k = 2; k <= parts; ++k)
+        for (std::size_t j = 1; j < k; ++j) {  // the C(k - 1, j - 1) splits whose half with the lowest part has j parts
+            Wide t = 0, q = 0;
+            if (__builtin_mul_overflow(trees[j], trees[k - j], &t) || __builtin_mul_overflow(t, binomial[k - 1][j - 1], &t) ||
+                __builtin_add_overflow(trees[k], t, &trees[k]) || __builtin_mul_overflow(sequences[j], sequences[k - j], &q) ||
+                __builtin_mul_overflow(q, binomial[k - 2][j - 1], &q) || __builtin_mul_overflow(q, binomial[k - 1][j - 1], &q) ||
+                __builtin_add_overflow(sequences[k], q, &sequences[k]))
+                return false;
+        }
+    return true;
+}
+static_assert(complete_counts_fit(max_dense_parts), "128-bit counts suffice for the dense pass");
+
 unsigned bit_length(Wide x) {
     const auto high = static_cast<std::uint64_t>(x >> 64);
     return high != 0 ? 64 + static_cast<unsigned>(std::bit_width(high))
                      : static_cast<unsigned>(std::bit_width(static_cast<std::uint64_t>(x)));
 }
-unsigned bit_length(std::size_t x) { return static_cast<unsigned>(std::bit_width(x)); }
 
 // Every split {A, S - A} of a set S whose parts all touch each other, A holding its lowest part.
 template <class F>
@@ -198,43 +218,15 @@ private:
     std::exception_ptr error_;
 };
 
-// The counts of every node by number, side by side: a child's two counts are one cache line.
-template <class Numbers>
-struct Table {
-    using Number = typename Numbers::Number;
-    struct Counts {
-        Number trees;
-        Number sequences;
-    };
-    explicit Table(std::size_t nodes) {
-        if constexpr (std::is_trivial_v<Number>) {
-            large = large_array<Counts>(nodes);
-            counts = large.get();
-        } else {
-            small = std::make_unique<Counts[]>(nodes);
-            counts = small.get();
-        }
-    }
-    Counts* counts = nullptr;
-    LargeArray<Counts> large;  // 128-bit numbers
-    std::unique_ptr<Counts[]> small;  // GMP
+// The trees and sequences of a node, side by side: a child's two counts are one cache line.
+struct Counts {
+    Wide trees;
+    Wide sequences;
 };
-
-// What the tally of the nodes of one size needs.
-template <class Numbers>
-struct Level {
-    std::vector<typename Numbers::Number> interleavings;  // [parts of the first half]
-    unsigned tree_term_bits = 0;      // at most, of one task's product of trees
-    unsigned sequence_term_bits = 0;  // and of sequences (interleavings included)
-    bool narrow = false;              // every child's counts and the interleavings fit 64 bits
-};
-
-// How a node's sums are done.
-enum class Sums { narrow, wide, checked, gmp };
 
 class DensePass {
 public:
-    DensePass(const Feasibility& f, Mode mode)
+    DensePass(const Feasibility& f, Mode mode, std::size_t stored_bytes)
         : settings_(f.graph_settings()),
           graph_(split_graph<Word>(f)),
           algorithm_(algorithm_of(f.graph_settings().generator)),
@@ -250,7 +242,7 @@ public:
         every_split_is_a_task_ = workers_[0]->test.passes_every_split();
         for (PartIndex i = 0; i < parts_; ++i) closed_neighbors_.push_back(graph_.neighbors[i] | (Word{1} << i));
         const std::size_t index = dense_counter_bytes(parts_);
-        store_cap_ = stored_tasks_cap;
+        store_cap_ = stored_bytes;
         if (settings_.memory_limit != 0)
             store_cap_ = std::min(store_cap_, settings_.memory_limit > index ? (settings_.memory_limit - index) / 2 : 0);
     }
@@ -258,12 +250,7 @@ public:
     GraphCounts run() {
         if (parts_ == 1) return {1, 0, 1, 1, {}};
         reach();
-        distance_ = large_array<std::uint8_t>(nodes_.load());
-        try {
-            return tally<WideNumbers>();
-        } catch (const Overflow&) {
-            return tally<GmpNumbers>();
-        }
+        return tally();
     }
 
 private:
@@ -272,13 +259,12 @@ private:
             : id(id), test(f, mode), found(parts + 1), next_progress(first_report) {}
         std::size_t id;
         TaskTest<Word> test;
-        std::vector<std::vector<Node>> found;                // [size]: nodes this thread numbered
+        std::vector<std::vector<Node>> found;         // [size]: nodes this thread numbered
         std::vector<LargeArray<StoredTask>> blocks;  // stored tasks
-        std::size_t used = 0;                                // of the last block
+        std::size_t used = 0;                         // of the last block
         std::size_t polls = 0;
         unsigned tree_bits = 0;  // the largest bit lengths of the counts of this level's nodes it tallied
         unsigned sequence_bits = 0;
-        Count scratch;
         std::chrono::steady_clock::time_point next_progress;
     };
 
@@ -358,6 +344,8 @@ private:
                     else level.insert(level.end(), found.begin(), found.end());
                     std::vector<Node>().swap(found);
                 }
+                // In the order of the sets, so that the nodes a thread takes one after the
+                // other have halves near each other in the index.
                 std::sort(level.begin(), level.end(), [](const Node& x, const Node& y) { return x.set < y.set; });
                 start_level(below);
             });
@@ -476,26 +464,25 @@ private:
         }
     }
 
-    template <class Numbers>
     GraphCounts tally() {
-        Table<Numbers> table(nodes_.load());
+        counts_ = large_array<Counts>(nodes_.load());
+        distance_ = large_array<std::uint8_t>(nodes_.load());
         for (PartIndex i = 0; i < parts_; ++i)
-            if (index_[Word{1} << i] != 0) {
-                auto& leaf = table.counts[number_of(Word{1} << i)];
-                Numbers::one(leaf.trees);
-                Numbers::one(leaf.sequences);
-            }
-        const Interleavings<Numbers> interleavings(parts_);
+            if (index_[Word{1} << i] != 0) counts_[number_of(Word{1} << i)] = {1, 1};
+        const Interleavings<WideNumbers> interleavings(parts_);
         tree_bits_.assign(parts_ + 1, 0);
         sequence_bits_.assign(parts_ + 1, 0);
         tree_bits_[1] = sequence_bits_[1] = 1;
-        Level<Numbers> level = prepare<Numbers>(2, interleavings);
+        Level level = prepare(2, interleavings);
         start_level(2);
         team_.run(
             parts_ - 1,
             [&](std::size_t step, std::size_t t) {
                 Worker& w = *workers_[t];
-                share(levels_[step + 2], [&](const Node& n) { tally<Numbers>(n, w, table, level); });
+                share(levels_[step + 2], [&](const Node& n) {
+                    if (level.narrow) sum<true>(n, w, level);
+                    else sum<false>(n, w, level);
+                });
             },
             [&](std::size_t step) {
                 const std::size_t size = step + 2;
@@ -504,87 +491,61 @@ private:
                     sequence_bits_[size] = std::max(sequence_bits_[size], w->sequence_bits);
                     w->tree_bits = w->sequence_bits = 0;
                 }
-                if (size < parts_) level = prepare<Numbers>(size + 1, interleavings);
+                if (size < parts_) level = prepare(size + 1, interleavings);
                 start_level(size + 1);
             });
-        const auto& root = table.counts[0];
-        GraphCounts out{nodes_.load(), hyperarcs_.load(), Numbers::to_count(root.trees), Numbers::to_count(root.sequences), {}};
-        if (Numbers::zero(root.trees)) out.dead_ends = dead_ends(table);
+        const Counts& root = counts_[0];
+        GraphCounts out{nodes_.load(), hyperarcs_.load(), WideNumbers::to_count(root.trees), WideNumbers::to_count(root.sequences), {}};
+        if (root.trees == 0) out.dead_ends = dead_ends();
         return out;
     }
 
-    template <class Numbers>
-    Level<Numbers> prepare(std::size_t size, const Interleavings<Numbers>& interleavings) const {
-        Level<Numbers> level;
+    // What the tally of the nodes of one size needs.
+    struct Level {
+        std::vector<Wide> interleavings;  // [parts of the first half]
+        bool narrow = true;               // every child's counts fit 64 bits
+    };
+    Level prepare(std::size_t size, const Interleavings<WideNumbers>& interleavings) const {
+        Level level;
         level.interleavings.resize(size);
-        level.narrow = true;
         for (std::size_t first = 1; first < size; ++first) {
             level.interleavings[first] = interleavings(first - 1, size - first - 1);
-            if constexpr (std::is_same_v<Numbers, WideNumbers>) {
-                const unsigned c = bit_length(level.interleavings[first]);
-                level.tree_term_bits = std::max(level.tree_term_bits, tree_bits_[first] + tree_bits_[size - first]);
-                level.sequence_term_bits =
-                    std::max(level.sequence_term_bits, sequence_bits_[first] + sequence_bits_[size - first] + c);
-                level.narrow = level.narrow && tree_bits_[first] <= 64 && sequence_bits_[first] <= 64 && c <= 64;
-            }
+            level.narrow = level.narrow && tree_bits_[first] <= 64 && sequence_bits_[first] <= 64;
         }
         return level;
     }
 
-    template <class Numbers>
-    void tally(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
-        if constexpr (std::is_same_v<Numbers, WideNumbers>) {
-            const unsigned tasks_bits = bit_length(std::size_t{node.tasks});
-            if (level.tree_term_bits + tasks_bits > 128 || level.sequence_term_bits + tasks_bits > 128)
-                sum<Numbers, Sums::checked>(node, w, table, level);
-            else if (level.narrow)
-                sum<Numbers, Sums::narrow>(node, w, table, level);
-            else
-                sum<Numbers, Sums::wide>(node, w, table, level);
-            const auto& counts = table.counts[node.number];
-            w.tree_bits = std::max(w.tree_bits, bit_length(counts.trees));
-            w.sequence_bits = std::max(w.sequence_bits, bit_length(counts.sequences));
-        } else {
-            sum<Numbers, Sums::gmp>(node, w, table, level);
-        }
-    }
-
-    template <class Numbers, Sums sums>
-    void sum(const Node& node, Worker& w, Table<Numbers>& table, const Level<Numbers>& level) {
-        using Number = typename Numbers::Number;
-        const auto* counts = table.counts;
-        Number t{}, q{};
-        [[maybe_unused]] Wide scratch = 0;
+    // The counts of a node from its children's. `narrow`: they fit 64 bits, and one multiply
+    // gives the 128-bit product of two.
+    template <bool narrow>
+    void sum(const Node& node, Worker& w, const Level& level) {
+        const Counts* counts = counts_.get();
+        Wide t = 0, q = 0;
         each_task(node, w, [&](std::uint32_t first, std::uint32_t second, std::size_t first_size) {
-            const auto& x = counts[first];
-            const auto& y = counts[second];
-            const Number& c = level.interleavings[first_size];
-            if constexpr (sums == Sums::narrow) {
+            const Counts& x = counts[first];
+            const Counts& y = counts[second];
+            const Wide c = level.interleavings[first_size];
+            if constexpr (narrow) {
                 t += static_cast<Wide>(static_cast<std::uint64_t>(x.trees)) * static_cast<std::uint64_t>(y.trees);
                 q += static_cast<Wide>(static_cast<std::uint64_t>(x.sequences)) * static_cast<std::uint64_t>(y.sequences) *
                      static_cast<std::uint64_t>(c);
-            } else if constexpr (sums == Sums::wide) {
+            } else {
                 t += x.trees * y.trees;
                 q += x.sequences * y.sequences * c;
-            } else if constexpr (sums == Sums::checked) {
-                Numbers::add_product(t, x.trees, y.trees);
-                Numbers::add_product(q, x.sequences, y.sequences, c, scratch);
-            } else {
-                Numbers::add_product(t, x.trees, y.trees);
-                Numbers::add_product(q, x.sequences, y.sequences, c, w.scratch);
             }
         });
         count_polls(w, node.tasks);
-        if (Numbers::zero(t)) {  // the distance to the nearest dead end, through children without a tree
+        if (t == 0) {  // the distance to the nearest dead end, through children without a tree
             unsigned nearest = std::numeric_limits<unsigned>::max();
             each_task(node, w, [&](std::uint32_t first, std::uint32_t second, std::size_t) {
                 for (const std::uint32_t child : {first, second})
-                    if (Numbers::zero(counts[child].trees)) nearest = std::min<unsigned>(nearest, distance_[child]);
+                    if (counts[child].trees == 0) nearest = std::min<unsigned>(nearest, distance_[child]);
             });
             distance_[node.number] = node.tasks == 0 ? 0 : static_cast<std::uint8_t>(nearest + 1);
         }
-        table.counts[node.number].trees = std::move(t);
-        table.counts[node.number].sequences = std::move(q);
+        counts_[node.number] = {t, q};
+        w.tree_bits = std::max(w.tree_bits, bit_length(t));
+        w.sequence_bits = std::max(w.sequence_bits, bit_length(q));
     }
 
     // --- the diagnosis ---
@@ -592,10 +553,9 @@ private:
     // As the depth-first pass: along each task of the root, in the generator's order, its
     // child without a tree (the nearer of two), then from child to child the first one, in the
     // generator's order of the tasks, as near a dead end as any; nearest first, distinct.
-    template <class Numbers>
-    std::vector<PartSet> dead_ends(const Table<Numbers>& table) {
+    std::vector<PartSet> dead_ends() {
         TaskTest<Word>& test = workers_[0]->test;
-        auto no_tree = [&](Word s) { return Numbers::zero(table.counts[number_of(s)].trees); };
+        auto no_tree = [&](Word s) { return counts_[number_of(s)].trees == 0; };
         auto distance = [&](Word s) { return distance_[number_of(s)]; };
         auto each_task_in_order = [&](Word s, const auto& f) {
             auto emit = [&](Word a, Word b) {
@@ -651,14 +611,15 @@ private:
     Team team_;
     std::vector<std::unique_ptr<Worker>> workers_;
     bool every_split_is_a_task_ = false;
-    std::vector<Word> closed_neighbors_;        // [part]: its neighbours and itself
-    LargeArray<std::uint32_t> index_;    // [set]: 0, busy, or its number + 1 (and all_below)
-    LargeArray<std::uint8_t> distance_;  // [node without a tree]: tasks to the nearest dead end
-    std::vector<std::vector<Node>> levels_;     // [size]: the nodes of more than one part
-    std::vector<unsigned> tree_bits_;           // [size]: the largest bit length of a node's trees
-    std::vector<unsigned> sequence_bits_;       // and sequences
-    std::size_t block_size_;                    // stored tasks per block: all the splits of any node
-    std::size_t store_cap_ = 0;                 // bytes
+    std::vector<Word> closed_neighbors_;     // [part]: its neighbours and itself
+    LargeArray<std::uint32_t> index_;        // [set]: 0, busy, or its number + 1 (and all_below)
+    std::vector<std::vector<Node>> levels_;  // [size]: the nodes of more than one part
+    LargeArray<Counts> counts_;              // [node]
+    LargeArray<std::uint8_t> distance_;      // [node without a tree]: tasks to the nearest dead end
+    std::vector<unsigned> tree_bits_;        // [size]: the largest bit length of a node's trees
+    std::vector<unsigned> sequence_bits_;    // and sequences
+    std::size_t block_size_;                 // stored tasks per block: all the splits of any node
+    std::size_t store_cap_ = 0;              // bytes
     std::atomic<std::size_t> stored_bytes_{0};
     std::atomic<std::size_t> nodes_{0};  // numbered so far
     std::atomic<std::size_t> hyperarcs_{0};
@@ -678,6 +639,8 @@ bool dense_counting_fits(const Feasibility& feasibility) {
     return limit == 0 || dense_counter_bytes(n) <= limit;
 }
 
-GraphCounts count_full_graph_densely(const Feasibility& feasibility, Mode mode) { return DensePass(feasibility, mode).run(); }
+GraphCounts count_full_graph_densely(const Feasibility& feasibility, Mode mode, std::size_t stored_bytes) {
+    return DensePass(feasibility, mode, stored_bytes).run();
+}
 
 }  // namespace aoplan::detail
