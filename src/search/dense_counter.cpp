@@ -81,17 +81,17 @@ struct Node {
 constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
 
 // Arrays of a pass in transparent huge pages where the system gives them (madvise): a pass
-// touches each page of its index, counts and stored tasks once, and in 4 KiB pages the page
-// faults took a third of its time (docs/PERFORMANCE.md, "Counting near the bound").
+// writes each page of its counts and stored tasks, and in 4 KiB pages the page faults took a
+// third of its time (docs/PERFORMANCE.md, "Counting near the bound").
 struct FreeArray {
     void operator()(void* p) const { std::free(p); }
 };
 template <class T>
 using LargeArray = std::unique_ptr<T[], FreeArray>;
+constexpr std::size_t huge_page = std::size_t{2} << 20;
 template <class T>
 LargeArray<T> large_array(std::size_t count) {
     static_assert(std::is_trivial_v<T>);
-    constexpr std::size_t huge_page = std::size_t{2} << 20;
     const std::size_t bytes = std::max<std::size_t>(1, count * sizeof(T));
     void* p = nullptr;
     if (bytes < huge_page) {
@@ -130,6 +130,16 @@ constexpr bool complete_counts_fit(std::size_t parts) {
     return true;
 }
 static_assert(complete_counts_fit(max_dense_parts), "128-bit counts suffice for the dense pass");
+
+// The index, zero: from calloc, whose fresh pages are zero without being written, so that a
+// sparse product touches few of them (a page, not a huge page, each).
+template <class T>
+LargeArray<T> zeroed_array(std::size_t count) {
+    static_assert(std::is_trivial_v<T>);
+    void* p = std::calloc(count, sizeof(T));
+    if (!p) throw std::bad_alloc();
+    return LargeArray<T>(static_cast<T*>(p));
+}
 
 unsigned bit_length(Wide x) {
     const auto high = static_cast<std::uint64_t>(x >> 64);
@@ -233,10 +243,8 @@ public:
           parts_(f.part_count()),
           whole_((Word{1} << parts_) - 1),
           team_(std::max<std::size_t>(1, f.graph_settings().threads)),
-          index_(large_array<std::uint32_t>(std::size_t{1} << parts_)),
-          block_size_(std::max<std::size_t>(1024, std::size_t{1} << (parts_ - 1))),
+          index_(zeroed_array<std::uint32_t>(std::size_t{1} << parts_)),
           started_(std::chrono::steady_clock::now()) {
-        std::fill_n(index_.get(), std::size_t{1} << parts_, 0);
         for (std::size_t t = 0; t < team_.threads(); ++t)
             workers_.push_back(std::make_unique<Worker>(f, mode, t, parts_, started_ + std::chrono::seconds(1)));
         every_split_is_a_task_ = workers_[0]->test.passes_every_split();
@@ -260,7 +268,9 @@ private:
         std::size_t id;
         TaskTest<Word> test;
         std::vector<std::vector<Node>> found;         // [size]: nodes this thread numbered
+        std::vector<StoredTask> tasks;                // of the node it is reaching
         std::vector<LargeArray<StoredTask>> blocks;  // stored tasks
+        std::size_t block_size = 0;                   // of the last block
         std::size_t used = 0;                         // of the last block
         std::size_t polls = 0;
         unsigned tree_bits = 0;  // the largest bit lengths of the counts of this level's nodes it tallied
@@ -367,42 +377,47 @@ private:
             node.tasks = splits_of_clique;
             if ((std::atomic_ref<std::uint32_t>(index_[s]).load(std::memory_order_relaxed) & all_below) == 0) number_below(s, w);
         } else {
-            StoredTask* out = room(w, size);
-            std::uint32_t tasks = 0;
+            std::vector<StoredTask>& tasks = w.tasks;
+            tasks.clear();
             auto emit = [&](Word a, Word b) {
                 if ((++w.polls & poll_mask) == 0) poll(w);
                 if (!w.test(a, b)) return;
                 const std::uint32_t first = number(a, 0, w);
-                const std::uint32_t second = number(b, 0, w);
-                if (out) out[tasks] = {static_cast<std::uint32_t>(count(a)) << size_shift | first, second};
-                ++tasks;
+                tasks.push_back({static_cast<std::uint32_t>(count(a)) << size_shift | first, number(b, 0, w)});
             };
             if (all_touch) each_split_of_clique(s, emit);
             else splits(graph_, algorithm_, s, emit, s != whole_);  // the whole product may be disconnected
-            node.tasks = tasks;
-            if (all_touch && tasks == splits_of_clique) {
+            node.tasks = static_cast<std::uint32_t>(tasks.size());
+            if (all_touch && node.tasks == splits_of_clique) {
                 node.kept = Kept::every_split;
-            } else if (out) {
+            } else if (StoredTask* out = room(w, tasks.size())) {
+                std::copy(tasks.begin(), tasks.end(), out);
                 node.kept = Kept::stored;
                 node.stored = out;
-                w.used += tasks;
             }
         }
         hyperarcs_.fetch_add(node.tasks, std::memory_order_relaxed);
     }
 
-    // Where the tasks of a node of `size` parts go (room for all its splits), or nowhere.
-    StoredTask* room(Worker& w, std::size_t size) {
-        const std::size_t most = std::size_t{1} << (size - 1);
-        if (!w.blocks.empty() && w.used + most <= block_size_) return w.blocks.back().get() + w.used;
-        const std::size_t bytes = block_size_ * sizeof(StoredTask);
-        if (stored_bytes_.fetch_add(bytes, std::memory_order_relaxed) + bytes > store_cap_) {
-            stored_bytes_.fetch_sub(bytes, std::memory_order_relaxed);
-            return nullptr;
+    // Where `tasks` stored tasks go, or nowhere (past the cap). Blocks of twice the size of the
+    // one before, up to a huge page: a small product takes little, a large one whole pages.
+    StoredTask* room(Worker& w, std::size_t tasks) {
+        constexpr std::size_t first_block = 1024;
+        constexpr std::size_t largest_block = huge_page / sizeof(StoredTask);
+        if (w.blocks.empty() || w.used + tasks > w.block_size) {
+            const std::size_t size = std::max(tasks, w.blocks.empty() ? first_block : std::min(2 * w.block_size, largest_block));
+            const std::size_t bytes = size * sizeof(StoredTask);
+            if (stored_bytes_.fetch_add(bytes, std::memory_order_relaxed) + bytes > store_cap_) {
+                stored_bytes_.fetch_sub(bytes, std::memory_order_relaxed);
+                return nullptr;
+            }
+            w.blocks.push_back(large_array<StoredTask>(size));
+            w.block_size = size;
+            w.used = 0;
         }
-        w.blocks.push_back(large_array<StoredTask>(block_size_));
-        w.used = 0;
-        return w.blocks.back().get();
+        StoredTask* out = w.blocks.back().get() + w.used;
+        w.used += tasks;
+        return out;
     }
 
     // The number of set x, a node: the next number if it has none yet (its slot is busy while
@@ -618,7 +633,6 @@ private:
     LargeArray<std::uint8_t> distance_;      // [node without a tree]: tasks to the nearest dead end
     std::vector<unsigned> tree_bits_;        // [size]: the largest bit length of a node's trees
     std::vector<unsigned> sequence_bits_;    // and sequences
-    std::size_t block_size_;                 // stored tasks per block: all the splits of any node
     std::size_t store_cap_ = 0;              // bytes
     std::atomic<std::size_t> stored_bytes_{0};
     std::atomic<std::size_t> nodes_{0};  // numbered so far
