@@ -188,32 +188,45 @@ TEST(Threads, ClosedFormsOnEveryNodeTable) {
 }
 
 TEST(Threads, LimitsStopAParallelCount) {
-    Loaded p(testing::complete_product(12));
-    GraphSettings settings;
-    settings.threads = 2;
-    settings.max_nodes = 100;
-    p.feasibility.set_graph_settings(settings);
-    try {
-        (void)count_full_graph(p.feasibility, Mode::assembly);
-        ADD_FAILURE() << "the node limit did not stop the count";
-    } catch (const LimitExceeded& e) {
-        EXPECT_EQ(e.kind(), LimitExceeded::Kind::nodes);
-        EXPECT_NE(std::string(e.what()).find("the node limit (100) was reached after 100 nodes"), std::string::npos) << e.what();
-    }
-    std::atomic<bool> interrupted{true};
-    settings.max_nodes = 0;
-    settings.stop = TerminationCondition(Deadline(), &interrupted);
-    p.feasibility.set_graph_settings(settings);
-    EXPECT_THROW(
-        {
+    // The complete 12-part product: 4,095 nodes. Up to 20 parts the dense pass counts, beyond
+    // the depth-first ones (chain 70, 2,485 nodes).
+    for (const std::string& text : {testing::complete_product(12), testing::chain_product(70)}) {
+        Loaded p(text);
+        const std::size_t nodes = count_full_graph(p.feasibility, Mode::assembly).nodes;
+        for (std::size_t threads : {1, 2, 3}) {
+            SCOPED_TRACE(::testing::Message() << p.model.part_count() << " parts, " << threads << " threads");
+            GraphSettings settings;
+            settings.threads = threads;
+            settings.max_nodes = 100;
+            p.feasibility.set_graph_settings(settings);
             try {
                 (void)count_full_graph(p.feasibility, Mode::assembly);
+                ADD_FAILURE() << "the node limit did not stop the count";
             } catch (const LimitExceeded& e) {
-                EXPECT_EQ(e.kind(), LimitExceeded::Kind::interrupted);
-                throw;
+                EXPECT_EQ(e.kind(), LimitExceeded::Kind::nodes);
+                EXPECT_EQ(e.nodes(), 100u);
+                EXPECT_NE(std::string(e.what()).find("the node limit (100) was reached after 100 nodes"), std::string::npos)
+                    << e.what();
             }
-        },
-        LimitExceeded);
+            settings.max_nodes = nodes;  // as many as the graph has: within the limit
+            p.feasibility.set_graph_settings(settings);
+            EXPECT_EQ(count_full_graph(p.feasibility, Mode::assembly).nodes, nodes);
+            std::atomic<bool> interrupted{true};
+            settings.max_nodes = 0;
+            settings.stop = TerminationCondition(Deadline(), &interrupted);
+            p.feasibility.set_graph_settings(settings);
+            EXPECT_THROW(
+                {
+                    try {
+                        (void)count_full_graph(p.feasibility, Mode::assembly);
+                    } catch (const LimitExceeded& e) {
+                        EXPECT_EQ(e.kind(), LimitExceeded::Kind::interrupted);
+                        throw;
+                    }
+                },
+                LimitExceeded);
+        }
+    }
 }
 
 }  // namespace

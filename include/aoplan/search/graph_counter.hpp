@@ -1,9 +1,12 @@
 #pragma once
-// What `aoplan count` prints, without materialising the graph (DESIGN §7): one pass from the
-// whole product that visits each node's splits once, keeps per node only its two counts (trees
-// and sequences: for full plans every tree of a node has |node| - 1 tasks, so sequences are one
-// term), and never stores a hyperarc. Counts are exact: 128-bit integers while they fit, GMP
-// beyond (the pass is then run again with GMP).
+// What `aoplan count` prints, without materialising the graph (DESIGN §7): a pass that visits
+// each node's splits once and keeps per node only its two counts (trees and sequences: for full
+// plans every tree of a node has |node| - 1 tasks, so sequences are one term). Up to 20 parts,
+// the dense pass (src/search/dense_counter.cpp): every subset a slot of an index, the nodes
+// found from the whole product down and counted from the single parts up, their tasks kept in
+// between (8 bytes each, up to 256 MB). Beyond, a depth-first pass from the whole product that
+// never stores a hyperarc. Counts are exact: 128-bit integers while they fit, GMP beyond (the
+// pass is then run again with GMP; up to 20 parts no count can go past 128 bits).
 //
 // The split generator, the threads and the limits come from feasibility.graph_settings(); a
 // limit throws LimitExceeded. The counts do not depend on the number of threads. Before the pass, when a memory limit is set, the whole product's tasks are
