@@ -15,3 +15,8 @@ target_link_libraries(best_plan_bench PRIVATE aoplan benchmark::benchmark)
 add_executable(graph_bench graph_bench.cpp paper_solve_assembly.cpp count_bound.cpp)
 target_link_libraries(graph_bench PRIVATE aoplan aoplan_import benchmark::benchmark)
 target_compile_definitions(graph_bench PRIVATE AOPLAN_IKEA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ikea")
+
+# The load client of bench/service_bench.py: `done` events from C++ threads, so that the
+# clients cost little beside the server (docs/PERFORMANCE.md, "Service").
+add_executable(service_load service_load.cpp)
+target_link_libraries(service_load PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -41,6 +42,40 @@ private:
 
 }  // namespace
 
+// The statements of the writes, prepared on first use and kept: a batch then binds and steps
+// them, without parsing SQL for each write.
+struct Store::Statements {
+    explicit Statements(sqlite3* db) : db(db) {}
+    ~Statements() {
+        for (auto& [sql, stmt] : prepared) sqlite3_finalize(stmt);
+    }
+    Statements(const Statements&) = delete;
+    Statements& operator=(const Statements&) = delete;
+    // nullptr when SQLite cannot prepare it (the message is the connection's).
+    sqlite3_stmt* get(const char* sql) {
+        auto it = prepared.find(sql);
+        if (it != prepared.end()) return it->second;
+        sqlite3_stmt* stmt = nullptr;
+        if (sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK) {
+            sqlite3_finalize(stmt);
+            return nullptr;
+        }
+        prepared.emplace(sql, stmt);
+        return stmt;
+    }
+    // Steps a statement that returns no row, and resets it: whether it ran, and else SQLite's
+    // message (taken before the reset).
+    bool run(sqlite3_stmt* stmt, std::string& message) const {
+        const bool ran = sqlite3_step(stmt) == SQLITE_DONE;
+        if (!ran) message = sqlite3_errmsg(db);
+        sqlite3_reset(stmt);
+        sqlite3_clear_bindings(stmt);
+        return ran;
+    }
+    sqlite3* db;
+    std::map<std::string, sqlite3_stmt*> prepared;
+};
+
 void Store::fail(const std::string& what) const {
     throw InputError(path_, "", fmt::format("{} ({})", what, db_ ? sqlite3_errmsg(db_) : "cannot open"));
 }
@@ -75,6 +110,10 @@ Store::Store(const std::string& dir) {
         throw InputError(path_, "", "cannot open the service's state file (" + why + ")");
     }
     try {
+        // This connection is the file's only user (the lock above): SQLite then takes its locks
+        // once, not for every transaction, and keeps the WAL's index in memory, not in a
+        // shared -shm file (fewer system calls a commit).
+        exec("PRAGMA locking_mode=EXCLUSIVE");
         // Damage shows first here: "file is not a database", "database disk image is malformed".
         {
             Statement check(db_, "PRAGMA quick_check");
@@ -96,11 +135,14 @@ Store::Store(const std::string& dir) {
             fresh = sqlite3_column_int64(tables.get(), 0) == 0;
         }
         if (fresh) {
+            // Events WITHOUT ROWID: one B-tree (not a table and its index), so fewer pages a
+            // commit; files made before, with a rowid, are read and written the same way.
             exec("BEGIN IMMEDIATE;"
                  "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                  "CREATE TABLE models(id TEXT PRIMARY KEY, body TEXT NOT NULL);"
                  "CREATE TABLE repairs(id TEXT PRIMARY KEY, seq INTEGER NOT NULL UNIQUE, model TEXT NOT NULL REFERENCES models(id), setup TEXT NOT NULL);"
-                 "CREATE TABLE events(repair TEXT NOT NULL REFERENCES repairs(id) ON DELETE CASCADE, n INTEGER NOT NULL, body TEXT NOT NULL, PRIMARY KEY(repair, n));");
+                 "CREATE TABLE events(repair TEXT NOT NULL REFERENCES repairs(id) ON DELETE CASCADE, n INTEGER NOT NULL, body TEXT NOT NULL, "
+                 "PRIMARY KEY(repair, n)) WITHOUT ROWID;");
             exec(fmt::format("INSERT INTO meta VALUES('format','{}'),('version','{}'); COMMIT;", format_name, format_version).c_str());
         }
         Statement meta(db_, "SELECT value FROM meta WHERE key = 'format'");
@@ -113,6 +155,7 @@ Store::Store(const std::string& dir) {
         // sequence number is kept apart from the rows.
         exec("CREATE TRIGGER IF NOT EXISTS last_repair_seq AFTER INSERT ON repairs BEGIN "
              "INSERT OR REPLACE INTO meta(key, value) VALUES('last_repair_seq', NEW.seq); END");
+        statements_ = std::make_unique<Statements>(db_);
     } catch (...) {
         sqlite3_close(db_);
         ::close(lock_fd_);
@@ -121,6 +164,7 @@ Store::Store(const std::string& dir) {
 }
 
 Store::~Store() {
+    statements_.reset();  // finalised before the connection closes
     sqlite3_close(db_);
     ::close(lock_fd_);
 }
@@ -140,15 +184,25 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
     PendingWrite w{sql, texts, numbers, false, {}};
     std::unique_lock lock(queue_mutex_);
     queue_.push_back(&w);
+    if (gathering_) queue_grew_.notify_one();
     while (!w.done) {
         if (committing_) {
             committed_.wait(lock);
             continue;
         }
         committing_ = true;
+        // The writers answered by the last commit are on their way back: wait a little for
+        // them (never longer than half a commit, and not at all for a lone writer).
+        if (queue_.size() < last_batch_) {
+            gathering_ = true;
+            queue_grew_.wait_for(lock, last_commit_ / 2, [&] { return queue_.size() >= last_batch_; });
+            gathering_ = false;
+        }
         std::vector<PendingWrite*> batch;
         batch.swap(queue_);
+        last_batch_ = batch.size();
         lock.unlock();
+        const auto start = std::chrono::steady_clock::now();
         try {
             commit(batch);
         } catch (const std::exception& e) {  // out of memory, say: the batch fails, the queue goes on
@@ -157,7 +211,11 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
                 p->done = true;
             }
         }
+        const auto took = std::chrono::steady_clock::now() - start;
         lock.lock();
+        last_commit_ = took;
+        ++commits_;
+        writes_ += batch.size();
         committing_ = false;
         committed_.notify_all();
     }
@@ -168,38 +226,47 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
 // SQLite undoes a failed statement, and only its caller is told; a failed commit fails them all.
 void Store::commit(const std::vector<PendingWrite*>& batch) {
     std::lock_guard lock(mutex_);
-    const auto error = [&](const char* what) { return fmt::format("{} ({})", what, sqlite3_errmsg(db_)); };
+    std::string message;
+    const auto error = [&](const char* what) { return fmt::format("{} ({})", what, message.empty() ? sqlite3_errmsg(db_) : message.c_str()); };
     const auto fail_all = [&](const std::string& why) {
         for (PendingWrite* w : batch) {
             w->error = why;
             w->done = true;
         }
     };
-    if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
-        return fail_all(error("cannot write the service's state file"));
+    sqlite3_stmt* begin = statements_->get("BEGIN IMMEDIATE");
+    if (!begin || !statements_->run(begin, message)) return fail_all(error("cannot write the service's state file"));
     for (PendingWrite* w : batch) {
-        Statement s(db_, w->sql);
-        if (!s.ok()) {
+        sqlite3_stmt* s = statements_->get(w->sql);
+        message.clear();
+        if (!s) {
             w->error = error("cannot write the service's state file");
             continue;
         }
         int k = 1;
-        for (const std::string& t : w->texts)
-            sqlite3_bind_text(s.get(), k++, t.data(), static_cast<int>(t.size()), SQLITE_TRANSIENT);
-        for (std::int64_t n : w->numbers) sqlite3_bind_int64(s.get(), k++, n);
-        if (sqlite3_step(s.get()) != SQLITE_DONE) {
+        // SQLITE_STATIC: the texts outlive the step, and run() resets the statement after it.
+        for (const std::string& t : w->texts) sqlite3_bind_text(s, k++, t.data(), static_cast<int>(t.size()), SQLITE_STATIC);
+        for (std::int64_t n : w->numbers) sqlite3_bind_int64(s, k++, n);
+        if (!statements_->run(s, message)) {
             // A full disk or an I/O error can undo the whole transaction, the batch's earlier
             // writes with it: then every write of the batch failed, and none may run outside it.
             if (sqlite3_get_autocommit(db_)) return fail_all(error("cannot write the service's state file"));
             w->error = error("cannot write the service's state file");
         }
     }
-    if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) {
+    sqlite3_stmt* commit = statements_->get("COMMIT");
+    message.clear();
+    if (!commit || !statements_->run(commit, message)) {
         const std::string why = error("cannot commit to the service's state file");
         sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
         return fail_all(why);
     }
     for (PendingWrite* w : batch) w->done = true;
+}
+
+Store::Counts Store::counts() {
+    std::lock_guard lock(queue_mutex_);
+    return {writes_, commits_};
 }
 
 void Store::add_model(const std::string& id, const std::string& text) {
@@ -215,6 +282,8 @@ void Store::add_event(const std::string& repair, std::int64_t n, const std::stri
 }
 
 void Store::remove_repair(const std::string& id) { write("DELETE FROM repairs WHERE id = ?", {id}, {}); }
+
+void Store::remove_model(const std::string& id) { write("DELETE FROM models WHERE id = ?", {id}, {}); }
 
 std::vector<std::pair<std::string, std::string>> Store::models() const {
     std::lock_guard lock(mutex_);
