@@ -21,8 +21,9 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "service" / "client"))
-from aoplan_client import Client  # noqa: E402
+# aoplan.Client, from its file: it needs nothing of the package (no compiled module).
+sys.path.insert(0, str(ROOT / "python" / "aoplan"))
+from client import Client  # noqa: E402
 
 SPARSE40 = str(ROOT / "examples" / "sparse40.json")
 

@@ -14,8 +14,11 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "service" / "client"))
-from aoplan_client import Client, ServiceError  # noqa: E402
+try:
+    from aoplan import Client, ServiceError  # the package (pip install .)
+except ImportError:  # in the repository, the module not built: the client's file works alone
+    sys.path.insert(0, str(ROOT / "python" / "aoplan"))
+    from client import Client, ServiceError  # noqa: E402
 
 
 def braced(parts):

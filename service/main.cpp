@@ -17,6 +17,7 @@
 #include <httplib.h>
 
 #include "aoplan/errors.hpp"
+#include "aoplan/feasibility/graph_settings.hpp"
 #include "serve_options.hpp"
 #include "service.hpp"
 
@@ -94,7 +95,9 @@ int serve(const ServeOptions& o) {
     signal(SIGPIPE, SIG_IGN);
 
     std::atomic<bool> stopping{false};
-    aoplan::ReplanLimits limits{o.time_limit, &stopping};
+    // The commands' memory limit, the same default (4/5 of the machine): for each replan.
+    const std::size_t memory_limit = aoplan::graph_settings(aoplan::SplitGenerator::fast, 0, 0, o.max_memory_mb, 1, nullptr).memory_limit;
+    aoplan::ReplanLimits limits{o.time_limit, &stopping, memory_limit};
     std::unique_ptr<aoplan::service::Store> store;
     if (!o.state_dir.empty()) store = std::make_unique<aoplan::service::Store>(o.state_dir);
     Service service(std::move(store), limits);
@@ -143,6 +146,7 @@ int serve(const ServeOptions& o) {
     server.Get("/v1/health", [&](const httplib::Request&, httplib::Response& res) { send(res, service.health()); });
     server.Post("/v1/models", [&](const httplib::Request& req, httplib::Response& res) { send(res, service.add_model(req.body)); });
     server.Get(R"(/v1/models/([^/]+))", [&](const httplib::Request& req, httplib::Response& res) { send(res, service.get_model(req.matches[1])); });
+    server.Delete(R"(/v1/models/([^/]+))", [&](const httplib::Request& req, httplib::Response& res) { send(res, service.remove_model(req.matches[1])); });
     server.Post("/v1/repairs", [&](const httplib::Request& req, httplib::Response& res) { send(res, service.add_repair(req.body)); });
     server.Get("/v1/repairs", [&](const httplib::Request&, httplib::Response& res) { send(res, service.list_repairs()); });
     server.Get(R"(/v1/repairs/([^/]+))", [&](const httplib::Request& req, httplib::Response& res) { send(res, service.get_repair(req.matches[1])); });

@@ -8,6 +8,8 @@ ServeCommand add_serve_options(CLI::App& app) {
                       "keep models, repairs and every event in DIR/aoplan-serve.sqlite, on disk before each answer, and resume them on start");
     serve->add_option("--token-file", o->token_file, "every request needs \"Authorization: Bearer TOKEN\", a token of this file (one a line)");
     serve->add_option("--time-limit", o->time_limit, "seconds one replan may take (default 10; 0: no limit)")->check(CLI::NonNegativeNumber);
+    serve->add_option("--max-memory", o->max_memory_mb, "megabytes the graphs of one replan may take, as the commands' --max-memory (default: 4/5 of the machine's)")
+        ->check(CLI::NonNegativeNumber);
     serve->add_option("--max-body", o->max_body_kib, "KiB a request body may have (default 16384, at most 524288: SQLite stores up to 1e9 bytes a row)")->check(CLI::Range(1, 1 << 19));
     serve->add_option("--threads", o->threads, "requests served at once (default 8)")->check(CLI::Range(1, 256));
     return {o, serve};

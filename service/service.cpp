@@ -66,8 +66,10 @@ Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std
         r->model = it->second;
         const aoplan::Model& model = *r->model->model;
         // Replayed without the time limit: a replan cut short by it now would refuse a stored
-        // event or pick another plan than the answer gave. Ctrl-C still stops the start.
-        const ReplanLimits replay{0, limits_.stop};
+        // event or pick another plan than the answer gave. Ctrl-C still stops the start; the memory
+        // limit holds.
+        ReplanLimits replay = limits_;
+        replay.time_limit = 0;
         r->session = std::make_unique<RepairSession>(r->model->model, parse_setup(parse_request(stored.setup, where), where, model), replay);
         for (std::size_t k = 0; k < stored.events.size(); ++k) {
             const std::string at = fmt::format("{} (repair {}, event {})", file, stored.id, k + 1);
@@ -88,7 +90,12 @@ std::size_t Service::repair_count() const {
 
 Reply Service::health() const {
     std::shared_lock lock(mutex_);
-    return json_reply(200, {{"status", "ok"}, {"models", models_.size()}, {"repairs", repairs_.size()}, {"durable", store_ != nullptr}});
+    json doc = {{"status", "ok"}, {"models", models_.size()}, {"repairs", repairs_.size()}, {"durable", store_ != nullptr}};
+    if (store_) {
+        const Store::Counts counts = store_->counts();
+        doc["journal"] = {{"writes", counts.writes}, {"commits", counts.commits}};
+    }
+    return json_reply(200, doc);
 }
 
 Reply Service::add_model(const std::string& body) {
@@ -127,6 +134,25 @@ Reply Service::get_model(const std::string& id) const {
     return {200, fmt::format("{{\"id\":{},\"model\":{}}}", json(id).dump(), it->second->text)};
 }
 
+Reply Service::remove_model(const std::string& id) {
+    std::unique_lock no_repair_made(model_use_);
+    {
+        std::shared_lock lock(mutex_);
+        if (models_.find(id) == models_.end()) return error_reply(404, fmt::format("unknown model \"{}\"", id));
+        for (const auto& [rid, r] : repairs_)
+            if (r->model->id == id)
+                return error_reply(409, fmt::format("model {} is in use by repair {}: delete its repairs first (DELETE /v1/repairs/{})", id, rid, rid));
+    }
+    try {
+        if (store_) store_->remove_model(id);
+    } catch (const InputError& e) {
+        return error_reply(503, std::string("the model was not removed: ") + e.what());
+    }
+    std::unique_lock lock(mutex_);
+    models_.erase(id);
+    return json_reply(200, {{"id", id}, {"removed", true}});
+}
+
 std::string Service::answer(const Repair& r) {
     json doc = to_json(*r.session);
     doc["id"] = r.id;
@@ -143,6 +169,7 @@ Reply Service::add_repair(const std::string& body) {
     }
     if (!doc.is_object() || !doc.contains("model") || !doc["model"].is_string())
         return error_reply(400, "request body: /model: expected the id of a model (POST /v1/models gives it)");
+    std::shared_lock model_kept(model_use_);
     std::shared_ptr<const StoredModel> model;
     {
         std::shared_lock lock(mutex_);

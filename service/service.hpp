@@ -34,6 +34,8 @@ public:
 
     Reply add_model(const std::string& body);
     Reply get_model(const std::string& id) const;
+    // Refused (409) while a repair uses the model.
+    Reply remove_model(const std::string& id);
     Reply add_repair(const std::string& body);
     Reply get_repair(const std::string& id) const;
     Reply list_repairs() const;
@@ -54,6 +56,9 @@ private:
     std::unique_ptr<Store> store_;
     ReplanLimits limits_;
     mutable std::shared_mutex mutex_;  // the maps; each repair has its own
+    // Held shared while a repair is made, so that its model cannot go meanwhile; whole while a
+    // model is removed.
+    std::shared_mutex model_use_;
     std::map<std::string, std::shared_ptr<const StoredModel>> models_;
     std::map<std::string, std::shared_ptr<Repair>> repairs_;
     std::int64_t last_seq_ = 0;

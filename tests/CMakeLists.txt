@@ -143,7 +143,7 @@ endforeach()
 # the examples and random models, errors, limits and Ctrl-C; and the Dask fleet example on a
 # 2-worker LocalCluster (python3-distributed). Not in the sanitizer build (CMakeLists.txt).
 if(AOPLAN_BUILD_PYTHON)
-  foreach(suite against_cli errors_and_interrupts fleet docs)
+  foreach(suite against_cli errors_and_interrupts fleet docs client)
     add_test(NAME python_${suite}
              COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py)
     set_tests_properties(python_${suite} PROPERTIES TIMEOUT 900

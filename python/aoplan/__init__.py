@@ -15,17 +15,21 @@ Limits, accepted by every function that builds a graph: ``generator`` ("fast", "
 "naive"), ``max_nodes``, ``time_limit`` (seconds), ``max_memory`` (MB), ``threads`` (0: every
 core); 0 means no limit (for ``max_memory``, four fifths of the machine), as on the command
 line.
+
+``Client`` talks to ``aoplan serve`` (docs/SERVICE.md) over HTTP; it needs only the standard
+library (python/aoplan/client.py).
 """
 
 import json
 import os
 
 from .errors import InputError, LimitExceeded
+from .client import Client, ServiceError
 from . import _aoplan
 
 __version__ = _aoplan.version
 __all__ = ["check", "count", "graph", "plan", "plans", "replace", "replan", "InputError", "LimitExceeded",
-           "__version__"]
+           "Client", "ServiceError", "__version__"]
 
 _LIMITS = ("generator", "max_nodes", "time_limit", "max_memory", "threads")
 

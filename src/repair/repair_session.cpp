@@ -79,6 +79,7 @@ RepairOutcome RepairSession::replan(Compiled& c, const RepairState& state) const
     GraphSettings settings = c.feasibility.graph_settings();
     settings.stop = TerminationCondition(deadline, limits_.stop);
     settings.time_limit = limits_.time_limit;
+    settings.memory_limit = limits_.memory_limit;
     c.feasibility.set_graph_settings(settings);
     RepairOutcome out;
     try {

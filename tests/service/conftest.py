@@ -14,9 +14,9 @@ from jsonschema import Draft202012Validator, RefResolver
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("AOPLAN_BUILD_DIR", ROOT / "build"))
 AOPLAN = str(BUILD / "aoplan")
-sys.path.insert(0, str(ROOT / "service" / "client"))
-
-from aoplan_client import Client  # noqa: E402
+# aoplan.Client, from its file: it needs nothing of the package (no compiled module).
+sys.path.insert(0, str(ROOT / "python" / "aoplan"))
+from client import Client  # noqa: E402
 
 
 _STORE = {s["$id"]: s for s in (json.loads(p.read_text()) for p in (ROOT / "schemas").glob("*.schema.json"))}

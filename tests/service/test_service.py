@@ -12,7 +12,7 @@ import time
 import pytest
 
 from conftest import ROOT, cli_replan, run_cli, valid_repair
-from aoplan_client import ServiceError
+from client import ServiceError
 
 SATELLITE = str(ROOT / "examples" / "satellite.json")
 SPARSE40 = str(ROOT / "examples" / "sparse40.json")
@@ -409,3 +409,49 @@ def test_concurrent_repairs_from_several_clients(servers, tmp_path):
     s = servers("--state-dir", tmp_path / "state")
     for rid in ids:
         assert s.client().repair(rid) == reference[rid][-1]
+
+
+def test_models_are_removed_only_when_no_repair_uses_them(servers, tmp_path):
+    s = servers("--state-dir", tmp_path / "state")
+    c = s.client()
+    mid = c.add_model(SATELLITE)
+    r = c.start_repair(mid, ["M"])
+    with pytest.raises(ServiceError) as used:
+        c.remove_model(mid)
+    assert used.value.status == 409 and r["id"] in used.value.message
+    assert c.model(mid)["id"] == mid
+    c.remove_repair(r["id"])
+    assert c.remove_model(mid) == {"id": mid, "removed": True}
+    for call in (lambda: c.model(mid), lambda: c.remove_model(mid), lambda: c.start_repair(mid, ["M"])):
+        with pytest.raises(ServiceError) as gone:
+            call()
+        assert gone.value.status == 404
+    kept = c.add_model(SPARSE40)
+    s.stop()
+    db = sqlite3.connect(tmp_path / "state" / "aoplan-serve.sqlite")
+    assert [row[0] for row in db.execute("SELECT id FROM models")] == [kept]
+    db.close()
+    s = servers("--state-dir", tmp_path / "state")
+    c = s.client()
+    assert c.health()["models"] == 1
+    # Posted again, it is made again (201), with the same id.
+    status, doc = c.request("POST", "/v1/models", (ROOT / "examples" / "satellite.json").read_text())
+    assert status == 201 and doc["id"] == mid
+
+
+def test_replans_have_the_commands_memory_limit(servers, tmp_path):
+    rc, out, err = run_cli("serve", "--help")
+    assert "--max-memory" in out and "4/5 of the machine's" in out
+    rc, out, err = run_cli("replace", SPARSE40, "--part", "p30", "--best", "--json", "--max-memory", "1")
+    assert rc == 3
+    cli = err.removeprefix("error: ").split(" in ")[0]
+    assert cli.startswith("the memory limit (1 MB) was reached after")
+    s = servers("--max-memory", 1)
+    c = s.client()
+    mid = c.add_model(SPARSE40)
+    r = valid_repair(c.start_repair(mid, ["p30"]))
+    assert r["plan"] is None and r["reason"].split(" in ")[0] == cli
+    # The default leaves room: the same repair has its plan.
+    s = servers()
+    c = s.client()
+    assert c.start_repair(c.add_model(SPARSE40), ["p30"])["plan"] is not None

@@ -50,10 +50,12 @@ struct RepairEvent {
     std::vector<std::string> lost_tools;
 };
 
-// How long one replan may take, and a flag that stops it from outside (a server shutting down).
+// How long one replan may take and how much memory, and a flag that stops it from outside (a
+// server shutting down).
 struct ReplanLimits {
     double time_limit = 0;  // seconds; 0: none
     const std::atomic<bool>* stop = nullptr;
+    std::size_t memory_limit = 0;  // bytes the graphs of one replan may take; 0: none
 };
 
 // The best plan from where the work stands, or why there is none (the CLI's message).

@@ -1,6 +1,8 @@
-"""A client of `aoplan serve` (docs/SERVICE.md), with the standard library only.
+"""A client of `aoplan serve` (docs/SERVICE.md), with the standard library only: ``aoplan.Client``
+of the package, and a file that works alone (it imports nothing of aoplan), for a controller
+without the compiled module.
 
-    from aoplan_client import Client
+    from aoplan import Client
     c = Client("http://127.0.0.1:8080")
     model = c.add_model("examples/satellite.json")      # a path, a dict or JSON text
     repair = c.start_repair(model, faulty=["M"])
@@ -91,6 +93,10 @@ class Client:
 
     def model(self, model_id):
         return self._call("GET", f"/v1/models/{model_id}")
+
+    def remove_model(self, model_id):
+        """Refused (HTTP 409) while a repair uses the model."""
+        return self._call("DELETE", f"/v1/models/{model_id}")
 
     def start_repair(self, model_id, faulty, criterion=None, modules=None, resources=None):
         body = {"model": model_id, "faulty": list(faulty) if not isinstance(faulty, str) else [faulty]}
