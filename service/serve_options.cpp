@@ -11,6 +11,6 @@ ServeCommand add_serve_options(CLI::App& app) {
     serve->add_option("--max-memory", o->max_memory_mb, "megabytes the graphs of one replan may take, as the commands' --max-memory (default: 4/5 of the machine's)")
         ->check(CLI::NonNegativeNumber);
     serve->add_option("--max-body", o->max_body_kib, "KiB a request body may have (default 16384, at most 524288: SQLite stores up to 1e9 bytes a row)")->check(CLI::Range(1, 1 << 19));
-    serve->add_option("--threads", o->threads, "requests served at once (default 8)")->check(CLI::Range(1, 256));
+    serve->add_option("--threads", o->threads, "connections served at once (default 32): an open connection holds one, for at most 2 s idle between requests and 5 s silent within one")->check(CLI::Range(1, 256));
     return {o, serve};
 }

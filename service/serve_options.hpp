@@ -16,7 +16,7 @@ struct ServeOptions {
     double time_limit = 10;              // seconds one replan may take
     double max_memory_mb = 0;            // megabytes one replan's graphs may take; 0: 4/5 of the machine's
     std::size_t max_body_kib = 16384;    // requests past this are refused (413)
-    std::size_t threads = 8;             // connections served at once
+    std::size_t threads = 32;            // connections served at once (each holds a thread)
 };
 
 struct ServeCommand {

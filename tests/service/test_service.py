@@ -199,6 +199,16 @@ def test_oversized_bodies_and_slow_clients_do_not_stop_the_others(servers):
     assert time.monotonic() - start < 2
     for sock in slow:
         sock.close()
+    # Clients that keep their connections open (each holds a worker while it is open) do not
+    # lock out the next one: 20 kept-alive connections, then another client, answered at once.
+    kept = [s.client() for _ in range(20)]
+    for k in kept:
+        assert k.health()["status"] == "ok"
+    start = time.monotonic()
+    assert s.client().health()["status"] == "ok"
+    assert time.monotonic() - start < 1
+    for k in kept:
+        k.close()
 
 
 def test_tokens(servers, tmp_path):
