@@ -15,8 +15,6 @@ namespace {
 
 using io::json;
 
-using io::json;
-
 PartSet parts_of(const io::Reader& in, const json& j, const std::string& at, const Model& model) {
     in.require_array(j, at);
     PartSet out;
