@@ -30,58 +30,61 @@
 // and each node's hyperarcs are added once, by its claimer. All terms are non-negative, so a
 // 128-bit count overflows (and the pass is redone with GMP) exactly when a final count does
 // not fit, whatever the order.
+//
+// Why two threads go twice as fast (docs/PERFORMANCE.md, "Threads"): they rarely count the same
+// node (a helper re-splits only the few nodes it waits on), so what they lose is what they
+// share. Nothing a thread writes per task or per node lies on a cache line the other reads: a
+// lookup of a node already there takes no lock and writes nothing shared (the locks, taken
+// only to insert, were a third of the time on two threads), the records of the nodes a thread
+// claims are in memory of its own, its tallies are its own, and its task buffers hold a
+// reference to each child's record, not copies of its fields.
 
 namespace aoplan::detail {
 namespace {
 
 enum : std::uint8_t { unclaimed = 0, claimed = 1, finished = 2 };
 
-// Where a node's state and counts live. The counts are written by the claimer before it
-// stores `finished` (release) and read by others after they load it (acquire).
-// `link` and `distance`, for the diagnosis of a node without a tree (GraphCounts::dead_ends):
-// its child without a tree nearest a dead end (none: the empty set) and the tasks to that end.
-template <class Set, class Number>
-struct Slot {
-    std::atomic<std::uint8_t>* state = nullptr;
-    Number* trees = nullptr;
-    Number* sequences = nullptr;
-    Set* link = nullptr;
-    std::uint32_t* distance = nullptr;
-};
+// What a node table gives the pass, by a `Ref` (Nodes::Ref) that acquire() returns: the node's
+// state, its counts (written by the claimer before it stores `finished`, release, and read by
+// others after they load it, acquire) and, for the diagnosis of a node without a tree
+// (GraphCounts::dead_ends), its child without a tree nearest a dead end (none: the empty set)
+// and the tasks to that end.
 
-// Products of up to 20 parts: a slot for every subset, claimed by a compare-and-swap. The
-// counts are arrays that are not initialised (pages the pass never touches cost nothing).
+// Products of up to 20 parts: a slot for every subset, claimed by a compare-and-swap; a node is
+// its own Ref. The counts are arrays that are not initialised (pages the pass never touches
+// cost nothing); a node's trees and sequences are side by side, one cache line.
 template <class Number>
 class DenseNodes {
-    using Slot = detail::Slot<Word, Number>;
-
 public:
+    using Ref = Word;
+    struct Local {};  // a worker's own part of the table: none
     static constexpr bool hashed = false;
     explicit DenseNodes(std::size_t parts)
         : states_(new std::atomic<std::uint8_t>[std::size_t{1} << parts]),
-          trees_(new Number[std::size_t{1} << parts]),
-          sequences_(new Number[std::size_t{1} << parts]),
+          counts_(new Counts[std::size_t{1} << parts]),
           links_(new Word[std::size_t{1} << parts]),
           distances_(new std::uint32_t[std::size_t{1} << parts]) {}
-    std::pair<Slot, bool> acquire(Word w) {
+    std::pair<Ref, bool> acquire(Word w, std::uint64_t /*hash*/, Local& /*local*/) {
         std::atomic<std::uint8_t>& state = states_[w];
-        const Slot slot{&state, &trees_[w], &sequences_[w], &links_[w], &distances_[w]};
         std::uint8_t expected = unclaimed;
-        if (state.load(std::memory_order_acquire) != unclaimed ||
-            !state.compare_exchange_strong(expected, claimed, std::memory_order_acq_rel))
-            return {slot, false};
-        nodes_.fetch_add(1, std::memory_order_relaxed);
-        return {slot, true};
+        return {w, state.load(std::memory_order_acquire) == unclaimed &&
+                       state.compare_exchange_strong(expected, claimed, std::memory_order_acq_rel)};
     }
-    [[nodiscard]] std::size_t nodes() const { return nodes_.load(std::memory_order_relaxed); }
+    std::atomic<std::uint8_t>& state(Ref r) const { return states_[r]; }
+    Number& trees(Ref r) const { return counts_[r].trees; }
+    Number& sequences(Ref r) const { return counts_[r].sequences; }
+    Word& link(Ref r) const { return links_[r]; }
+    std::uint32_t& distance(Ref r) const { return distances_[r]; }
 
 private:
+    struct Counts {
+        Number trees;
+        Number sequences;
+    };
     std::unique_ptr<std::atomic<std::uint8_t>[]> states_;
-    std::unique_ptr<Number[]> trees_;
-    std::unique_ptr<Number[]> sequences_;
+    std::unique_ptr<Counts[]> counts_;
     std::unique_ptr<Word[]> links_;
     std::unique_ptr<std::uint32_t[]> distances_;
-    std::atomic<std::size_t> nodes_{0};
 };
 
 inline std::uint64_t mixed(std::uint64_t x) {  // splitmix64's finaliser: every bit matters
@@ -95,68 +98,117 @@ inline std::uint64_t hash_of(Word w) { return mixed(w); }
 inline std::uint64_t hash_of(const Bits4& b) { return mixed(BitsHash<4>{}(b)); }
 inline std::uint64_t hash_of(const PartSet& s) { return mixed(std::hash<PartSet>{}(s)); }
 
-// Larger products: the nodes spread over shards by hash, each shard an open-addressing index
-// under its own lock and a deque of records (a deque never moves what it holds). An index
-// entry holds the key and its record's address, so a lookup touches one entry and one record.
+// A line of its own for what one thread writes often and others read (a shard's lock, a
+// worker): 128 bytes, since some processors fetch lines in pairs.
+inline constexpr std::size_t line = 128;
+
+// Larger products: the nodes spread over shards by hash, each an open-addressing index of
+// (hash, record) entries. A lookup takes no lock: it reads the shard's current index (an index
+// outgrown stays valid, and is kept to the end, for lookups already in it) and compares the
+// hash and then the record's key, which is written before the entry is published. Only an
+// insertion locks the shard, looks again and adds the record, which the inserting thread —
+// the node's claimer — takes from its own memory (Local), so a record's cache lines are only
+// ever written by one thread.
 template <class Set, class Number>
 class ShardedNodes {
-    using Slot = detail::Slot<Set, Number>;
+    struct Record {
+        std::atomic<std::uint8_t> state{claimed};
+        std::uint32_t distance = 0;
+        Set key{};
+        Set link{};
+        Number trees{};
+        Number sequences{};
+    };
 
 public:
-    ShardedNodes() : shards_(new Shard[shard_count]) {}
+    using Ref = Record*;
     static constexpr bool hashed = true;  // a worker may remember what it looked up
-    std::pair<Slot, bool> acquire(const Set& s) { return acquire(s, hash_of(s)); }
-    std::pair<Slot, bool> acquire(const Set& s, std::uint64_t h) {
+    // The records of the nodes one worker claimed, in blocks that never move.
+    class Local {
+    public:
+        Record* make(const Set& key) {
+            if (blocks_.empty() || used_ == block_size) {
+                blocks_.push_back(std::make_unique<Record[]>(block_size));
+                used_ = 0;
+            }
+            Record* r = &blocks_.back()[used_++];
+            r->key = key;
+            return r;
+        }
+
+    private:
+        static constexpr std::size_t block_size = 1024;
+        std::vector<std::unique_ptr<Record[]>> blocks_;
+        std::size_t used_ = 0;
+    };
+
+    ShardedNodes() : shards_(new Shard[shard_count]) {}
+    std::pair<Ref, bool> acquire(const Set& s, std::uint64_t h, Local& local) {
         Shard& shard = shards_[h >> (64 - shard_bits)];
+        if (Record* r = find(*shard.index.load(std::memory_order_acquire), s, h).second) return {r, false};
         const std::lock_guard lock(shard.mutex);
-        if (2 * (shard.used + 1) > shard.entries.size()) grow(shard);
-        Entry& e = shard.entries[place(shard, s, h)];
-        if (e.record) return {slot(*e.record), false};
-        Record& r = shard.records.emplace_back();
-        r.state.store(claimed, std::memory_order_relaxed);  // published by the lock
-        e.key = s;
-        e.record = &r;
+        Index* index = shard.index.load(std::memory_order_relaxed);
+        if (2 * (shard.used + 1) > index->size) index = grow(shard);
+        const auto [at, found] = find(*index, s, h);
+        if (found) return {found, false};  // inserted since the look without the lock
+        Record* r = local.make(s);
+        at->hash.store(h, std::memory_order_relaxed);
+        at->record.store(r, std::memory_order_release);
         ++shard.used;
-        nodes_.fetch_add(1, std::memory_order_relaxed);
-        return {slot(r), true};
+        return {r, true};
     }
-    [[nodiscard]] std::size_t nodes() const { return nodes_.load(std::memory_order_relaxed); }
+    static std::atomic<std::uint8_t>& state(Ref r) { return r->state; }
+    static Number& trees(Ref r) { return r->trees; }
+    static Number& sequences(Ref r) { return r->sequences; }
+    static Set& link(Ref r) { return r->link; }
+    static std::uint32_t& distance(Ref r) { return r->distance; }
 
 private:
     static constexpr unsigned shard_bits = 6;
     static constexpr std::size_t shard_count = std::size_t{1} << shard_bits;
-    struct Record {
-        std::atomic<std::uint8_t> state{unclaimed};
-        Number trees{};
-        Number sequences{};
-        Set link{};
-        std::uint32_t distance = 0;
-    };
     struct Entry {
-        Set key{};
-        Record* record = nullptr;  // none: the entry is free
+        std::atomic<std::uint64_t> hash{0};
+        std::atomic<Record*> record{nullptr};  // none: the entry is free
     };
-    struct Shard {
-        std::mutex mutex;
-        std::vector<Entry> entries = std::vector<Entry>(16);
-        std::size_t used = 0;
-        std::deque<Record> records;
+    struct Index {
+        explicit Index(std::size_t n) : size(n), entries(new Entry[n]) {}
+        std::size_t size;  // a power of two
+        std::unique_ptr<Entry[]> entries;
     };
-    static Slot slot(Record& r) { return {&r.state, &r.trees, &r.sequences, &r.link, &r.distance}; }
-    static std::size_t place(const Shard& shard, const Set& s, std::uint64_t h) {
-        const std::size_t mask = shard.entries.size() - 1;
-        std::size_t i = static_cast<std::size_t>(h) & mask;
-        while (shard.entries[i].record && !(shard.entries[i].key == s)) i = (i + 1) & mask;
-        return i;
+    // The index, which every lookup reads, on a line apart from the lock, which every insertion
+    // writes.
+    struct alignas(line) Shard {
+        std::atomic<Index*> index{nullptr};
+        alignas(line) std::mutex mutex;
+        std::size_t used = 0;                        // under the lock
+        std::vector<std::unique_ptr<Index>> indexes;  // the current one last; under the lock
+        Shard() { index.store(indexes.emplace_back(std::make_unique<Index>(16)).get(), std::memory_order_relaxed); }
+    };
+    // The entry holding s, or the free entry where it would go (and no record).
+    static std::pair<Entry*, Record*> find(const Index& index, const Set& s, std::uint64_t h) {
+        const std::size_t mask = index.size - 1;
+        for (std::size_t i = static_cast<std::size_t>(h) & mask;; i = (i + 1) & mask) {
+            Entry& e = index.entries[i];
+            Record* r = e.record.load(std::memory_order_acquire);
+            if (!r) return {&e, nullptr};
+            if (e.hash.load(std::memory_order_relaxed) == h && r->key == s) return {&e, r};
+        }
     }
-    static void grow(Shard& shard) {
-        std::vector<Entry> old(shard.entries.size() * 2);
-        old.swap(shard.entries);
-        for (Entry& e : old)
-            if (e.record) shard.entries[place(shard, e.key, hash_of(e.key))] = std::move(e);
+    static Index* grow(Shard& shard) {
+        const Index& old = *shard.indexes.back();
+        auto bigger = std::make_unique<Index>(old.size * 2);
+        for (std::size_t k = 0; k < old.size; ++k)
+            if (Record* r = old.entries[k].record.load(std::memory_order_relaxed)) {
+                const std::uint64_t h = old.entries[k].hash.load(std::memory_order_relaxed);
+                Entry* at = find(*bigger, r->key, h).first;
+                at->hash.store(h, std::memory_order_relaxed);
+                at->record.store(r, std::memory_order_relaxed);
+            }
+        Index* index = shard.indexes.emplace_back(std::move(bigger)).get();
+        shard.index.store(index, std::memory_order_release);  // its entries with it
+        return index;
     }
     std::unique_ptr<Shard[]> shards_;
-    std::atomic<std::size_t> nodes_{0};
 };
 
 struct Aborted {};  // another thread failed: unwind quietly
@@ -164,7 +216,7 @@ struct Aborted {};  // another thread failed: unwind quietly
 template <class Set, class Nodes, class Numbers>
 class ParallelPass {
     using Number = typename Numbers::Number;
-    using Slot = detail::Slot<Set, Number>;
+    using Ref = typename Nodes::Ref;
 
 public:
     template <class... Args>
@@ -180,23 +232,23 @@ public:
           started_(std::chrono::steady_clock::now()) {}
 
     GraphCounts run(const Set& root) {
-        const Slot slot = nodes_.acquire(root).first;
-        std::vector<std::unique_ptr<Worker>> workers;
-        for (std::size_t t = 0; t < threads_; ++t) workers.push_back(std::make_unique<Worker>(*this, t));
+        root_ = root;
+        for (std::size_t t = 0; t < threads_; ++t) workers_.push_back(std::make_unique<Worker>(*this, t));
+        const Ref r = workers_[0]->claim_root(root);
         {
             std::vector<std::jthread> others;
             try {
                 for (std::size_t t = 1; t < threads_; ++t)
-                    others.emplace_back([&, t] { guarded([&] { workers[t]->help(root, slot); }); });
+                    others.emplace_back([&, t] { guarded([&] { workers_[t]->help(root, r); }); });
             } catch (...) {  // no thread to be had: those started would wait for the root forever
                 abort_.store(true, std::memory_order_relaxed);
                 throw;
             }
-            guarded([&] { workers[0]->compute(root, slot); });
+            guarded([&] { workers_[0]->compute(root, r); });
         }
         if (error_) std::rethrow_exception(error_);
-        GraphCounts out{nodes_.nodes(), hyperarcs_.load(), Numbers::to_count(*slot.trees), Numbers::to_count(*slot.sequences), {}};
-        if (Numbers::zero(*slot.trees)) out.dead_ends = dead_ends(root, slot, workers[0]->tasks_of(root));
+        GraphCounts out{nodes(), hyperarcs(), Numbers::to_count(nodes_.trees(r)), Numbers::to_count(nodes_.sequences(r)), {}};
+        if (Numbers::zero(nodes_.trees(r))) out.dead_ends = dead_ends(root, r, workers_[0]->tasks_of(root));
         return out;
     }
 
@@ -212,36 +264,52 @@ private:
             abort_.store(true, std::memory_order_relaxed);
         }
     }
+    // The workers' tallies: exact once they are done, near enough for progress and limits before.
+    [[nodiscard]] std::size_t nodes() const {
+        std::size_t n = 0;
+        for (const auto& w : workers_) n += w->nodes();
+        return n;
+    }
+    [[nodiscard]] std::size_t hyperarcs() const {
+        std::size_t n = 0;
+        for (const auto& w : workers_) n += w->hyperarcs();
+        return n;
+    }
 
     struct Task {
         Set first, second;
-        Slot a, b;
+        Ref a, b;
     };
 
-    class Worker {
+    class alignas(line) Worker {
     public:
         Worker(ParallelPass& pass, std::size_t id)
             : pass_(pass),
+              nodes_(pass.nodes_),
               id_(id),
               test_(pass.feasibility_, pass.mode_),
               buffers_(pass.feasibility_.part_count() + 1),
               next_progress_(pass.started_ + std::chrono::seconds(1)) {}
 
+        // The whole product, claimed before the threads start; or a node counted already.
+        Ref claim_root(const Set& root) { return acquire(root).first; }
+        Ref look_up(const Set& s) { return acquire(s).first; }
+
         // Counts a node this thread has claimed.
-        void compute(const Set& s, const Slot& slot) {
+        void compute(const Set& s, Ref r) {
             const std::size_t size = count(s);
             if (size == 1) {
-                *slot.link = Set{};
-                *slot.distance = 0;
-                Numbers::one(*slot.trees);
-                Numbers::one(*slot.sequences);
-                slot.state->store(finished, std::memory_order_release);
+                nodes_.link(r) = Set{};
+                nodes_.distance(r) = 0;
+                Numbers::one(nodes_.trees(r));
+                Numbers::one(nodes_.sequences(r));
+                nodes_.state(r).store(finished, std::memory_order_release);
                 return;
             }
             // A buffer per size: the nodes on one thread's path have different sizes.
             std::vector<Task>& tasks = buffers_[size];
             collect(s, tasks);
-            pass_.hyperarcs_.fetch_add(tasks.size(), std::memory_order_relaxed);
+            tally(hyperarcs_, tasks.size());
             for (Task& t : tasks) {
                 t.a = claim(t.first);
                 t.b = claim(t.second);
@@ -254,74 +322,84 @@ private:
             Set nearest{};
             std::uint32_t distance = std::numeric_limits<std::uint32_t>::max();
             for (const Task& t : tasks) {
-                if (Numbers::zero(*t.a.trees) || Numbers::zero(*t.b.trees)) {
-                    for (const auto& [half, at] : {std::pair{&t.first, &t.a}, std::pair{&t.second, &t.b}})
-                        if (Numbers::zero(*at->trees) && *at->distance < distance) {
-                            distance = *at->distance;
+                if (Numbers::zero(nodes_.trees(t.a)) || Numbers::zero(nodes_.trees(t.b))) {
+                    for (const auto& [half, at] : {std::pair{&t.first, t.a}, std::pair{&t.second, t.b}})
+                        if (Numbers::zero(nodes_.trees(at)) && nodes_.distance(at) < distance) {
+                            distance = nodes_.distance(at);
                             nearest = *half;
                         }
                     continue;
                 }
-                Numbers::add_product(trees, *t.a.trees, *t.b.trees);
+                Numbers::add_product(trees, nodes_.trees(t.a), nodes_.trees(t.b));
                 const Number c = pass_.interleavings_(count(t.first) - 1, count(t.second) - 1);
-                Numbers::add_product(sequences, *t.a.sequences, *t.b.sequences, c, scratch_);
+                Numbers::add_product(sequences, nodes_.sequences(t.a), nodes_.sequences(t.b), c, scratch_);
             }
-            *slot.link = Numbers::zero(trees) ? nearest : Set{};
-            *slot.distance = Numbers::zero(trees) && !(nearest == Set{}) ? distance + 1 : 0;
-            *slot.trees = std::move(trees);
-            *slot.sequences = std::move(sequences);
-            slot.state->store(finished, std::memory_order_release);
+            nodes_.link(r) = Numbers::zero(trees) ? nearest : Set{};
+            nodes_.distance(r) = Numbers::zero(trees) && !(nearest == Set{}) ? distance + 1 : 0;
+            nodes_.trees(r) = std::move(trees);
+            nodes_.sequences(r) = std::move(sequences);
+            nodes_.state(r).store(finished, std::memory_order_release);
         }
         const std::vector<Task>& tasks_of(const Set& s) const { return buffers_[count(s)]; }
 
         // Helps with a node another thread has claimed, then waits until it is finished.
-        void help(const Set& s, const Slot& slot) {
-            if (slot.state->load(std::memory_order_acquire) == finished) return;
+        void help(const Set& s, Ref r) {
+            if (nodes_.state(r).load(std::memory_order_acquire) == finished) return;
             std::vector<Task>& tasks = buffers_[count(s)];
             collect(s, tasks);
             // Start where the claimer (which goes in order) will be last.
             const std::size_t n = tasks.size();
             const std::size_t start = n * id_ / pass_.threads_;
+            // As compute: first every child nobody has claimed, then the help of those others count.
+            for (std::size_t k = 0; k < n; ++k) {
+                Task& t = tasks[(start + k) % n];
+                t.a = claim(t.first);
+                t.b = claim(t.second);
+            }
             for (std::size_t k = 0; k < n; ++k) {
                 const Task& t = tasks[(start + k) % n];
-                for (const Set* half : {&t.first, &t.second}) {
-                    const Slot h = claim(*half);
-                    if (h.state->load(std::memory_order_acquire) != finished) help(*half, h);
-                }
+                finish(t.first, t.a);
+                finish(t.second, t.b);
             }
-            for (std::size_t spins = 0; slot.state->load(std::memory_order_acquire) != finished; ++spins) {
+            for (std::size_t spins = 0; nodes_.state(r).load(std::memory_order_acquire) != finished; ++spins) {
                 if ((spins & 0x3FF) == 0) poll();
                 std::this_thread::yield();
             }
         }
+        [[nodiscard]] std::size_t nodes() const { return nodes_claimed_.load(std::memory_order_relaxed); }
+        [[nodiscard]] std::size_t hyperarcs() const { return hyperarcs_.load(std::memory_order_relaxed); }
 
     private:
-        Slot claim(const Set& s) {
-            auto [slot, mine] = acquire(s);
-            if (mine) {
-                if (pass_.settings_.max_nodes != 0 && pass_.nodes_.nodes() > pass_.settings_.max_nodes)
-                    stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", pass_.settings_.max_nodes));
-                compute(s, slot);
-            }
-            return slot;
+        Ref claim(const Set& s) {
+            const auto [r, mine] = acquire(s);
+            if (mine) compute(s, r);
+            return r;
         }
-        // Small nodes are looked up again and again, by both threads: a private direct-mapped
-        // memory of the last lookups saves taking a shard's lock (slots never move).
-        std::pair<Slot, bool> acquire(const Set& s) {
+        // Small nodes are looked up again and again: a private direct-mapped memory of the last
+        // lookups saves a probe of the shared index (records never move).
+        std::pair<Ref, bool> acquire(const Set& s) {
+            const std::uint64_t h = Nodes::hashed ? hash_of(s) : 0;
+            Remembered* m = nullptr;
             if constexpr (Nodes::hashed) {
-                const std::uint64_t h = hash_of(s);
-                Remembered& r = remembered_[static_cast<std::size_t>(h) & (remembered_.size() - 1)];
-                if (r.slot.state && r.key == s) return {r.slot, false};
-                const auto found = pass_.nodes_.acquire(s, h);
-                r.key = s;
-                r.slot = found.first;
-                return found;
-            } else {
-                return pass_.nodes_.acquire(s);
+                m = &remembered_[static_cast<std::size_t>(h) & (remembered_.size() - 1)];
+                if (m->ref && m->key == s) return {m->ref, false};
             }
+            const auto found = nodes_.acquire(s, h, local_);
+            if constexpr (Nodes::hashed) *m = {s, found.first};
+            if (found.second) {
+                tally(nodes_claimed_, 1);
+                const std::size_t most = pass_.settings_.max_nodes;
+                if (most != 0 && pass_.limited_nodes_.fetch_add(1, std::memory_order_relaxed) + 1 > most)
+                    stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", most));
+            }
+            return found;
         }
-        void finish(const Set& s, const Slot& slot) {
-            if (slot.state->load(std::memory_order_acquire) != finished) help(s, slot);
+        // Only this worker writes its tallies: no read-modify-write, others read them now and then.
+        static void tally(std::atomic<std::size_t>& counter, std::size_t n) {
+            counter.store(counter.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
+        }
+        void finish(const Set& s, Ref r) {
+            if (nodes_.state(r).load(std::memory_order_acquire) != finished) help(s, r);
         }
         void collect(const Set& s, std::vector<Task>& tasks) {
             tasks.clear();
@@ -329,7 +407,7 @@ private:
                 if ((++polls_ & 0x3FFF) == 0) poll();
                 if (test_(a, b)) tasks.push_back({a, b, {}, {}});
             };
-            splits(pass_.graph_, pass_.algorithm_, s, emit);
+            splits(pass_.graph_, pass_.algorithm_, s, emit, !(s == pass_.root_));  // below the root, halves of splits
         }
 
         void poll() {
@@ -337,56 +415,60 @@ private:
             const GraphSettings& settings = pass_.settings_;
             if (settings.stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
             if (settings.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
-            if (settings.memory_limit != 0 && pass_.nodes_.nodes() * counted_node_bytes > settings.memory_limit)
+            if (settings.memory_limit != 0 && pass_.nodes() * counted_node_bytes > settings.memory_limit)
                 stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings.memory_limit >> 20));
             if (id_ == 0 && settings.progress) {  // the calling thread: the callback need not be thread-safe
                 const auto now = std::chrono::steady_clock::now();
                 if (now >= next_progress_) {
                     next_progress_ = now + std::chrono::milliseconds(250);
-                    settings.progress({pass_.nodes_.nodes(), pass_.hyperarcs_.load(std::memory_order_relaxed),
-                                       std::chrono::duration<double>(now - pass_.started_).count(), {}});
+                    settings.progress({pass_.nodes(), pass_.hyperarcs(), std::chrono::duration<double>(now - pass_.started_).count(), {}});
                 }
             }
         }
         [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pass_.started_).count();
-            std::size_t nodes = pass_.nodes_.nodes();
+            std::size_t nodes = pass_.nodes();
             if (kind == LimitExceeded::Kind::nodes) nodes = pass_.settings_.max_nodes;  // the one past it is not built
-            const std::size_t arcs = pass_.hyperarcs_.load(std::memory_order_relaxed);
+            const std::size_t arcs = pass_.hyperarcs();
             throw LimitExceeded(kind, fmt::format("{} after {} nodes and {} hyperarcs in {:.1f} s", why, nodes, arcs, seconds),
                                 nodes, arcs, seconds);
         }
 
         struct Remembered {
             Set key{};
-            Slot slot;  // no state: empty
+            Ref ref{};  // none: empty
         };
         ParallelPass& pass_;
+        Nodes& nodes_;
         std::size_t id_;
-        std::vector<Remembered> remembered_ = std::vector<Remembered>(Nodes::hashed ? std::size_t{1} << 14 : 1);
+        typename Nodes::Local local_;
+        std::vector<Remembered> remembered_ = std::vector<Remembered>(Nodes::hashed ? std::size_t{1} << 14 : 0);
         TaskTest<Set> test_;
         std::vector<std::vector<Task>> buffers_;  // [size of the node]; sized once
         Number scratch_{};
         std::size_t polls_ = 0;
         std::chrono::steady_clock::time_point next_progress_;
+        std::atomic<std::size_t> nodes_claimed_{0};
+        std::atomic<std::size_t> hyperarcs_{0};
     };
 
     // As the one-thread pass: one dead end along each task of the root (the calling thread
     // counted the root, so its buffer holds the root's tasks), nearest first.
-    std::vector<PartSet> dead_ends(const Set& root, const Slot& root_slot, const std::vector<Task>& root_tasks) {
-        auto end_of = [&](Set s) {
-            for (Slot at = nodes_.acquire(s).first; !(*at.link == Set{}); at = nodes_.acquire(s).first) s = *at.link;
+    std::vector<PartSet> dead_ends(const Set& root, Ref root_ref, const std::vector<Task>& root_tasks) {
+        auto end_of = [&](Set s, Ref at) {
+            for (; !(nodes_.link(at) == Set{}); at = workers_[0]->look_up(s)) s = nodes_.link(at);
             return s;
         };
         std::vector<Set> ends;
-        if (*root_slot.link == Set{}) {
+        if (nodes_.link(root_ref) == Set{}) {
             ends.push_back(root);
         } else {
             std::vector<std::pair<std::uint32_t, Set>> found;  // (distance, dead end)
             for (const Task& t : root_tasks) {
-                const bool a = Numbers::zero(*t.a.trees), b = Numbers::zero(*t.b.trees);
-                const bool via_b = !a || (b && *t.b.distance < *t.a.distance);
-                found.emplace_back(via_b ? *t.b.distance : *t.a.distance, end_of(via_b ? t.second : t.first));
+                const bool a = Numbers::zero(nodes_.trees(t.a)), b = Numbers::zero(nodes_.trees(t.b));
+                const bool via_b = !a || (b && nodes_.distance(t.b) < nodes_.distance(t.a));
+                const Ref via = via_b ? t.b : t.a;
+                found.emplace_back(nodes_.distance(via), end_of(via_b ? t.second : t.first, via));
             }
             std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
             for (const auto& f : found)
@@ -407,10 +489,12 @@ private:
     const SplitGraph<Set>& graph_;
     Algorithm algorithm_;
     std::size_t threads_;
+    Set root_{};
     Nodes nodes_;
     Interleavings<Numbers> interleavings_;
     std::chrono::steady_clock::time_point started_;
-    std::atomic<std::size_t> hyperarcs_{0};
+    std::vector<std::unique_ptr<Worker>> workers_;
+    std::atomic<std::size_t> limited_nodes_{0};  // with a node limit: every node claimed, exactly
     std::atomic<bool> abort_{false};
     std::mutex error_mutex_;
     std::exception_ptr error_;
