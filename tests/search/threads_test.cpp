@@ -9,9 +9,11 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "aoplan/errors.hpp"
@@ -185,6 +187,70 @@ TEST(Threads, ClosedFormsOnEveryNodeTable) {
             EXPECT_EQ(c.sequences, factorial(n - 1));
         }
     }
+}
+
+// A narrow random product of n parts (each part touches one of the two before it, and a few
+// parts two or three further on) with random blocking along pairs of axes: few enough
+// connected sets to count in milliseconds past 20 parts, and often no plan.
+std::string narrow_product(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<std::pair<std::size_t, std::size_t>> contacts;
+    for (std::size_t i = 1; i < n; ++i) contacts.emplace_back(i - 1 - rng() % std::min<std::size_t>(i, 2), i);
+    for (std::size_t k = 0; k < n / 6; ++k) {
+        const std::size_t a = rng() % (n - 3);
+        contacts.emplace_back(a, a + 2 + rng() % 2);
+    }
+    std::sort(contacts.begin(), contacts.end());
+    contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
+    static const char* axes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    std::string blocking;
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+        const std::size_t a = rng() % n, b = rng() % n, d = rng() % 6, d2 = (d + 1 + rng() % 5) % 6;
+        if (a != b)
+            blocking += fmt::format(R"({}{{"part": "p{}", "by": "p{}", "directions": ["{}", "{}"]}})", blocking.empty() ? "" : ", ", a,
+                                    b, axes[d], axes[d2]);
+    }
+    return testing::contact_product(n, contacts, ", \"blocking\": [" + blocking + "]");
+}
+
+// Past 20 parts the nodes are in sharded hash tables that threads look up without a lock while
+// others insert and outgrow them: products of 21 to 40 parts with up to 138,000 nodes, some
+// without a plan, against the one-thread pass (graph_counter.cpp, which shares no node table
+// with the parallel one) on 2 to 4 threads, dead ends and all.
+TEST(Threads, ShardedTablesAgreeWithTheOneThreadPass) {
+    std::vector<std::string> texts;
+    std::vector<std::pair<std::size_t, std::size_t>> ladder;  // 2 x 12 parts: 137,876 nodes
+    for (std::size_t c = 0; c < 12; ++c) {
+        if (c + 1 < 12) {
+            ladder.emplace_back(c, c + 1);
+            ladder.emplace_back(12 + c, 12 + c + 1);
+        }
+        ladder.emplace_back(c, 12 + c);
+    }
+    texts.push_back(testing::contact_product(24, ladder));
+    for (std::uint64_t seed = 0; seed < testing::scaled(20); ++seed) texts.push_back(narrow_product(21 + seed % 20, seed));
+    std::size_t large = 0, without_plan = 0;
+    for (const std::string& text : texts) {
+        Loaded p(text);
+        for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+            SCOPED_TRACE(::testing::Message() << to_string(mode) << "\n" << text);
+            const GraphCounts one = counted(p.feasibility, mode, 1);
+            large += one.nodes > 5000 ? 1 : 0;
+            without_plan += one.trees == 0 ? 1 : 0;
+            for (std::size_t threads : {2, 3, 4}) {
+                SCOPED_TRACE(threads);
+                const GraphCounts c = counted(p.feasibility, mode, threads);
+                EXPECT_EQ(c.nodes, one.nodes);
+                EXPECT_EQ(c.hyperarcs, one.hyperarcs);
+                EXPECT_EQ(c.trees, one.trees);
+                EXPECT_EQ(c.sequences, one.sequences);
+                EXPECT_EQ(c.dead_ends, one.dead_ends);
+            }
+            if (::testing::Test::HasFailure()) return;
+        }
+    }
+    EXPECT_GT(large, texts.size() / 4);  // threads meet in the tables
+    EXPECT_GT(without_plan, 0u);
 }
 
 TEST(Threads, LimitsStopAParallelCount) {
