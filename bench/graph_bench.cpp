@@ -518,7 +518,7 @@ void register_all() {
     for (std::size_t n : {12, 14, 16})
         benchmark::RegisterBenchmark(fmt::format("Bound/complete{}", n).c_str(), bound, n)->Unit(benchmark::kMillisecond)->UseRealTime();
     add_threaded("grid5x5", grid(5, 5));
-    add_threaded("random60", random_sparse(60, 60));
+    for (std::size_t n : {40, 50, 60}) add_threaded(fmt::format("random{}", n), random_sparse(n, n));
     add_threaded("chain200", chain(200));
     struct Product {
         std::string name;
