@@ -102,6 +102,21 @@ inline std::uint64_t hash_of(const PartSet& s) { return mixed(std::hash<PartSet>
 // worker): 128 bytes, since some processors fetch lines in pairs.
 inline constexpr std::size_t line = 128;
 
+// The lock of an insertion (or of an index outgrown, rarer): held for a few dozen instructions,
+// so a thread that finds it taken spins on it rather than sleeping and being woken by the kernel.
+class SpinLock {
+public:
+    void lock() {
+        while (taken_.exchange(true, std::memory_order_acquire))
+            for (std::size_t spins = 1; taken_.load(std::memory_order_relaxed); ++spins)
+                if (spins % 64 == 0) std::this_thread::yield();
+    }
+    void unlock() { taken_.store(false, std::memory_order_release); }
+
+private:
+    std::atomic<bool> taken_{false};
+};
+
 // Larger products: the nodes spread over shards by hash, each an open-addressing index of
 // (hash, record) entries. A lookup takes no lock: it reads the shard's current index (an index
 // outgrown stays valid, and is kept to the end, for lookups already in it) and compares the
@@ -146,7 +161,7 @@ public:
     std::pair<Ref, bool> acquire(const Set& s, std::uint64_t h, Local& local) {
         Shard& shard = shards_[h >> (64 - shard_bits)];
         if (Record* r = find(*shard.index.load(std::memory_order_acquire), s, h).second) return {r, false};
-        const std::lock_guard lock(shard.mutex);
+        const std::lock_guard lock(shard.lock);
         Index* index = shard.index.load(std::memory_order_relaxed);
         if (2 * (shard.used + 1) > index->size) index = grow(shard);
         const auto [at, found] = find(*index, s, h);
@@ -179,7 +194,7 @@ private:
     // writes.
     struct alignas(line) Shard {
         std::atomic<Index*> index{nullptr};
-        alignas(line) std::mutex mutex;
+        alignas(line) SpinLock lock;
         std::size_t used = 0;                        // under the lock
         std::vector<std::unique_ptr<Index>> indexes;  // the current one last; under the lock
         Shard() { index.store(indexes.emplace_back(std::make_unique<Index>(16)).get(), std::memory_order_relaxed); }
