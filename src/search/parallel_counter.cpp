@@ -31,13 +31,15 @@
 // 128-bit count overflows (and the pass is redone with GMP) exactly when a final count does
 // not fit, whatever the order.
 //
-// Why two threads go twice as fast (docs/PERFORMANCE.md, "Threads"): they rarely count the same
-// node (a helper re-splits only the few nodes it waits on), so what they lose is what they
-// share. Nothing a thread writes per task or per node lies on a cache line the other reads: a
-// lookup of a node already there takes no lock and writes nothing shared (the locks, taken
-// only to insert, were a third of the time on two threads), the records of the nodes a thread
-// claims are in memory of its own, its tallies are its own, and its task buffers hold a
-// reference to each child's record, not copies of its fields.
+// What two threads lose is what they share, not work done twice: a helper re-splits only the
+// few nodes it waits on (measured before helpers claimed before helping: 0.3 % of the
+// hyperarcs of grid 5x5 split again, a fifth of complete16's). So
+// nothing a thread writes per task or per node lies on a cache line the other reads
+// (docs/PERFORMANCE.md, "Threads"): a lookup of a node already there takes no lock and writes
+// nothing shared (the shard locks were a quarter of the time on grid 5x5 when every lookup took
+// one), the records of the nodes a thread claims are in memory of its own, its tallies are its
+// own, and its task buffers hold a reference to each child's record (they held copies of five
+// pointers, 96 bytes a task, which two threads streaming through at once paid for in complete16).
 
 namespace aoplan::detail {
 namespace {
