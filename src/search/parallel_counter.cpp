@@ -3,7 +3,6 @@
 #include <atomic>
 #include <chrono>
 #include <algorithm>
-#include <deque>
 #include <limits>
 #include <exception>
 #include <memory>
