@@ -9,11 +9,11 @@ namespace aoplan {
 
 AndOrGraph::AndOrGraph(const Feasibility& feasibility, Mode mode, std::optional<Pieces> pieces,
                        std::optional<PartSet> root)
-    : feasibility_(feasibility),
+    : feasibility_(&feasibility),
       mode_(mode),
       pieces_(pieces ? std::move(*pieces) : Pieces::singletons(feasibility.part_count())),
-      splitter_(feasibility_, pieces_, feasibility.graph_settings().generator),
-      settings_(feasibility.graph_settings()),
+      splitter_(std::in_place, feasibility, pieces_, feasibility.graph_settings().generator),
+      settings_(&feasibility.graph_settings()),
       started_(std::chrono::steady_clock::now()),
       next_progress_(started_ + std::chrono::seconds(1)) {
     intern(root ? *root : PartSet::first(feasibility.part_count()));
@@ -61,8 +61,8 @@ NodeId AndOrGraph::intern(const PartSet& s) {
     if (index_[k] != free_slot) return index_[k];
     if (nodes_.size() >= std::numeric_limits<NodeId>::max())
         stop(LimitExceeded::Kind::memory, "the graph has more nodes than a 32-bit node id can name");
-    if (settings_.max_nodes != 0 && nodes_.size() >= settings_.max_nodes)
-        stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_.max_nodes));
+    if (settings_->max_nodes != 0 && nodes_.size() >= settings_->max_nodes)
+        stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_->max_nodes));
     const auto n = static_cast<NodeId>(nodes_.size());
     nodes_.push_back({s, false, {}});
     index_[k] = n;
@@ -71,16 +71,16 @@ NodeId AndOrGraph::intern(const PartSet& s) {
 }
 
 void AndOrGraph::poll() {
-    if (settings_.stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
-    if (settings_.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
-    if (settings_.memory_limit != 0 &&
-        nodes_.size() * graph_node_bytes + arcs_.size() * graph_hyperarc_bytes > settings_.memory_limit)
-        stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings_.memory_limit >> 20));
-    if (settings_.progress) {
+    if (settings_->stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
+    if (settings_->stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
+    if (settings_->memory_limit != 0 &&
+        nodes_.size() * graph_node_bytes + arcs_.size() * graph_hyperarc_bytes > settings_->memory_limit)
+        stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings_->memory_limit >> 20));
+    if (settings_->progress) {
         const auto now = std::chrono::steady_clock::now();
         if (now >= next_progress_) {
             next_progress_ = now + std::chrono::milliseconds(250);
-            settings_.progress({nodes_.size(), arcs_.size(), std::chrono::duration<double>(now - started_).count(), {}});
+            settings_->progress({nodes_.size(), arcs_.size(), std::chrono::duration<double>(now - started_).count(), {}});
         }
     }
 }
@@ -91,7 +91,7 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
     const PartSet s = nodes_[n].parts;  // copy: interning children may move the node table
     const std::size_t begin = arcs_.size();
     try {
-        splitter_.for_each_task(s, mode_, [&](const PartSet& first, const PartSet& second) {
+        splitter_->for_each_task(s, mode_, [&](const PartSet& first, const PartSet& second) {
             if ((++polls_ & 0xFFFF) == 0) poll();
             const NodeId a = intern(first);
             const NodeId b = intern(second);
@@ -104,6 +104,32 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
     nodes_[n].expanded = true;
     nodes_[n].arcs = {begin, arcs_.size()};
     return nodes_[n].arcs;
+}
+
+void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out) {
+    if (now.part_count() != feasibility_->part_count())
+        throw std::invalid_argument("AndOrGraph::narrow: the feasibility is of another product");
+    // Each expanded node's hyperarcs lie together, nodes one after another: one pass moves the
+    // kept ones down and gives each node its new range.
+    for (Node& node : nodes_)
+        if (node.expanded) node.arcs = {0, 0};
+    std::size_t kept = 0;
+    NodeId parent = free_slot;
+    for (std::size_t k = 0; k < arcs_.size(); ++k) {
+        const Hyperarc h = arcs_[k];
+        if (h.parent != parent) {
+            parent = h.parent;
+            nodes_[parent].arcs = {kept, kept};
+        }
+        if (ruled_out(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
+        arcs_[kept++] = h;
+        nodes_[parent].arcs.end = kept;
+    }
+    arcs_.resize(kept);
+    feasibility_ = &now;
+    settings_ = &now.graph_settings();
+    const SplitGenerator generator = splitter_->generator();
+    splitter_.emplace(now, pieces_, generator);
 }
 
 void AndOrGraph::expand_all() {

@@ -181,8 +181,8 @@ json to_json(const Model& model, const RepairState& state) {
     doc["lost_tools"] = state.lost_tools;
     if (state.resources) doc["resources"] = to_json(*state.resources);
     json failed = json::array();
-    for (const FailedTask& t : state.failed)
-        failed.push_back({{"split", {model.ids(t.first), model.ids(t.second)}}, {"mode", to_string(t.mode)}});
+    for (const FailedTask& t : state.failed)  // json::array: two lists of two ids would read as an object
+        failed.push_back({{"split", json::array({model.ids(t.first), model.ids(t.second)})}, {"mode", to_string(t.mode)}});
     doc["failed"] = failed;
     return doc;
 }

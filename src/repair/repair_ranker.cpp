@@ -66,7 +66,7 @@ double RepairRanker::disassembly_bound(const PartSet& s) const {
     const RepairRequest& request = repair_.request();
     const PartSet faulty = s & request.faulty;
     if (request.use_modules || (combine_ == Combine::max && faulty.size() != 1)) return task;
-    const std::size_t tips = faulty.size() + repair_.feasibility().components(s - faulty);
+    const std::size_t tips = faulty.size() + repair_.healthy_components(s);
     return task * static_cast<double>(std::max<std::size_t>(tips, 2) - 1);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -47,6 +48,29 @@ std::string trimmed(std::string s) {
     return s;
 }
 
+// The tasks in `mode` of `before` that are none under `now`, for a graph built on `before` to
+// become that of `now` (AndOrGraph::narrow). `now` is `before` after events, which change
+// feasibility only thus (DESIGN §3): an attachment seized stops its disassembly tasks, a tool
+// lost stops the tasks of the attachments needing it (rule 5), and a failed task is
+// forbidden; the connection graph, the blocking, the stability and the costs stay. So a task
+// of `before` is none under `now` when it crosses an attachment that stops under `now` and did
+// not under `before`, is one of the `failed` now, or has an annotation (whose requirement may
+// no longer fit: judged again).
+AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now, Mode mode, std::vector<FailedTask> failed) {
+    std::vector<PartSet> stopped;
+    for (std::size_t k = 0; k < now.attachment_parts().size(); ++k)
+        if (now.attachment_stops(k, mode) && !before.attachment_stops(k, mode)) stopped.push_back(now.attachment_parts()[k]);
+    failed.erase(std::remove_if(failed.begin(), failed.end(), [&](const FailedTask& t) { return t.mode != mode; }), failed.end());
+    const bool annotated = !now.model().tasks.empty();
+    return [&now, mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const PartSet& a, const PartSet& b) {
+        for (const PartSet& parts : stopped)
+            if (parts.intersects(a) && parts.intersects(b)) return true;
+        for (const FailedTask& t : failed)
+            if ((t.first == a && t.second == b) || (t.first == b && t.second == a)) return true;
+        return annotated && now.annotation(a, b) != nullptr && !now.is_task(a, b, mode);
+    };
+}
+
 
 }  // namespace
 
@@ -63,7 +87,7 @@ RepairSession::RepairSession(std::shared_ptr<const Model> model, RepairSetup set
     state_.faulty = setup_.faulty;
     state_.resources = setup_.resources;
     compiled_ = compile(state_);
-    outcome_ = replan(*compiled_, state_);
+    outcome_ = replan(*compiled_, disassembly_, state_);
 }
 
 RepairSession::~RepairSession() = default;
@@ -74,7 +98,7 @@ std::unique_ptr<RepairSession::Compiled> RepairSession::compile(const RepairStat
     return c;
 }
 
-RepairOutcome RepairSession::replan(Compiled& c, const RepairState& state) const {
+RepairOutcome RepairSession::replan(Compiled& c, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state) const {
     const Deadline deadline = limits_.time_limit > 0 ? Deadline(std::chrono::duration<double>(limits_.time_limit)) : Deadline();
     GraphSettings settings = c.feasibility.graph_settings();
     settings.stop = TerminationCondition(deadline, limits_.stop);
@@ -84,7 +108,9 @@ RepairOutcome RepairSession::replan(Compiled& c, const RepairState& state) const
     try {
         // The ranking and the reason of `replan --best` (repair/plan_ranking.hpp); a ranking
         // cut short by the time limit throws, and says so below.
-        ReplacePart repair(c.feasibility, request_from(state, {}, setup_.use_modules));
+        const RepairRequest request = request_from(state, {}, setup_.use_modules);
+        if (!kept || !kept->serves(c.feasibility, request)) kept = std::make_shared<RepairDisassembly>(c.feasibility, request);
+        ReplacePart repair(c.feasibility, request, kept);
         RepairPlanRanking ranking = rank_repair_plans(repair, c.costs, setup_.criterion, 1, deadline, limits_.time_limit);
         out.proven_optimal = ranking.proven_optimal;
         if (!ranking.plans.empty())
@@ -222,9 +248,26 @@ void RepairSession::apply(const RepairEvent& event) {
         }
         next_state.bench = pieces;
     }
-    if (event.replacements_done) next_state.replaced = true;
-    if (event.failed) next_state.failed.push_back({event.failed->moving, event.failed->fixed, event.failed->mode});
+    if (event.replacements_done) {
+        next_state.replaced = true;
+        // A piece rebuilt from spares comes in as its single parts, which the reassembly joins.
+        bool rebuilt = false;
+        for (const Replacement& r : outcome_.best->plan.replacements) {
+            if (r.kind != ReplacementKind::rebuilt_from_spares) continue;
+            auto it = std::find(pieces.begin(), pieces.end(), r.piece);
+            it = pieces.erase(it);
+            r.piece.for_each([&](PartIndex p) { it = pieces.insert(it, PartSet::single(p)) + 1; });
+            rebuilt = true;
+        }
+        if (rebuilt) next_state.bench = pieces;
+    }
+    // A failure, a seizure or a lost tool rules tasks out: the model is compiled again for
+    // the new state, and the disassembly graph kept so far narrowed to it, not built again.
     bool recompile = false;
+    if (event.failed) {
+        next_state.failed.push_back({event.failed->moving, event.failed->fixed, event.failed->mode});
+        recompile = true;
+    }
     for (std::size_t k : event.seized)
         if (std::find(next_state.seized.begin(), next_state.seized.end(), k) == next_state.seized.end()) {
             next_state.seized.push_back(k);
@@ -238,10 +281,14 @@ void RepairSession::apply(const RepairEvent& event) {
     const bool stands = plan_stands(event);
     std::unique_ptr<Compiled> compiled = recompile ? compile(next_state) : nullptr;
     Compiled& c = compiled ? *compiled : *compiled_;
-    const bool forbade_in_place = !compiled && event.failed;
-    if (forbade_in_place) c.feasibility.forbid(event.failed->moving, event.failed->fixed, event.failed->mode);
+    std::shared_ptr<RepairDisassembly> kept = disassembly_;
     RepairOutcome outcome;
     try {
+        if (compiled && kept) {
+            const std::vector<FailedTask> failed(next_state.failed.begin() + static_cast<std::ptrdiff_t>(state_.failed.size()),
+                                                 next_state.failed.end());
+            kept->narrow(c.feasibility, ruled_out(compiled_->feasibility, c.feasibility, kept->graph.mode(), failed));
+        }
         if (stands) {
             outcome = outcome_;
             RepairPlan& plan = outcome.best->plan;
@@ -254,17 +301,18 @@ void RepairSession::apply(const RepairEvent& event) {
             if (event.replacements_done) plan.replacements.clear();
             outcome.best->cost = evaluate(plan, setup_.criterion, c.costs);
         } else {
-            outcome = replan(c, next_state);
+            outcome = replan(c, kept, next_state);
         }
     } catch (...) {
-        // The forbidden task must not outlive the refused event: compiled again from the state
-        // as it was, the session is as before.
-        if (forbade_in_place) compiled_ = compile(state_);
+        // The graph kept may be narrowed to a state the session does not take: built again at
+        // the next replan.
+        if (compiled) disassembly_.reset();
         throw;
     }
     // Nothing below throws: the event is applied whole or not at all.
     state_ = std::move(next_state);
     if (compiled) compiled_ = std::move(compiled);
+    disassembly_ = std::move(kept);
     outcome_ = std::move(outcome);
     replanned_ = !stands;
     ++events_;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <map>
 #include <unordered_map>
@@ -73,24 +74,48 @@ private:
     bool finished_ = false;
 };
 
+RepairDisassembly::RepairDisassembly(const Feasibility& feasibility, const RepairRequest& request)
+    : faulty(request.faulty),
+      extra_spares(request.extra_spares),
+      use_modules(request.use_modules),
+      spared(feasibility.model().spares | request.extra_spares | request.faulty),
+      goals(request.faulty, spared, feasibility.model().spare_modules, request.use_modules, consumables_of(feasibility.model())),
+      graph(feasibility, Mode::disassembly),
+      space(graph, goals) {}
+
+bool RepairDisassembly::serves(const Feasibility& feasibility, const RepairRequest& request) const {
+    return &graph.feasibility() == &feasibility && faulty == request.faulty && extra_spares == request.extra_spares &&
+           use_modules == request.use_modules;
+}
+
+void RepairDisassembly::narrow(const Feasibility& now, const AndOrGraph::RuledOut& ruled_out) {
+    graph.narrow(now, ruled_out);
+    space.graph_narrowed();
+}
+
 ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request)
-    : feasibility_(feasibility),
-      request_(std::move(request)),
-      spared_(feasibility.model().spares | request_.extra_spares | request_.faulty),
-      disassembly_goals_(request_.faulty, spared_, feasibility.model().spare_modules, request_.use_modules,
-                         consumables_of(feasibility.model())),
-      disassembly_graph_(feasibility, Mode::disassembly),
-      disassembly_space_(disassembly_graph_, disassembly_goals_) {
+    : ReplacePart(feasibility, request, std::make_shared<RepairDisassembly>(feasibility, request)) {}
+
+ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request, std::shared_ptr<RepairDisassembly> disassembly)
+    : feasibility_(feasibility), request_(std::move(request)), disassembly_(std::move(disassembly)) {
+    if (!disassembly_ || !disassembly_->serves(feasibility, request_))
+        throw std::invalid_argument("ReplacePart: the disassembly kept is not of this repair");
     if (request_.bench.empty()) request_.bench.push_back(feasibility.model().all_parts());
     if (!request_.replaced)
         for (const PartSet& piece : request_.bench) {
-            const NodeId n = disassembly_graph_.node(piece);
-            if (!disassembly_space_.is_goal(n)) roots_.push_back(n);
+            const NodeId n = disassembly_->graph.node(piece);
+            if (!disassembly_->space.is_goal(n)) roots_.push_back(n);
         }
-    forests_ = std::make_unique<Forests>(disassembly_space_, roots_);
+    forests_ = std::make_unique<Forests>(disassembly_->space, roots_);
 }
 
 ReplacePart::~ReplacePart() = default;
+
+std::size_t ReplacePart::healthy_components(const PartSet& s) {
+    auto [it, added] = disassembly_->healthy_components.try_emplace(s, 0);
+    if (added) it->second = feasibility_.components(s - request_.faulty);
+    return it->second;
+}
 
 std::vector<Consumable> consumables_of(const Model& model) {
     std::vector<Consumable> out;
@@ -114,13 +139,13 @@ Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
     Disassembly d;
     d.roots = roots_;
     for (const SolutionTree& tree : trees) {
-        for (TaskStep& step : task_steps(tree, disassembly_graph_)) {
+        for (TaskStep& step : task_steps(tree, disassembly_->graph)) {
             const PartSet& a = step.details.moving;
             const PartSet& b = step.details.fixed;
             d.removed.push_back(removed_side(a, b));
             d.steps.push_back(std::move(step));
         }
-        for (NodeId tip : tree.tips()) d.pieces.push_back(disassembly_graph_.parts(tip));
+        for (NodeId tip : tree.tips()) d.pieces.push_back(disassembly_->graph.parts(tip));
     }
     complete_bench(d);
     d.trees = std::move(trees);
@@ -130,7 +155,7 @@ Disassembly ReplacePart::disassembly_of(std::vector<SolutionTree> trees) const {
 void ReplacePart::complete_bench(Disassembly& d) const {
     for (const PartSet& piece : request_.bench) {
         const bool taken_apart = std::any_of(roots_.begin(), roots_.end(),
-                                             [&](NodeId r) { return disassembly_graph_.parts(r) == piece; });
+                                             [&](NodeId r) { return disassembly_->graph.parts(r) == piece; });
         if (!taken_apart) d.pieces.push_back(piece);
     }
     if (!request_.replaced)
@@ -145,10 +170,10 @@ std::vector<std::vector<ReplacementKind>> ReplacePart::options(const Disassembly
         std::vector<ReplacementKind> o;
         if (held.size() == 1) {
             // A faulty part always has its spare; a destroyed consumable needs one on hand.
-            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::spare_part);
+            if (held.is_subset_of(disassembly_->spared)) o.push_back(ReplacementKind::spare_part);
         } else {
             if (std::find(modules.begin(), modules.end(), held) != modules.end()) o.push_back(ReplacementKind::spare_module);
-            if (held.is_subset_of(spared_)) o.push_back(ReplacementKind::rebuilt_from_spares);
+            if (held.is_subset_of(disassembly_->spared)) o.push_back(ReplacementKind::rebuilt_from_spares);
         }
         out.push_back(std::move(o));
     }
@@ -294,7 +319,7 @@ std::size_t state_bytes(const DisassemblyState& s) { return 160 + sizeof(NodeId)
 
 RepairCounts ReplacePart::count() {
     RepairCounts out;
-    TreeCounter dis(disassembly_space_);
+    TreeCounter dis(disassembly_->space);
     out.disassembly_trees = 1;
     for (NodeId r : roots_) out.disassembly_trees *= dis.count(r).trees;
     if (out.disassembly_trees == 0) return out;
@@ -328,7 +353,7 @@ RepairCounts ReplacePart::count() {
     // The bench a finished state leaves: its tips and the bench pieces not taken apart.
     auto count_bench = [&](const DisassemblyState& state, const StateCounts& c) {
         Disassembly d;
-        for (std::size_t k = 1; k < state.size(); ++k) d.pieces.push_back(disassembly_graph_.parts(state[k]));
+        for (std::size_t k = 1; k < state.size(); ++k) d.pieces.push_back(disassembly_->graph.parts(state[k]));
         complete_bench(d);
         for (const auto& choice : choices(d)) {
             std::vector<PartSet> pieces = reassembly_pieces(d, choice);
@@ -346,7 +371,7 @@ RepairCounts ReplacePart::count() {
         const auto now = std::chrono::steady_clock::now();
         if (now < next_report) return;
         next_report = now + std::chrono::milliseconds(250);
-        settings.progress({disassembly_graph_.node_count(), disassembly_graph_.hyperarc_count(),
+        settings.progress({disassembly_->graph.node_count(), disassembly_->graph.hyperarc_count(),
                            std::chrono::duration<double>(now - started).count(),
                            fmt::format("counting repair plans: {} of the {} disassembly trees, {} benches, {} states", done.get_str(),
                                        out.disassembly_trees.get_str(), by_pieces.size(), states_seen)});
@@ -423,7 +448,7 @@ RepairCounts ReplacePart::count() {
     Level level;
     {
         std::vector<NodeId> open, either;
-        for (NodeId r : roots_) (disassembly_space_.may_stop(r) ? either : open).push_back(r);
+        for (NodeId r : roots_) (disassembly_->space.may_stop(r) ? either : open).push_back(r);
         place(level, open, {}, either, StateCounts{1, 1}, true);
     }
     std::size_t level_bytes = 0;
@@ -447,17 +472,17 @@ RepairCounts ReplacePart::count() {
                     continue;
                 }
                 for (std::size_t i = 0; i < open; ++i) {
-                    const ArcRange arcs = disassembly_graph_.hyperarcs(state[1 + i]);
+                    const ArcRange arcs = disassembly_->graph.hyperarcs(state[1 + i]);
                     for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
-                        const Hyperarc h = disassembly_graph_.hyperarc(a);
-                        if (!disassembly_space_.solvable(h.first) || !disassembly_space_.solvable(h.second)) continue;
+                        const Hyperarc h = disassembly_->graph.hyperarc(a);
+                        if (!disassembly_->space.solvable(h.first) || !disassembly_->space.solvable(h.second)) continue;
                         // The open nodes without this one, with its halves that are no goals; the tips
                         // with its goal halves; an optional goal either way.
                         std::vector<NodeId> opened, either, tips(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
                         for (std::size_t j = 0; j < open; ++j)
                             if (j != i) opened.push_back(state[1 + j]);
                         for (NodeId half : {h.first, h.second})
-                            (disassembly_space_.is_goal(half) ? tips : disassembly_space_.may_stop(half) ? either : opened).push_back(half);
+                            (disassembly_->space.is_goal(half) ? tips : disassembly_->space.may_stop(half) ? either : opened).push_back(half);
                         next_bytes += place(next, opened, tips, either, c, i == 0);
                     }
                 }
@@ -521,11 +546,11 @@ std::string ReplacePart::why_no_plan() {
     const Model& model = feasibility_.model();
     const std::string parts = model.brief_label(request_.faulty, ", ");
     for (NodeId r : roots_)
-        if (!disassembly_space_.solvable(r))
+        if (!disassembly_->space.solvable(r))
             return fmt::format("no disassembly frees {}{}:\n{}", parts,
                                request_.use_modules ? " (or a spared subassembly holding it)" : "",
-                               explain_no_solution(disassembly_space_, r));
-    Forests forests(disassembly_space_, roots_);
+                               explain_no_solution(disassembly_->space, r));
+    Forests forests(disassembly_->space, roots_);
     auto trees = forests.next();
     if (!trees) return "no disassembly exists\n";
     const Disassembly d = disassembly_of(std::move(*trees));

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -48,8 +49,8 @@ public:
 
     [[nodiscard]] NodeId root() const { return 0; }
     [[nodiscard]] Mode mode() const { return mode_; }
-    [[nodiscard]] const Feasibility& feasibility() const { return feasibility_; }
-    [[nodiscard]] const Model& model() const { return feasibility_.model(); }
+    [[nodiscard]] const Feasibility& feasibility() const { return *feasibility_; }
+    [[nodiscard]] const Model& model() const { return feasibility_->model(); }
     [[nodiscard]] const Pieces& pieces() const { return pieces_; }
 
     [[nodiscard]] const PartSet& parts(NodeId n) const { return nodes_[n].parts; }
@@ -64,7 +65,16 @@ public:
 
     // Every split of the node into two admissible unions of pieces, tasks or not: what a
     // diagnosis looks at to say why a node has no task.
-    [[nodiscard]] std::vector<Split> admissible_splits(NodeId n) const { return splitter_.admissible_splits(nodes_[n].parts); }
+    [[nodiscard]] std::vector<Split> admissible_splits(NodeId n) const { return splitter_->admissible_splits(nodes_[n].parts); }
+
+    // The graph of `now` without building it again, where `now` allows no task that the
+    // graph's feasibility does not (what a repair's events do: attachments seized, tools lost,
+    // tasks failed): every node built stays, each expanded node keeps its hyperarcs but those
+    // `ruled_out` names, in their order, and nodes expand under `now` from here on. `ruled_out`
+    // must name exactly the hyperarcs (by their halves) that are no tasks under `now`; `now`
+    // must outlive the graph. Hyperarc indices change; node ids do not.
+    using RuledOut = std::function<bool(const PartSet& first, const PartSet& second)>;
+    void narrow(const Feasibility& now, const RuledOut& ruled_out);
 
     // Expands everything reachable from the root (on the calling thread: see
     // docs/ARCHITECTURE.md, "Threads").
@@ -87,10 +97,10 @@ private:
     void poll();  // limits and progress, now and then
     [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) const;
 
-    const Feasibility& feasibility_;
+    const Feasibility* feasibility_;
     Mode mode_;
     Pieces pieces_;
-    SplitEnumerator splitter_;
+    std::optional<SplitEnumerator> splitter_;  // always set; optional to be made again by narrow()
     std::vector<Node> nodes_;
     std::vector<Hyperarc> arcs_;
     // Node ids by subassembly, open addressing with linear probing: the sets live in nodes_
@@ -98,7 +108,7 @@ private:
     static constexpr NodeId free_slot = static_cast<NodeId>(-1);
     std::vector<NodeId> index_;
     std::vector<std::uint32_t> tags_;  // per slot, the high bits of the hash, compared first
-    const GraphSettings& settings_;
+    const GraphSettings* settings_;
     std::chrono::steady_clock::time_point started_;
     std::chrono::steady_clock::time_point next_progress_;
     std::size_t polls_ = 0;

@@ -27,6 +27,9 @@ public:
     // The hyperarcs of a non-goal node (optional goals included) whose two halves are both
     // solvable.
     [[nodiscard]] std::vector<std::size_t> solvable_arcs(NodeId n);
+    // The graph lost hyperarcs (AndOrGraph::narrow): which nodes are solvable is found again;
+    // goals stay what they were.
+    void graph_narrowed() { solvable_.clear(); }
 
 private:
     enum : std::uint8_t { unknown = 0, no = 1, yes = 2 };

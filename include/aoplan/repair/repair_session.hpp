@@ -102,7 +102,8 @@ private:
     [[nodiscard]] std::vector<PartSet> bench() const;  // the untouched product as one piece
     void check(const BenchTask& task, const std::string& file, const char* key) const;
     [[nodiscard]] bool plan_stands(const RepairEvent& event) const;
-    [[nodiscard]] RepairOutcome replan(Compiled& compiled, const RepairState& state) const;
+    // `kept`: the disassembly graph of the repair on `compiled` (made if null or not of it).
+    [[nodiscard]] RepairOutcome replan(Compiled& compiled, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state) const;
     [[nodiscard]] std::unique_ptr<Compiled> compile(const RepairState& state) const;
 
     std::shared_ptr<const Model> model_;
@@ -110,6 +111,9 @@ private:
     ReplanLimits limits_;
     RepairState state_;
     std::unique_ptr<Compiled> compiled_;
+    // The disassembly graph on compiled_'s feasibility, kept between replans (null until the
+    // first, or after an event that failed midway).
+    std::shared_ptr<RepairDisassembly> disassembly_;
     RepairOutcome outcome_;
     std::size_t events_ = 0;
     bool replanned_ = true;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "aoplan/graph/and_or_graph.hpp"
@@ -75,9 +76,39 @@ struct RepairPlanParts {
 // The model's consumable parts with the parts each touches (DESIGN §12).
 [[nodiscard]] std::vector<Consumable> consumables_of(const Model& model);
 
+// The disassembly side of a repair: the goals its faulty parts and spares make (DESIGN §4), and
+// the AND/OR graph of the product in disassembly mode seen through them. Nothing of it depends
+// on the bench, so a repair in progress keeps it from one replan to the next (RepairSession)
+// and narrows it when an event rules tasks out, instead of building it again.
+struct RepairDisassembly {
+    RepairDisassembly(const Feasibility& feasibility, const RepairRequest& request);
+    RepairDisassembly(const RepairDisassembly&) = delete;
+    RepairDisassembly& operator=(const RepairDisassembly&) = delete;
+
+    // Whether it is the disassembly of `request` (the same faulty parts, spares and modules)
+    // on `feasibility`.
+    [[nodiscard]] bool serves(const Feasibility& feasibility, const RepairRequest& request) const;
+    // AndOrGraph::narrow, with the solvable nodes found again.
+    void narrow(const Feasibility& now, const AndOrGraph::RuledOut& ruled_out);
+
+    PartSet faulty;
+    PartSet extra_spares;
+    bool use_modules;
+    PartSet spared;  // the model's spares, the extra ones and the faulty parts
+    RepairGoals goals;
+    AndOrGraph graph;
+    SearchSpace space;
+    // Per subassembly, the connected pieces of its parts that are not faulty (what the best
+    // plan's lower bounds count: RepairRanker), kept as long as the graph.
+    std::unordered_map<PartSet, std::size_t> healthy_components;
+};
+
 class ReplacePart {
 public:
     ReplacePart(const Feasibility& feasibility, RepairRequest request);
+    // With the disassembly graph a replan keeps (it must serve the request on `feasibility`:
+    // std::invalid_argument otherwise); searches grow it.
+    ReplacePart(const Feasibility& feasibility, RepairRequest request, std::shared_ptr<RepairDisassembly> disassembly);
     ~ReplacePart();
     ReplacePart(const ReplacePart&) = delete;
     ReplacePart& operator=(const ReplacePart&) = delete;
@@ -85,9 +116,9 @@ public:
     [[nodiscard]] const RepairRequest& request() const { return request_; }
     [[nodiscard]] const Feasibility& feasibility() const { return feasibility_; }
     // Parts with a replacement: the model's spares, the extra ones, and the faulty parts.
-    [[nodiscard]] const PartSet& spared() const { return spared_; }
-    [[nodiscard]] AndOrGraph& disassembly_graph() { return disassembly_graph_; }
-    [[nodiscard]] SearchSpace& disassembly_space() { return disassembly_space_; }
+    [[nodiscard]] const PartSet& spared() const { return disassembly_->spared; }
+    [[nodiscard]] AndOrGraph& disassembly_graph() { return disassembly_->graph; }
+    [[nodiscard]] SearchSpace& disassembly_space() { return disassembly_->space; }
     // The bench pieces that must be taken apart further (graph nodes), in bench order.
     [[nodiscard]] const std::vector<NodeId>& disassembly_roots() const { return roots_; }
 
@@ -120,7 +151,9 @@ public:
     // Whether the bench of d has the attachment's parts in different pieces.
     [[nodiscard]] bool released(const Disassembly& d, std::size_t attachment) const;
     // The parts of a piece that must be replaced: its faulty parts and its destroyed consumables.
-    [[nodiscard]] PartSet damaged(const PartSet& piece) const { return disassembly_goals_.damaged(piece); }
+    [[nodiscard]] PartSet damaged(const PartSet& piece) const { return disassembly_->goals.damaged(piece); }
+    // The connected pieces of s without its faulty parts (memoised with the disassembly graph).
+    [[nodiscard]] std::size_t healthy_components(const PartSet& s);
     // The side a disassembly task sets aside (no damaged part), or empty when both sides hold one.
     [[nodiscard]] PartSet removed_side(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;
@@ -139,10 +172,7 @@ private:
 
     const Feasibility& feasibility_;
     RepairRequest request_;
-    PartSet spared_;
-    RepairGoals disassembly_goals_;
-    AndOrGraph disassembly_graph_;
-    SearchSpace disassembly_space_;
+    std::shared_ptr<RepairDisassembly> disassembly_;
     std::vector<NodeId> roots_;
 
     // Streaming state.
