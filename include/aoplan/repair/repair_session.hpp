@@ -5,9 +5,13 @@
 // io/session_json.hpp. Events (a task done, a task failed, attachments found
 // seized, tools lost) are checked against the state as it stands and refused with an
 // InputError, the state unchanged, when they make no sense now. An event that leaves the plan
-// standing keeps it (microseconds); any other replans from the bench as it lies, with the
-// compiled model kept unless attachments seized or tools were lost (the graphs below the bench
-// pieces are built again: docs/PERFORMANCE.md, "Service").
+// standing keeps it (microseconds); any other replans from the bench as it lies. The
+// disassembly graph (RepairDisassembly: it depends on the faulty parts, not on the bench) is
+// kept from one replan to the next: a failure, seizure or lost tool, which only ever rules
+// tasks out, compiles the model again for the new state and narrows the graph kept to it
+// (AndOrGraph::narrow) rather than building it again; the search for the best plan then runs
+// afresh on it, expanding only the nodes no earlier replan reached (docs/PERFORMANCE.md,
+// "Service"). The reassembly graphs are built per replan.
 
 #include <atomic>
 #include <memory>
