@@ -84,6 +84,7 @@ target_link_libraries(best_plans_vs_reference_test PRIVATE aoplan_reference)
 aoplan_test(repair_state_test repair/repair_state_test.cpp)
 aoplan_test(repair_session_test repair/repair_session_test.cpp)
 target_link_libraries(repair_state_test PRIVATE aoplan_reference)
+target_link_libraries(repair_session_test PRIVATE aoplan_reference)
 aoplan_test(split_enumerator_test graph/split_enumerator_test.cpp)
 target_link_libraries(split_enumerator_test PRIVATE aoplan_reference)
 aoplan_test(limits_test apps/limits_test.cpp)
@@ -147,7 +148,7 @@ endforeach()
 # the examples and random models, errors, limits and Ctrl-C; and the Dask fleet example on a
 # 2-worker LocalCluster (python3-distributed). Not in the sanitizer build (CMakeLists.txt).
 if(AOPLAN_BUILD_PYTHON)
-  foreach(suite against_cli errors_and_interrupts fleet docs)
+  foreach(suite against_cli errors_and_interrupts fleet docs client)
     add_test(NAME python_${suite}
              COMMAND ${AOPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py)
     set_tests_properties(python_${suite} PROPERTIES TIMEOUT 900

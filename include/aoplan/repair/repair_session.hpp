@@ -5,9 +5,13 @@
 // io/session_json.hpp. Events (a task done, a task failed, attachments found
 // seized, tools lost) are checked against the state as it stands and refused with an
 // InputError, the state unchanged, when they make no sense now. An event that leaves the plan
-// standing keeps it (microseconds); any other replans from the bench as it lies, with the
-// compiled model kept unless attachments seized or tools were lost (the graphs below the bench
-// pieces are built again: docs/PERFORMANCE.md, "Service").
+// standing keeps it (microseconds); any other replans from the bench as it lies. The
+// disassembly graph (RepairDisassembly: it depends on the faulty parts, not on the bench) is
+// kept from one replan to the next: a failure, seizure or lost tool, which only ever rules
+// tasks out, compiles the model again for the new state and narrows the graph kept to it
+// (AndOrGraph::narrow) rather than building it again; the search for the best plan then runs
+// afresh on it, expanding only the nodes no earlier replan reached (docs/PERFORMANCE.md,
+// "Service"). The reassembly graphs are built per replan.
 
 #include <atomic>
 #include <memory>
@@ -50,10 +54,12 @@ struct RepairEvent {
     std::vector<std::string> lost_tools;
 };
 
-// How long one replan may take, and a flag that stops it from outside (a server shutting down).
+// How long one replan may take and how much memory, and a flag that stops it from outside (a
+// server shutting down).
 struct ReplanLimits {
     double time_limit = 0;  // seconds; 0: none
     const std::atomic<bool>* stop = nullptr;
+    std::size_t memory_limit = 0;  // bytes the graphs of one replan may take; 0: none
 };
 
 // The best plan from where the work stands, or why there is none (the CLI's message).
@@ -102,7 +108,8 @@ private:
     [[nodiscard]] std::vector<PartSet> bench() const;  // the untouched product as one piece
     void check(const BenchTask& task, const std::string& file, const char* key) const;
     [[nodiscard]] bool plan_stands(const RepairEvent& event) const;
-    [[nodiscard]] RepairOutcome replan(Compiled& compiled, const RepairState& state) const;
+    // `kept`: the disassembly graph of the repair on `compiled` (made if null or not of it).
+    [[nodiscard]] RepairOutcome replan(Compiled& compiled, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state) const;
     [[nodiscard]] std::unique_ptr<Compiled> compile(const RepairState& state) const;
 
     std::shared_ptr<const Model> model_;
@@ -110,6 +117,9 @@ private:
     ReplanLimits limits_;
     RepairState state_;
     std::unique_ptr<Compiled> compiled_;
+    // The disassembly graph on compiled_'s feasibility, kept between replans (null until the
+    // first, or after an event that failed midway).
+    std::shared_ptr<RepairDisassembly> disassembly_;
     RepairOutcome outcome_;
     std::size_t events_ = 0;
     bool replanned_ = true;
