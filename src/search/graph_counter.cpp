@@ -30,23 +30,6 @@ using detail::split_graph;
 
 
 // Node tables: set -> node id.
-class DenseTable {  // every subset of up to 20 parts has a slot
-public:
-    explicit DenseTable(std::size_t parts) : slots_(std::size_t{1} << parts, none) {}
-    std::pair<std::uint32_t, bool> insert(Word w, std::uint32_t next) {
-        std::uint32_t& slot = slots_[w];
-        if (slot != none) return {slot, false};
-        slot = next;
-        return {next, true};
-    }
-    void erase(Word w) { slots_[w] = none; }
-    [[nodiscard]] std::uint32_t find(Word w) const { return slots_[w]; }  // of a set inserted
-
-private:
-    static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> slots_;
-};
-
 class HashTable {  // open addressing; 0 (the empty set) is never a node
 public:
     HashTable() : keys_(1024, 0), values_(1024, 0) {}
@@ -336,14 +319,12 @@ Over<Set> over(const Feasibility& f, const Pieces* pieces) {
 }
 
 // Full plans (pieces null) or plans from the pieces of a bench.
-GraphCounts count_graph(const Feasibility& feasibility, Mode mode, const Pieces* pieces, bool dense) {
+GraphCounts count_graph(const Feasibility& feasibility, Mode mode, const Pieces* pieces) {
     const std::size_t n = feasibility.part_count();
     const std::size_t count = pieces ? pieces->all().size() : n;
     const bool reports = pieces == nullptr;
     if (n <= 64) {
         const Over<Word> o = over<Word>(feasibility, pieces);
-        if (dense && n <= 20)
-            return count_with<Word, DenseTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [n] { return DenseTable(n); }, reports);
         return count_with<Word, HashTable>(feasibility, mode, o.graph, o.whole, o.leaders, count, [] { return HashTable(); }, reports);
     }
     if (n <= 256) {
@@ -362,10 +343,12 @@ GraphCounts count_full_graph(const Feasibility& feasibility, Mode mode) {
     const std::size_t n = feasibility.part_count();
     if (n == 0) return {1, 0, 0, 0, {}};
     check_memory_estimate(feasibility, mode, counted_node_bytes, 0);
+    // Up to 20 parts, the dense pass; a product whose index would not fit the memory limit
+    // goes to the depth-first passes and their hash tables, which grow with the nodes found.
     if (detail::dense_counting_fits(feasibility)) return detail::count_full_graph_densely(feasibility, mode);
     if (feasibility.graph_settings().threads > 1)
         return detail::count_full_graph_in_parallel(feasibility, mode, feasibility.graph_settings().threads);
-    return count_graph(feasibility, mode, nullptr, true);
+    return count_graph(feasibility, mode, nullptr);
 }
 
 GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces) {
@@ -373,7 +356,7 @@ GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const 
         if (p.size() > 1 && !feasibility.connected(p))
             throw std::invalid_argument("count_pieces_graph: a piece is not connected");
     if (pieces.all().size() == 1) return {1, 0, 1, 1, {}};
-    return count_graph(feasibility, mode, &pieces, false);
+    return count_graph(feasibility, mode, &pieces);
 }
 
 SizeEstimate estimate_full_graph(const Feasibility& feasibility, Mode mode, std::size_t cap) {

@@ -51,43 +51,6 @@ enum : std::uint8_t { unclaimed = 0, claimed = 1, finished = 2 };
 // (GraphCounts::dead_ends), its child without a tree nearest a dead end (none: the empty set)
 // and the tasks to that end.
 
-// Products of up to 20 parts: a slot for every subset, claimed by a compare-and-swap; a node is
-// its own Ref. The counts are arrays that are not initialised (pages the pass never touches
-// cost nothing); a node's trees and sequences are side by side, one cache line.
-template <class Number>
-class DenseNodes {
-public:
-    using Ref = Word;
-    struct Local {};  // a worker's own part of the table: none
-    static constexpr bool hashed = false;
-    explicit DenseNodes(std::size_t parts)
-        : states_(new std::atomic<std::uint8_t>[std::size_t{1} << parts]),
-          counts_(new Counts[std::size_t{1} << parts]),
-          links_(new Word[std::size_t{1} << parts]),
-          distances_(new std::uint32_t[std::size_t{1} << parts]) {}
-    std::pair<Ref, bool> acquire(Word w, std::uint64_t /*hash*/, Local& /*local*/) {
-        std::atomic<std::uint8_t>& state = states_[w];
-        std::uint8_t expected = unclaimed;
-        return {w, state.load(std::memory_order_acquire) == unclaimed &&
-                       state.compare_exchange_strong(expected, claimed, std::memory_order_acq_rel)};
-    }
-    std::atomic<std::uint8_t>& state(Ref r) const { return states_[r]; }
-    Number& trees(Ref r) const { return counts_[r].trees; }
-    Number& sequences(Ref r) const { return counts_[r].sequences; }
-    Word& link(Ref r) const { return links_[r]; }
-    std::uint32_t& distance(Ref r) const { return distances_[r]; }
-
-private:
-    struct Counts {
-        Number trees;
-        Number sequences;
-    };
-    std::unique_ptr<std::atomic<std::uint8_t>[]> states_;
-    std::unique_ptr<Counts[]> counts_;
-    std::unique_ptr<Word[]> links_;
-    std::unique_ptr<std::uint32_t[]> distances_;
-};
-
 inline std::uint64_t mixed(std::uint64_t x) {  // splitmix64's finaliser: every bit matters
     x ^= x >> 30;
     x *= 0xBF58476D1CE4E5B9ULL;
@@ -539,7 +502,6 @@ using PartSetShards = ShardedNodes<PartSet, Number>;
 
 GraphCounts count_full_graph_in_parallel(const Feasibility& feasibility, Mode mode, std::size_t threads) {
     const std::size_t n = feasibility.part_count();
-    if (n <= 20) return count_with<Word, DenseNodes>(feasibility, mode, threads, (Word{1} << n) - 1, n);
     if (n <= 64) return count_with<Word, WordShards>(feasibility, mode, threads, n == 64 ? ~Word{0} : (Word{1} << n) - 1);
     if (n <= 256) return count_with<Bits4, Bits4Shards>(feasibility, mode, threads, to_bits<4>(PartSet::first(n)));
     return count_with<PartSet, PartSetShards>(feasibility, mode, threads, PartSet::first(n));
