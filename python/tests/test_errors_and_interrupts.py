@@ -109,8 +109,9 @@ def test_ctrl_c_stops_a_repair_count_and_a_list():
 
 def test_long_calls_let_other_threads_run():
     # A count of several seconds on one thread: a thread beside it must keep running meanwhile,
-    # which it cannot while the count holds the GIL.
-    big = complete_product(18)
+    # which it cannot while the count holds the GIL. 20 parts: the dense pass counts 18 in
+    # well under a second.
+    big = complete_product(20)
     ticks = []
     done = threading.Event()
 
