@@ -111,11 +111,10 @@ ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request, 
 
 ReplacePart::~ReplacePart() = default;
 
-std::size_t ReplacePart::healthy_components(const PartSet& s) {
-    auto [it, added] = disassembly_->healthy_components.try_emplace(s, 0);
-    if (added) it->second = feasibility_.components(s - request_.faulty);
-    return it->second;
-}
+// Not memoised: a table of every subassembly the ranker bounds cost the one-shot commands more
+// (the time-limited `replace` of the complete 20-part product: 0.45 s of CPU without, 0.75 s
+// with) than it saved a replan.
+std::size_t ReplacePart::healthy_components(const PartSet& s) const { return feasibility_.components(s - request_.faulty); }
 
 std::vector<Consumable> consumables_of(const Model& model) {
     std::vector<Consumable> out;

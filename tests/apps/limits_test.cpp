@@ -160,6 +160,14 @@ TEST_F(Limits, EveryTimeLimitHoldsWithinHalfAgain) {
     // 1.5 s (and half a second for the process to start and read its model on a loaded machine).
     const std::string complete = write("complete20.json", aoplan::testing::complete_product(20));
     const std::string chain = write("chain30.json", aoplan::testing::chain_product(30));
+    // The allowance: a loaded machine (the suite runs two tests at once); under the sanitizers
+    // also the freeing of a graph of 200 MB at the exit, which ASan makes slow (0.4 s alone,
+    // measured with a 0.3 s limit on an idle machine, and up to 1.3 s while the suite runs).
+#ifdef AOPLAN_SANITIZED
+    const double slack = 1.5;
+#else
+    const double slack = 0.5;
+#endif
     for (const std::string& args :
          {"count " + complete, "count " + complete + " --threads 1", "plan " + complete, "plan " + complete + " --best",
           "plan " + complete + " --top 3 --criterion makespan", "replace " + complete + " --part p3",
@@ -172,7 +180,7 @@ TEST_F(Limits, EveryTimeLimitHoldsWithinHalfAgain) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         EXPECT_EQ(r.status, 3) << r.err;
         EXPECT_NE(r.err.find("the time limit was reached"), std::string::npos) << r.err;
-        EXPECT_LT(seconds, 1.5 + 0.5);  // the allowance: a loaded machine, a sanitizer build
+        EXPECT_LT(seconds, 1.5 + slack);
     }
 }
 

@@ -11,7 +11,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "aoplan/graph/and_or_graph.hpp"
@@ -98,9 +97,6 @@ struct RepairDisassembly {
     RepairGoals goals;
     AndOrGraph graph;
     SearchSpace space;
-    // Per subassembly, the connected pieces of its parts that are not faulty (what the best
-    // plan's lower bounds count: RepairRanker), kept as long as the graph.
-    std::unordered_map<PartSet, std::size_t> healthy_components;
 };
 
 class ReplacePart {
@@ -152,8 +148,8 @@ public:
     [[nodiscard]] bool released(const Disassembly& d, std::size_t attachment) const;
     // The parts of a piece that must be replaced: its faulty parts and its destroyed consumables.
     [[nodiscard]] PartSet damaged(const PartSet& piece) const { return disassembly_->goals.damaged(piece); }
-    // The connected pieces of s without its faulty parts (memoised with the disassembly graph).
-    [[nodiscard]] std::size_t healthy_components(const PartSet& s);
+    // The connected pieces of s without its faulty parts (the best plan's lower bounds: RepairRanker).
+    [[nodiscard]] std::size_t healthy_components(const PartSet& s) const;
     // The side a disassembly task sets aside (no damaged part), or empty when both sides hold one.
     [[nodiscard]] PartSet removed_side(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;
