@@ -101,7 +101,6 @@ class ShardedNodes {
 
 public:
     using Ref = Record*;
-    static constexpr bool hashed = true;  // a worker may remember what it looked up
     // The records of the nodes one worker claimed, in blocks that never move.
     class Local {
     public:
@@ -357,14 +356,11 @@ private:
         // Small nodes are looked up again and again: a private direct-mapped memory of the last
         // lookups saves a probe of the shared index (records never move).
         std::pair<Ref, bool> acquire(const Set& s) {
-            const std::uint64_t h = Nodes::hashed ? hash_of(s) : 0;
-            Remembered* m = nullptr;
-            if constexpr (Nodes::hashed) {
-                m = &remembered_[static_cast<std::size_t>(h) & (remembered_.size() - 1)];
-                if (m->ref && m->key == s) return {m->ref, false};
-            }
+            const std::uint64_t h = hash_of(s);
+            Remembered* m = &remembered_[static_cast<std::size_t>(h) & (remembered_.size() - 1)];
+            if (m->ref && m->key == s) return {m->ref, false};
             const auto found = nodes_.acquire(s, h, local_);
-            if constexpr (Nodes::hashed) *m = {s, found.first};
+            *m = {s, found.first};
             if (found.second) {
                 tally(nodes_claimed_, 1);
                 const std::size_t most = pass_.settings_.max_nodes;
@@ -421,7 +417,7 @@ private:
         Nodes& nodes_;
         std::size_t id_;
         typename Nodes::Local local_;
-        std::vector<Remembered> remembered_ = std::vector<Remembered>(Nodes::hashed ? std::size_t{1} << 14 : 0);
+        std::vector<Remembered> remembered_ = std::vector<Remembered>(std::size_t{1} << 14);
         TaskTest<Set> test_;
         std::vector<std::vector<Task>> buffers_;  // [size of the node]; sized once
         Number scratch_{};
