@@ -20,3 +20,9 @@ target_compile_definitions(graph_bench PRIVATE AOPLAN_IKEA_DIR="${PROJECT_SOURCE
 # clients cost little beside the server (docs/PERFORMANCE.md, "Service").
 add_executable(service_load service_load.cpp)
 target_link_libraries(service_load PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
+
+# The service's replan after a seizure, in-process, against a fresh replan of the same state
+# (docs/PERFORMANCE.md, "Service"); runs under callgrind as it is.
+add_executable(replan_bench replan_bench.cpp)
+target_link_libraries(replan_bench PRIVATE aoplan)
+target_compile_definitions(replan_bench PRIVATE AOPLAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -115,13 +115,15 @@ void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out) {
         if (node.expanded) node.arcs = {0, 0};
     std::size_t kept = 0;
     NodeId parent = free_slot;
+    bool asked = false;  // whether the hyperarcs of `parent` may be ruled out
     for (std::size_t k = 0; k < arcs_.size(); ++k) {
         const Hyperarc h = arcs_[k];
         if (h.parent != parent) {
             parent = h.parent;
             nodes_[parent].arcs = {kept, kept};
+            asked = ruled_out.node(nodes_[parent].parts);
         }
-        if (ruled_out(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
+        if (asked && ruled_out.task(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
         arcs_[kept++] = h;
         nodes_[parent].arcs.end = kept;
     }

@@ -7,13 +7,13 @@ std::uint8_t& SearchSpace::slot(std::vector<std::uint8_t>& memo, NodeId n) {
     return memo[n];
 }
 
-bool SearchSpace::is_goal(NodeId n) {
+bool SearchSpace::find_goal(NodeId n) {
     std::uint8_t& g = slot(goal_, n);
     if (g == unknown) g = goals_.is_goal(graph_.parts(n)) ? yes : no;
     return g == yes;
 }
 
-bool SearchSpace::may_stop(NodeId n) {
+bool SearchSpace::find_may_stop(NodeId n) {
     std::uint8_t& m = slot(may_stop_, n);
     if (m == unknown) m = !is_goal(n) && goals_.may_stop(graph_.parts(n)) ? yes : no;
     return m == yes;

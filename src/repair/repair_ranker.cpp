@@ -35,7 +35,7 @@ RepairRanker::RepairRanker(ReplacePart& repair, const CostModel& costs, Criterio
       disassembly_(
           repair.disassembly_space(),
           [this](const PartSet& a, const PartSet& b) { return costs_.task_weight(a, b, Mode::disassembly, criterion_) + join_bound(); },
-          combine_for(criterion), repair.disassembly_roots(), [this](const PartSet& s) { return disassembly_bound(s); }) {
+          combine_for(criterion), repair.disassembly_roots(), [this](NodeId n, const PartSet& s) { return disassembly_bound(n, s); }) {
     const RepairRequest& request = repair.request();
     if (!request.replaced) {
         // Each faulty part is replaced in some piece; with modules one piece may hold them all.
@@ -61,12 +61,12 @@ double RepairRanker::join_bound() const {
 // component of the node without its faulty parts, so a tree of it has at least that many tips
 // and one task fewer. Under the critical path only a chain (one faulty part) adds up all its
 // tasks; with modules a spared piece may end the tree after one task.
-double RepairRanker::disassembly_bound(const PartSet& s) const {
+double RepairRanker::disassembly_bound(NodeId n, const PartSet& s) const {
     const double task = costs_.least_task_weight(Mode::disassembly, criterion_) + join_bound();
     const RepairRequest& request = repair_.request();
     const PartSet faulty = s & request.faulty;
     if (request.use_modules || (combine_ == Combine::max && faulty.size() != 1)) return task;
-    const std::size_t tips = faulty.size() + repair_.healthy_components(s);
+    const std::size_t tips = faulty.size() + repair_.healthy_components(n);
     return task * static_cast<double>(std::max<std::size_t>(tips, 2) - 1);
 }
 

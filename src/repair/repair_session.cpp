@@ -55,20 +55,31 @@ std::string trimmed(std::string s) {
 // forbidden; the connection graph, the blocking, the stability and the costs stay. So a task
 // of `before` is none under `now` when it crosses an attachment that stops under `now` and did
 // not under `before`, is one of the `failed` now, or has an annotation (whose requirement may
-// no longer fit: judged again).
+// no longer fit: judged again). Only a node that holds two parts of such an attachment, is the
+// subassembly of a failed task, or (with annotations) any node, may lose a task.
 AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now, Mode mode, std::vector<FailedTask> failed) {
     std::vector<PartSet> stopped;
     for (std::size_t k = 0; k < now.attachment_parts().size(); ++k)
         if (now.attachment_stops(k, mode) && !before.attachment_stops(k, mode)) stopped.push_back(now.attachment_parts()[k]);
     failed.erase(std::remove_if(failed.begin(), failed.end(), [&](const FailedTask& t) { return t.mode != mode; }), failed.end());
     const bool annotated = !now.model().tasks.empty();
-    return [&now, mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const PartSet& a, const PartSet& b) {
+    AndOrGraph::RuledOut out;
+    out.node = [annotated, stopped, failed](const PartSet& node) {
+        if (annotated) return true;
+        for (const PartSet& parts : stopped)
+            if ((parts & node).size() >= 2) return true;
+        for (const FailedTask& t : failed)
+            if ((t.first | t.second) == node) return true;
+        return false;
+    };
+    out.task = [&now, mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const PartSet& a, const PartSet& b) {
         for (const PartSet& parts : stopped)
             if (parts.intersects(a) && parts.intersects(b)) return true;
         for (const FailedTask& t : failed)
             if ((t.first == a && t.second == b) || (t.first == b && t.second == a)) return true;
         return annotated && now.annotation(a, b) != nullptr && !now.is_task(a, b, mode);
     };
+    return out;
 }
 
 

@@ -111,10 +111,14 @@ ReplacePart::ReplacePart(const Feasibility& feasibility, RepairRequest request, 
 
 ReplacePart::~ReplacePart() = default;
 
-// Not memoised: a table of every subassembly the ranker bounds cost the one-shot commands more
-// (the time-limited `replace` of the complete 20-part product: 0.45 s of CPU without, 0.75 s
-// with) than it saved a replan.
-std::size_t ReplacePart::healthy_components(const PartSet& s) const { return feasibility_.components(s - request_.faulty); }
+std::size_t ReplacePart::healthy_components(NodeId n) {
+    std::vector<std::uint32_t>& known = disassembly_->healthy_components;
+    if (known.size() <= n)
+        known.resize(std::max<std::size_t>(disassembly_->graph.node_count(), n + 1), RepairDisassembly::unknown_components);
+    if (known[n] == RepairDisassembly::unknown_components)
+        known[n] = static_cast<std::uint32_t>(feasibility_.components(disassembly_->graph.parts(n) - request_.faulty));
+    return known[n];
+}
 
 std::vector<Consumable> consumables_of(const Model& model) {
     std::vector<Consumable> out;

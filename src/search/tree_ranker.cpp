@@ -28,16 +28,15 @@ TreeRanker::TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::
     settle();
 }
 
-TreeRanker::Bound& TreeRanker::bound(NodeId n) {
-    if (bounds_.size() <= n)
-        bounds_.resize(std::max<std::size_t>(space_.graph().node_count(), n + 1), Bound{unreached, unknown, false});
+TreeRanker::Bound& TreeRanker::grown_bound(NodeId n) {
+    bounds_.resize(std::max<std::size_t>(space_.graph().node_count(), n + 1), Bound{unreached, unknown, false});
     return bounds_[n];
 }
 
 double TreeRanker::rest(NodeId n) {
     double& r = bound(n).rest;
     if (std::isnan(r))
-        r = space_.is_goal(n) || space_.may_stop(n) ? 0.0 : std::max(0.0, lower_bound_(space_.graph().parts(n)));
+        r = space_.is_goal(n) || space_.may_stop(n) ? 0.0 : std::max(0.0, lower_bound_(n, space_.graph().parts(n)));
     return r;
 }
 
@@ -102,8 +101,8 @@ bool TreeRanker::usable(std::size_t arc) {
     return true;
 }
 
-TreeRanker::NodeRanks& TreeRanker::ranks(NodeId n) {
-    if (ranks_.size() <= n) ranks_.resize(n + 1);
+TreeRanker::NodeRanks& TreeRanker::grown_ranks(NodeId n) {
+    ranks_.resize(n + 1);
     return ranks_[n];
 }
 

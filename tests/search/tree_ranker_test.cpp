@@ -113,7 +113,7 @@ TEST(TreeRanker, BestFirstRanksTheTreesOfTheWholeGraph) {
                     if (whole.disassembly_roots().empty()) continue;
                     TreeRanker all(whole.disassembly_space(), weight, combine);
                     TreeRanker lazy(best_first.disassembly_space(), weight, combine, best_first.disassembly_roots(),
-                                    [&](const PartSet&) { return least; });
+                                    [&](NodeId, const PartSet&) { return least; });
                     const NodeId root = whole.disassembly_roots()[0];
                     ASSERT_EQ(whole.disassembly_graph().parts(root),
                               best_first.disassembly_graph().parts(best_first.disassembly_roots()[0]));
@@ -141,7 +141,7 @@ TEST(TreeRanker, BestFirstWithZeroWeightsRanksEveryTree) {
     ReplacePart best_first(l.feasibility, repair_of(PartSet::single(3)));
     TreeRanker all(whole.disassembly_space(), zero, Combine::sum);
     TreeRanker lazy(best_first.disassembly_space(), zero, Combine::sum, best_first.disassembly_roots(),
-                    [](const PartSet&) { return 0.0; });
+                    [](NodeId, const PartSet&) { return 0.0; });
     const auto want = first_trees(all, whole.disassembly_roots()[0], whole.disassembly_graph(), 1000);
     const auto got = first_trees(lazy, best_first.disassembly_roots()[0], best_first.disassembly_graph(), 1000);
     ASSERT_TRUE(want.all_ties);
@@ -153,7 +153,7 @@ TEST(TreeRanker, BestFirstRanksOnlyItsRoots) {
     const Loaded l(testing::chain_product(5));
     ReplacePart repair(l.feasibility, repair_of(PartSet::single(2)));
     TreeRanker lazy(repair.disassembly_space(), [](const PartSet&, const PartSet&) { return 1.0; }, Combine::sum,
-                    repair.disassembly_roots(), [](const PartSet&) { return 1.0; });
+                    repair.disassembly_roots(), [](NodeId, const PartSet&) { return 1.0; });
     ASSERT_EQ(lazy.cost(repair.disassembly_roots()[0], 0), 2.0);  // remove p0-p1, then p3-p4 (or the other way)
     const NodeId other = repair.disassembly_roots()[0] + 1;
     ASSERT_LT(other, repair.disassembly_graph().node_count());

@@ -72,8 +72,13 @@ public:
     // tasks failed): every node built stays, each expanded node keeps its hyperarcs but those
     // `ruled_out` names, in their order, and nodes expand under `now` from here on. `ruled_out`
     // must name exactly the hyperarcs (by their halves) that are no tasks under `now`; `now`
-    // must outlive the graph. Hyperarc indices change; node ids do not.
-    using RuledOut = std::function<bool(const PartSet& first, const PartSet& second)>;
+    // must outlive the graph. Hyperarc indices change; node ids do not. `node` is asked once a
+    // node, and only the hyperarcs of nodes it holds may hold one ruled out (most nodes of a
+    // graph hold no attachment that an event seized: their hyperarcs are kept unasked).
+    struct RuledOut {
+        std::function<bool(const PartSet& node)> node;
+        std::function<bool(const PartSet& first, const PartSet& second)> task;
+    };
     void narrow(const Feasibility& now, const RuledOut& ruled_out);
 
     // Expands everything reachable from the root (on the calling thread: see

@@ -18,10 +18,13 @@ public:
     [[nodiscard]] AndOrGraph& graph() { return graph_; }
     [[nodiscard]] const AndOrGraph& graph() const { return graph_; }
 
-    // A tree must end at n (GoalSet::is_goal).
-    [[nodiscard]] bool is_goal(NodeId n);
+    // A tree must end at n (GoalSet::is_goal). Inline where known: the searches ask it of
+    // every half of every hyperarc they look at.
+    [[nodiscard]] bool is_goal(NodeId n) { return n < goal_.size() && goal_[n] != unknown ? goal_[n] == yes : find_goal(n); }
     // A tree may end at n or go on through it (GoalSet::may_stop of a node that is no goal).
-    [[nodiscard]] bool may_stop(NodeId n);
+    [[nodiscard]] bool may_stop(NodeId n) {
+        return n < may_stop_.size() && may_stop_[n] != unknown ? may_stop_[n] == yes : find_may_stop(n);
+    }
     // Has a solution tree. Goal nodes are never expanded.
     [[nodiscard]] bool solvable(NodeId n);
     // The hyperarcs of a non-goal node (optional goals included) whose two halves are both
@@ -34,6 +37,8 @@ public:
 private:
     enum : std::uint8_t { unknown = 0, no = 1, yes = 2 };
     std::uint8_t& slot(std::vector<std::uint8_t>& memo, NodeId n);
+    bool find_goal(NodeId n);
+    bool find_may_stop(NodeId n);
 
     AndOrGraph& graph_;
     const GoalSet& goals_;

@@ -51,7 +51,7 @@ private:
     static constexpr std::size_t next_forest = static_cast<std::size_t>(-1);
 
     [[nodiscard]] double join_bound() const;
-    [[nodiscard]] double disassembly_bound(const PartSet& s) const;  // below a non-goal node
+    [[nodiscard]] double disassembly_bound(NodeId n, const PartSet& s) const;  // below a non-goal node
     [[nodiscard]] std::optional<double> forest_bound(const std::vector<std::uint32_t>& ranks);
     void queue_forest_frontier();
     void add_forest(double bound, bool exact, std::vector<std::uint32_t> ranks);

@@ -8,6 +8,7 @@
 // part and is not a goal, so it is a forest; each piece holding faulty parts at its tips gets a
 // replacement option; reassembly joins all pieces into the product.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +98,13 @@ struct RepairDisassembly {
     RepairGoals goals;
     AndOrGraph graph;
     SearchSpace space;
+    // Per node id, the connected pieces of its parts without the faulty ones (the best-plan
+    // search's lower bounds: ReplacePart::healthy_components; unknown_components until asked
+    // for), kept with the graph for the searches of later replans: no event changes the
+    // contacts, so they hold through narrow(). A vector by node id, not a table by subassembly
+    // (whose hashing cost a one-shot command more than it saved): 4 bytes a node.
+    static constexpr std::uint32_t unknown_components = static_cast<std::uint32_t>(-1);
+    std::vector<std::uint32_t> healthy_components;
 };
 
 class ReplacePart {
@@ -148,8 +156,9 @@ public:
     [[nodiscard]] bool released(const Disassembly& d, std::size_t attachment) const;
     // The parts of a piece that must be replaced: its faulty parts and its destroyed consumables.
     [[nodiscard]] PartSet damaged(const PartSet& piece) const { return disassembly_->goals.damaged(piece); }
-    // The connected pieces of s without its faulty parts (the best plan's lower bounds: RepairRanker).
-    [[nodiscard]] std::size_t healthy_components(const PartSet& s) const;
+    // The connected pieces of disassembly node n without its faulty parts (the best plan's lower
+    // bounds: RepairRanker), memoised with the disassembly graph.
+    [[nodiscard]] std::size_t healthy_components(NodeId n);
     // The side a disassembly task sets aside (no damaged part), or empty when both sides hold one.
     [[nodiscard]] PartSet removed_side(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;

@@ -45,8 +45,9 @@ public:
 
     // Trees of any node.
     TreeRanker(SearchSpace& space, Weight weight, Combine combine);
-    // A lower bound on the cost of every tree of a non-goal node (never more than the cheapest).
-    using LowerBound = std::function<double(const PartSet& node)>;
+    // A lower bound on the cost of every tree of a non-goal node (never more than the cheapest),
+    // given its id and its parts.
+    using LowerBound = std::function<double(NodeId node, const PartSet& parts)>;
 
     // Trees of `roots` only, best-first.
     TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::vector<NodeId> roots, LowerBound lower_bound);
@@ -80,7 +81,8 @@ private:
     };
 
     std::optional<double> ranked(NodeId n, std::size_t k);  // on the graph as pruned now
-    NodeRanks& ranks(NodeId n);
+    NodeRanks& ranks(NodeId n) { return n < ranks_.size() ? ranks_[n] : grown_ranks(n); }
+    NodeRanks& grown_ranks(NodeId n);
     void solve(NodeId n, NodeRanks& r);
     void build_queue(NodeId n, NodeRanks& r);
     bool usable(std::size_t arc);
@@ -93,7 +95,8 @@ private:
     // answer found above the budget) where that is further; false when none is left out.
     void settle();
     bool raise_budget(std::optional<double> above);
-    Bound& bound(NodeId n);
+    Bound& bound(NodeId n) { return n < bounds_.size() ? bounds_[n] : grown_bound(n); }
+    Bound& grown_bound(NodeId n);
     double rest(NodeId n);  // 0 at a goal, lower_bound_ elsewhere
 
     SearchSpace& space_;
