@@ -10,8 +10,9 @@
 // kept from one replan to the next: a failure, seizure or lost tool, which only ever rules
 // tasks out, compiles the model again for the new state and narrows the graph kept to it
 // (AndOrGraph::narrow) rather than building it again; the search for the best plan then runs
-// afresh on it, expanding only the nodes no earlier replan reached (docs/PERFORMANCE.md,
-// "Service"). The reassembly graphs are built per replan.
+// afresh on it, expanding only the nodes no earlier replan reached, with the lower bounds by
+// node that earlier searches worked out kept with the graph (RepairDisassembly;
+// docs/PERFORMANCE.md, "Service"). The reassembly graphs are built per replan.
 
 #include <atomic>
 #include <memory>
