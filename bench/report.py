@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
 """Writes the "Graphs and counting" section of docs/PERFORMANCE.md from graph_bench's JSON.
 
-usage: report.py GRAPH_BENCH_JSON CLI_TIMES PERFORMANCE_MD
+usage: report.py GRAPH_BENCH_JSON CLI_TIMES PERFORMANCE_MD [--before OLD.json... --after NEW.json...]
 
 Only the text between the section's markers is replaced; other sections (mesh import, best
-plans) are kept as they are. Ratios compare generators measured in the same process.
+plans) are kept as they are. Ratios compare generators measured in the same process. With
+--before and --after (bench/run with BEFORE=DIR), a "Before and after" table compares the runs of
+an older build with the new one's, benchmark by benchmark (best of each side's runs);
+$BEFORE_LABEL names the older build.
 """
 import json
+import math
+import os
 import platform
 import re
 import sys
@@ -314,18 +319,95 @@ def setup_section(runs, get):
     return out
 
 
-def main():
-    data = json.load(open(sys.argv[1]))
-    cli = [line.split() for line in open(sys.argv[2]) if line.strip()]
-    target = sys.argv[3]
+def read_runs(path):
+    """{benchmark name: its record, with ms and cpu_ms (None for a run that failed)}."""
     runs = {}
-    for b in data["benchmarks"]:
+    for b in json.load(open(path))["benchmarks"]:
         name = b["name"].replace("/process_time", "").replace("/real_time", "")
-        scale = 1.0 if b.get("time_unit") == "ms" else 1e-6
+        scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
         if b.get("error_occurred"):
             runs[name] = dict(b, ms=None, cpu_ms=None)
         else:
             runs[name] = dict(b, ms=b["real_time"] * scale, cpu_ms=b["cpu_time"] * scale)
+    return runs
+
+
+def best_times(paths):
+    """{name: the least wall-clock time over the runs in these files}, failed runs left out."""
+    best = {}
+    for path in paths:
+        for name, r in read_runs(path).items():
+            if r["ms"] is not None:
+                best[name] = min(best.get(name, r["ms"]), r["ms"])
+    return best
+
+
+def comparison_section(before_paths, after_paths, label):
+    """Before and after, benchmark by benchmark: the ratio after / before of the best times."""
+    before, after = best_times(before_paths), best_times(after_paths)
+    common = [n for n in after if n in before]
+    if not common:
+        return []
+    rows = [(n, before[n], after[n], after[n] / before[n]) for n in common if before[n] > 0]
+    # One line per kind of benchmark: the family and the query (Count/*/fast, RepairPart/*/*/count...).
+    kinds = OrderedDict()
+    for row in rows:
+        parts = row[0].split("/")
+        kinds.setdefault(parts[0] + ("/…/" + parts[-1] if len(parts) > 2 else ""), []).append(row)
+    out = ["### Before and after (`BEFORE=DIR bench/run`)", ""]
+    out.append("The benchmarks that both builds have, run by each build's own `graph_bench` in the same `bench/run`: "
+               "the new build once, then the old and the new build taking turns, so that a burst of load falls on "
+               "both alike; each time is the best of its build's runs (the old build's two, the new build's two). "
+               "*before* is {}; the ratio is after over before, so below 1× is faster now. The geometric mean is "
+               "over the benchmarks of a kind.".format(label))
+    out.append("")
+    out.append("| kind | benchmarks | geometric mean | fastest now | slowest now |")
+    out.append("|---|---:|---:|---|---|")
+    for kind, members in kinds.items():
+        mean = math.exp(sum(math.log(r[3]) for r in members) / len(members))
+        lo, hi = min(members, key=lambda r: r[3]), max(members, key=lambda r: r[3])
+        out.append("| {} | {} | {} | {} | {} |".format(
+            kind, len(members), "{:.2f}×".format(mean), "{} {:.2f}×".format(lo[0], lo[3]),
+            "{} {:.2f}×".format(hi[0], hi[3])))
+    out.append("")
+    slower = [r for r in rows if r[3] > 1.1]
+    out.append("Benchmarks more than 10 % slower than before: {}.".format(
+        "none" if not slower else "{} of {}".format(len(slower), len(rows))))
+    out.append("")
+    if slower:
+        out.append("| benchmark | before | after | ratio |")
+        out.append("|---|---:|---:|---:|")
+        for n, b, a, r in sorted(slower, key=lambda r: -r[3]):
+            out.append("| {} | {} | {} | {:.2f}× |".format(n, fmt_ms(b), fmt_ms(a), r))
+        out.append("")
+    out.append("<details><summary>Every benchmark</summary>")
+    out.append("")
+    out.append("| benchmark | before | after | ratio |")
+    out.append("|---|---:|---:|---:|")
+    for n, b, a, r in rows:
+        out.append("| {} | {} | {} | {:.2f}× |".format(n, fmt_ms(b), fmt_ms(a), r))
+    out.append("")
+    out.append("</details>")
+    out.append("")
+    return out
+
+
+def main():
+    args = sys.argv[1:]
+    compare = {"--before": [], "--after": []}
+    if "--before" in args or "--after" in args:
+        first = min(args.index(k) for k in compare if k in args)
+        key = None
+        for a in args[first:]:
+            if a in compare:
+                key = a
+            else:
+                compare[key].append(a)
+        args = args[:first]
+    data = json.load(open(args[0]))
+    cli = [line.split() for line in open(args[1]) if line.strip()]
+    target = args[2]
+    runs = read_runs(args[0])
 
     def get(name, key="ms"):
         r = runs.get(name)
@@ -427,6 +509,8 @@ def main():
     out += repair_part_section(runs, get, products, ikea)
     out += ikea_section(runs, get, ikea)
     out += paper_section(runs, get)
+    if compare["--before"] and compare["--after"]:
+        out += comparison_section(compare["--before"], compare["--after"], os.environ.get("BEFORE_LABEL", "the older build"))
     out.append(END)
     section = "\n".join(out)
 
