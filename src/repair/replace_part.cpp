@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -396,10 +397,20 @@ RepairCounts ReplacePart::count() {
         std::atomic<bool> failed{false};
         std::exception_ptr error;
         std::mutex error_mutex;
-        auto work = [&](bool reports) {  // only the calling thread reports progress
+        // The helper threads start only once the calling thread has counted for a while with
+        // benches left: starting and joining them costs tens of microseconds, more than all
+        // the benches of a small product take (random20: 35 µs on one thread, 85 µs on two).
+        std::vector<std::jthread> helpers;
+        const std::size_t threads = std::min(std::max<std::size_t>(settings.threads, 1), passes.size());
+        const auto alone_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+        std::function<void(bool)> work = [&](bool calling) {  // only the calling thread reports progress and starts helpers
             try {
                 for (std::size_t k; !failed.load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < passes.size();) {
-                    if (reports) report_progress();
+                    if (calling) {
+                        report_progress();
+                        if (helpers.empty() && threads > 1 && k + 1 < passes.size() && std::chrono::steady_clock::now() >= alone_until)
+                            for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
+                    }
                     const GraphCounts g =
                         count_pieces_graph(feasibility_, Mode::assembly, Pieces(feasibility_.part_count(), *passes[k].first));
                     passes[k].second->counts = {g.trees, g.sequences};
@@ -410,12 +421,8 @@ RepairCounts ReplacePart::count() {
                 failed.store(true, std::memory_order_relaxed);
             }
         };
-        {
-            std::vector<std::jthread> helpers;
-            const std::size_t threads = std::min(std::max<std::size_t>(settings.threads, 1), passes.size());
-            for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
-            work(true);
-        }
+        work(true);
+        helpers.clear();  // joins them
         if (error) std::rethrow_exception(error);
         for (const auto& [pieces, bench] : by_pieces) {
             out.plans += bench.trees * bench.counts.trees;

@@ -80,26 +80,35 @@ TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
 // (k + 1)! trees, each with one order. So, with m = n - 2 other leaves,
 //   disassembly trees = sum over k of m!/(m-k)!,  plans = sequences = sum over k of C(m,k) k! (k+1)!.
 // For 12 parts that is 9,864,101 disassembly trees, counted over 1,024 benches.
+// The benches are counted on the settings' threads, which the calling thread starts only once
+// it has counted for a while (a fraction of a millisecond) with benches left: this count has
+// thousands of benches and takes milliseconds, so 2 and 3 threads share them.
 TEST(ReplacePart, StarLeafCountedOverBenches) {
-    const std::size_t n = 12, m = n - 2;
-    const Loaded p(testing::star_product(n));
-    auto factorial = [](std::size_t k) {
-        Count f;
-        mpz_fac_ui(f.get_mpz_t(), k);
-        return f;
-    };
-    Count trees = 0, plans = 0;
-    for (std::size_t k = 0; k <= m; ++k) {
-        trees += factorial(m) / factorial(m - k);
-        Count choose;
-        mpz_bin_uiui(choose.get_mpz_t(), m, k);
-        plans += choose * factorial(k) * factorial(k + 1);
+    for (std::size_t threads : {1, 2, 3}) {
+        SCOPED_TRACE(threads);
+        const std::size_t n = 12, m = n - 2;
+        Loaded p(testing::star_product(n));
+        GraphSettings settings;
+        settings.threads = threads;
+        p.feasibility.set_graph_settings(settings);
+        auto factorial = [](std::size_t k) {
+            Count f;
+            mpz_fac_ui(f.get_mpz_t(), k);
+            return f;
+        };
+        Count trees = 0, plans = 0;
+        for (std::size_t k = 0; k <= m; ++k) {
+            trees += factorial(m) / factorial(m - k);
+            Count choose;
+            mpz_bin_uiui(choose.get_mpz_t(), m, k);
+            plans += choose * factorial(k) * factorial(k + 1);
+        }
+        const RepairCounts c = repair(p, "p1");
+        EXPECT_EQ(c.disassembly_trees, trees);
+        EXPECT_EQ(c.disassembly_trees, 9864101);
+        EXPECT_EQ(c.plans, plans);
+        EXPECT_EQ(c.sequences, plans);
     }
-    const RepairCounts c = repair(p, "p1");
-    EXPECT_EQ(c.disassembly_trees, trees);
-    EXPECT_EQ(c.disassembly_trees, 9864101);
-    EXPECT_EQ(c.plans, plans);
-    EXPECT_EQ(c.sequences, plans);
 }
 
 TEST(ReplacePart, SatelliteOutcomesWorkedOutByHand) {
