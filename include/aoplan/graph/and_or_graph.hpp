@@ -72,9 +72,9 @@ public:
     // tasks failed): every node built stays, each expanded node keeps its hyperarcs but those
     // `ruled_out` names, in their order, and nodes expand under `now` from here on. `ruled_out`
     // must name exactly the hyperarcs (by their halves) that are no tasks under `now`; `now`
-    // must outlive the graph. Hyperarc indices change; node ids do not. `node` is asked once a
-    // node, and only the hyperarcs of nodes it holds may hold one ruled out (most nodes of a
-    // graph hold no attachment that an event seized: their hyperarcs are kept unasked).
+    // must outlive the graph. Hyperarc indices change; node ids do not. `node` is asked once for
+    // each expanded node: false says that none of its hyperarcs is ruled out, and `task` is not
+    // asked of them (most nodes hold no two parts of an attachment an event seized).
     struct RuledOut {
         std::function<bool(const PartSet& node)> node;
         std::function<bool(const PartSet& first, const PartSet& second)> task;
