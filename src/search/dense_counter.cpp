@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <span>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -57,9 +58,9 @@ constexpr std::uint32_t busy = all_below - 1;
 constexpr std::uint32_t number_bits = all_below - 1;
 
 enum class Kept : std::uint8_t {
+    none,         // found again by the generator
     every_split,  // its tasks are all its splits: the sub-mask loop
     stored,       // the numbers of the halves of each task
-    none,         // found again by the generator
 };
 
 // A stored task: the halves' numbers, the first with its size in the top bits.
@@ -69,13 +70,13 @@ struct StoredTask {
 };
 constexpr unsigned size_shift = 24;  // numbers are below 2^20
 
-// A node of more than one part.
+// A node of more than one part (trivial, for large_array; zero is Kept::none).
 struct Node {
-    Word set = 0;
-    std::uint32_t number = 0;
-    std::uint32_t tasks = 0;
-    const StoredTask* stored = nullptr;  // Kept::stored
-    Kept kept = Kept::none;
+    Word set;
+    std::uint32_t number;
+    std::uint32_t tasks;
+    const StoredTask* stored;  // Kept::stored
+    Kept kept;
 };
 
 constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
@@ -315,7 +316,7 @@ private:
 
     // The nodes of `level` in chunks, to whichever thread asks first.
     template <class F>
-    void share(std::vector<Node>& level, const F& f) {
+    void share(std::span<Node> level, const F& f) {
         for (;;) {
             const std::size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
             if (begin >= level.size()) return;
@@ -338,7 +339,13 @@ private:
 
     void reach() {
         levels_.assign(parts_ + 1, {});
-        levels_[parts_].push_back(Node{whole_, 0});
+        if (every_subset_is_a_node()) {
+            number_every_subset();
+            return;
+        }
+        found_levels_.assign(parts_ + 1, {});
+        found_levels_[parts_].push_back(Node{whole_, 0, 0, nullptr, Kept::none});
+        levels_[parts_] = found_levels_[parts_];
         index_[whole_] = 1;
         nodes_.store(1, std::memory_order_relaxed);
         start_level(parts_);
@@ -347,7 +354,7 @@ private:
             [&](std::size_t step, std::size_t t) { share(levels_[parts_ - step], [&](Node& n) { reach(n, *workers_[t]); }); },
             [&](std::size_t step) {
                 const std::size_t below = parts_ - step - 1;  // the next level: every node of it is numbered now
-                std::vector<Node>& level = levels_[below];
+                std::vector<Node>& level = found_levels_[below];
                 for (const auto& w : workers_) {
                     std::vector<Node>& found = w->found[below];
                     if (level.empty()) level.swap(found);
@@ -357,8 +364,64 @@ private:
                 // In the order of the sets, so that the nodes a thread takes one after the
                 // other have halves near each other in the index.
                 std::sort(level.begin(), level.end(), [](const Node& x, const Node& y) { return x.set < y.set; });
+                levels_[below] = level;
                 start_level(below);
             });
+    }
+
+    // When every split of the whole product is a task, every subset of it is a node, and the
+    // first sweep has nothing to find: the sets are numbered as number_below would number them
+    // from the whole product (whole - set, in the order of its sub-mask loop), but by that
+    // formula and on all threads, each a contiguous range of sets, each node written straight to
+    // its place in its level (levels in increasing order of the sets, as the sweep sorts them).
+    // The whole product's number_below was a serial fifth of complete16's pass on two threads.
+    // Under a node or memory limit that all the subsets would exceed, the sweep runs as usual
+    // and stops where it always has.
+    [[nodiscard]] bool every_subset_is_a_node() const {
+        if (!every_split_is_a_task_ || !clique(whole_)) return false;
+        const std::size_t nodes = whole_;  // the non-empty subsets
+        if (settings_.max_nodes != 0 && nodes > settings_.max_nodes) return false;
+        return settings_.memory_limit == 0 || nodes * counted_node_bytes <= settings_.memory_limit;
+    }
+    void number_every_subset() {
+        std::array<std::array<std::uint32_t, max_dense_parts + 1>, max_dense_parts + 1> binomial{};  // [n][k]
+        for (std::size_t n = 0; n <= parts_; ++n)
+            for (std::size_t k = 0; k <= n; ++k) binomial[n][k] = k == 0 || k == n ? 1 : binomial[n - 1][k - 1] + binomial[n - 1][k];
+        // One array in huge pages: as vectors, zeroed in 4 KiB pages by one thread, the levels'
+        // 2 MB took as long as numbering them (complete16).
+        every_node_ = large_array<Node>(whole_ - parts_);
+        for (std::size_t size = 2, begin = 0; size <= parts_; begin += binomial[parts_][size++])
+            levels_[size] = std::span<Node>(every_node_.get() + begin, binomial[parts_][size]);
+        nodes_.store(whole_, std::memory_order_relaxed);
+        std::atomic<std::size_t> hyperarcs{0};
+        team_.run(
+            1,
+            [&](std::size_t, std::size_t t) {
+                Worker& w = *workers_[t];
+                const Word first = 1 + whole_ / team_.threads() * t;
+                const Word last = t + 1 == team_.threads() ? whole_ : 1 + whole_ / team_.threads() * (t + 1);  // [first, last)
+                std::size_t tasks = 0;
+                for (Word x = first; x < last; ++x) {
+                    if ((++w.polls & poll_mask) == 0) poll(w);
+                    const auto number = static_cast<std::uint32_t>(whole_ - x);
+                    index_[x] = (number + 1) | all_below;
+                    const std::size_t size = count(x);
+                    if (size == 1) continue;
+                    // Its rank among the sets of its size in increasing order (colex): the i-th
+                    // lowest part p_i counts the C(p_i, i) sets of i parts below p_i.
+                    std::size_t rank = 0, i = 0;
+                    each(x, [&](PartIndex p) { rank += binomial[p][++i]; });
+                    const auto splits_of_clique = (std::uint32_t{1} << (size - 1)) - 1;
+                    levels_[size][rank] = Node{x, number, splits_of_clique, nullptr, Kept::every_split};
+                    tasks += splits_of_clique;
+                }
+                hyperarcs.fetch_add(tasks, std::memory_order_relaxed);
+            },
+            [](std::size_t) {});
+        index_[whole_] = 1 | all_below;
+        const auto splits_of_whole = (std::uint32_t{1} << (parts_ - 1)) - 1;
+        levels_[parts_].front() = Node{whole_, 0, splits_of_whole, nullptr, Kept::every_split};
+        hyperarcs_.store(hyperarcs.load() + splits_of_whole, std::memory_order_relaxed);
     }
 
     [[nodiscard]] bool clique(Word s) const {
@@ -434,7 +497,7 @@ private:
             const auto numbered = static_cast<std::uint32_t>(n);
             slot.store((numbered + 1) | flag, std::memory_order_relaxed);
             const std::size_t size = count(x);
-            if (size > 1) w.found[size].push_back(Node{x, numbered});
+            if (size > 1) w.found[size].push_back(Node{x, numbered, 0, nullptr, Kept::none});
             return numbered;
         }
         for (std::size_t spins = 0; v == busy || v == 0; ++spins) {  // another thread is numbering it
@@ -628,7 +691,9 @@ private:
     bool every_split_is_a_task_ = false;
     std::vector<Word> closed_neighbors_;     // [part]: its neighbours and itself
     LargeArray<std::uint32_t> index_;        // [set]: 0, busy, or its number + 1 (and all_below)
-    std::vector<std::vector<Node>> levels_;  // [size]: the nodes of more than one part
+    std::vector<std::span<Node>> levels_;          // [size]: the nodes of more than one part, in
+    std::vector<std::vector<Node>> found_levels_;  // those the first sweep found
+    LargeArray<Node> every_node_;                  // or number_every_subset's
     LargeArray<Counts> counts_;              // [node]
     LargeArray<std::uint8_t> distance_;      // [node without a tree]: tasks to the nearest dead end
     std::vector<unsigned> tree_bits_;        // [size]: the largest bit length of a node's trees
