@@ -4,12 +4,17 @@
 #include <chrono>
 #include <algorithm>
 #include <limits>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <sys/mman.h>
 
 #include <fmt/format.h>
 
@@ -81,6 +86,48 @@ private:
     std::atomic<bool> taken_{false};
 };
 
+// The memory of one worker for one pass: the records of the nodes it claims and the shard
+// indexes it grows, kept to the end of the pass. A first block of 256 KiB in small pages (a
+// small product touches a few of them: a huge page to zero cost random60 more than its page
+// faults), then blocks of 2 MiB in transparent huge pages where the system gives them
+// (madvise). In blocks from malloc, the 4 KiB pages faulted in (and given back at the end, to
+// fault in again the next pass) took a quarter of random40's CPU on one thread and more on two,
+// whose faults contend in the kernel (docs/PERFORMANCE.md, "Threads"). Only trivially
+// destructible things, or things whose owner destroys them.
+class Arena {
+public:
+    Arena() = default;
+    Arena(const Arena&) = delete;
+    Arena& operator=(const Arena&) = delete;
+    ~Arena() {
+        for (void* b : blocks_) std::free(b);
+    }
+    void* take(std::size_t bytes, std::size_t align) {
+        std::size_t at = (used_ + align - 1) & ~(align - 1);
+        if (blocks_.empty() || at + bytes > size_) {
+            const bool first = blocks_.empty() && bytes <= first_block;
+            const std::size_t size = first ? first_block : (std::max(bytes, huge_page) + huge_page - 1) / huge_page * huge_page;
+            void* p = std::aligned_alloc(first ? line : huge_page, size);
+            if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+            if (!first) (void)madvise(p, size, MADV_HUGEPAGE);  // a hint: without it, small pages
+#endif
+            blocks_.push_back(p);
+            size_ = size;
+            at = 0;
+        }
+        used_ = at + bytes;
+        return static_cast<char*>(blocks_.back()) + at;
+    }
+
+private:
+    static constexpr std::size_t first_block = std::size_t{256} << 10;
+    static constexpr std::size_t huge_page = std::size_t{2} << 20;
+    std::vector<void*> blocks_;
+    std::size_t size_ = 0;  // of the last block
+    std::size_t used_ = 0;  // of the last block
+};
+
 // Larger products: the nodes spread over shards by hash, each an open-addressing index of
 // (hash, record) entries. A lookup takes no lock: it reads the shard's current index (an index
 // outgrown stays valid, and is kept to the end, for lookups already in it) and compares the
@@ -104,20 +151,31 @@ public:
     // The records of the nodes one worker claimed, in blocks that never move.
     class Local {
     public:
+        Local() = default;
+        Local(const Local&) = delete;
+        Local& operator=(const Local&) = delete;
+        ~Local() {
+            if constexpr (!std::is_trivially_destructible_v<Record>)
+                for (Record* r : made_) r->~Record();
+        }
         Record* make(const Set& key) {
-            if (blocks_.empty() || used_ == block_size) {
-                blocks_.push_back(std::make_unique<Record[]>(block_size));
-                used_ = 0;
+            Record* r = new (arena_.take(sizeof(Record), alignof(Record))) Record;
+            if constexpr (!std::is_trivially_destructible_v<Record>) {
+                try {
+                    made_.push_back(r);
+                } catch (...) {
+                    r->~Record();
+                    throw;
+                }
             }
-            Record* r = &blocks_.back()[used_++];
             r->key = key;
             return r;
         }
+        Arena& arena() { return arena_; }
 
     private:
-        static constexpr std::size_t block_size = 1024;
-        std::vector<std::unique_ptr<Record[]>> blocks_;
-        std::size_t used_ = 0;
+        Arena arena_;
+        std::vector<Record*> made_;  // to destroy, where a record's numbers or key own memory
     };
 
     ShardedNodes() : shards_(new Shard[shard_count]) {}
@@ -126,7 +184,7 @@ public:
         if (Record* r = find(*shard.index.load(std::memory_order_acquire), s, h).second) return {r, false};
         const std::lock_guard lock(shard.lock);
         Index* index = shard.index.load(std::memory_order_relaxed);
-        if (2 * (shard.used + 1) > index->size) index = grow(shard);
+        if (2 * (shard.used + 1) > index->size) index = grow(shard, local.arena());
         const auto [at, found] = find(*index, s, h);
         if (found) return {found, false};  // inserted since the look without the lock
         Record* r = local.make(s);
@@ -149,9 +207,12 @@ private:
         std::atomic<Record*> record{nullptr};  // none: the entry is free
     };
     struct Index {
-        explicit Index(std::size_t n) : size(n), entries(new Entry[n]) {}
+        explicit Index(std::size_t n) : size(n), owned(new Entry[n]), entries(owned.get()) {}  // the first, small
+        Index(std::size_t n, Arena& arena)
+            : size(n), entries(std::uninitialized_value_construct_n(static_cast<Entry*>(arena.take(n * sizeof(Entry), alignof(Entry))), n) - n) {}
         std::size_t size;  // a power of two
-        std::unique_ptr<Entry[]> entries;
+        std::unique_ptr<Entry[]> owned;
+        Entry* entries;  // owned, or in the arena of the worker that outgrew the one before
     };
     // The index, which every lookup reads, on a line apart from the lock, which every insertion
     // writes.
@@ -172,9 +233,9 @@ private:
             if (e.hash.load(std::memory_order_relaxed) == h && r->key == s) return {&e, r};
         }
     }
-    static Index* grow(Shard& shard) {
+    static Index* grow(Shard& shard, Arena& arena) {
         const Index& old = *shard.indexes.back();
-        auto bigger = std::make_unique<Index>(old.size * 2);
+        auto bigger = std::make_unique<Index>(old.size * 2, arena);
         for (std::size_t k = 0; k < old.size; ++k)
             if (Record* r = old.entries[k].record.load(std::memory_order_relaxed)) {
                 const std::uint64_t h = old.entries[k].hash.load(std::memory_order_relaxed);
