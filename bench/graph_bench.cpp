@@ -477,7 +477,9 @@ void add_threaded(const std::string& name, const std::string& text) {
         benchmark::RegisterBenchmark(fmt::format("Threads/{}/count-{}", name, threads).c_str(), threaded, text, threads)
             ->Unit(benchmark::kMillisecond)
             ->MeasureProcessCPUTime()
-            ->UseRealTime();
+            ->UseRealTime()
+            // With --benchmark_repetitions: on a shared machine the least time is the one least disturbed.
+            ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 }
 
 // The same product clamped by p0 with gravity -z (DESIGN §11): what stability costs.
