@@ -374,7 +374,8 @@ private:
     // from the whole product (whole - set, in the order of its sub-mask loop), but by that
     // formula and on all threads, each a contiguous range of sets, each node written straight to
     // its place in its level (levels in increasing order of the sets, as the sweep sorts them).
-    // The whole product's number_below was a serial fifth of complete16's pass on two threads.
+    // The first sweep, the whole product's number_below on one thread, was a sixth of
+    // complete16's pass on two threads (docs/PERFORMANCE.md, "Threads").
     // Under a node or memory limit that all the subsets would exceed, the sweep runs as usual
     // and stops where it always has.
     [[nodiscard]] bool every_subset_is_a_node() const {
@@ -387,8 +388,8 @@ private:
         std::array<std::array<std::uint32_t, max_dense_parts + 1>, max_dense_parts + 1> binomial{};  // [n][k]
         for (std::size_t n = 0; n <= parts_; ++n)
             for (std::size_t k = 0; k <= n; ++k) binomial[n][k] = k == 0 || k == n ? 1 : binomial[n - 1][k - 1] + binomial[n - 1][k];
-        // One array in huge pages: as vectors, zeroed in 4 KiB pages by one thread, the levels'
-        // 2 MB took as long as numbering them (complete16).
+        // One array in huge pages: as vectors, zeroed in 4 KiB pages by one thread, complete16's
+        // levels (2 MB) took ten times as long as numbering them.
         every_node_ = large_array<Node>(whole_ - parts_);
         for (std::size_t size = 2, begin = 0; size <= parts_; begin += binomial[parts_][size++])
             levels_[size] = std::span<Node>(every_node_.get() + begin, binomial[parts_][size]);
