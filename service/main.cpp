@@ -65,9 +65,13 @@ private:
     std::vector<std::string> tokens_;
 };
 
-void send(httplib::Response& res, const Reply& reply) {
+// The body moved into the response, not copied (set_content copies): an answer is 13 KB.
+void send(httplib::Response& res, Reply reply) {
     res.status = reply.status;
-    res.set_content(reply.body + "\n", "application/json");
+    reply.body += '\n';
+    res.body = std::move(reply.body);
+    res.headers.erase("Content-Type");
+    res.set_header("Content-Type", "application/json");
 }
 
 std::pair<std::string, int> host_port(const std::string& listen) {

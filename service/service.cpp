@@ -36,6 +36,7 @@ struct Service::StoredModel {
     std::string id;
     std::string text;
     std::shared_ptr<const aoplan::Model> model;
+    std::unique_ptr<const JsonlWriter> writer;  // of *model: its ids escaped once
 };
 
 struct Service::Repair {
@@ -43,6 +44,7 @@ struct Service::Repair {
     std::shared_ptr<const StoredModel> model;
     std::mutex mutex;  // one event at a time, in order
     std::unique_ptr<RepairSession> session;
+    std::unique_ptr<RepairAnswerWriter> answer;  // of session, under mutex
     bool unstored = false;  // an event was applied but could not be stored
     bool removed = false;   // deleted while a request held it: answer as for an unknown id
 };
@@ -54,6 +56,7 @@ Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std
         auto m = std::make_shared<StoredModel>();
         m->id = id;
         m->model = std::make_shared<const aoplan::Model>(parse_model(text, fmt::format("{} (model {})", file, id)));
+        m->writer = std::make_unique<const JsonlWriter>(*m->model);
         m->text = std::move(text);
         models_[id] = std::move(m);
     }
@@ -76,6 +79,7 @@ Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std
             r->session->apply(parse_event(parse_request(stored.events[k], at), at, model));
         }
         r->session->set_limits(limits_);
+        r->answer = std::make_unique<RepairAnswerWriter>(*r->model->writer);
         repairs_[stored.id] = std::move(r);
     }
     last_seq_ = store_->last_repair_seq();
@@ -117,6 +121,7 @@ Reply Service::add_model(const std::string& body) {
     m->id = id;
     m->text = body;
     m->model = std::make_shared<const aoplan::Model>(std::move(model));
+    m->writer = std::make_unique<const JsonlWriter>(*m->model);
     try {
         if (store_) store_->add_model(id, body);
     } catch (const InputError& e) {
@@ -153,12 +158,7 @@ Reply Service::remove_model(const std::string& id) {
     return json_reply(200, {{"id", id}, {"removed", true}});
 }
 
-std::string Service::answer(const Repair& r) {
-    json doc = to_json(*r.session);
-    doc["id"] = r.id;
-    doc["model"] = r.model->id;
-    return doc.dump();
-}
+std::string Service::answer(Repair& r) { return r.answer->write(*r.session, r.id, r.model->id); }
 
 Reply Service::add_repair(const std::string& body) {
     json doc;
@@ -184,6 +184,7 @@ Reply Service::add_repair(const std::string& body) {
         RepairSetup setup = parse_setup(doc, request_body, *model->model);
         setup_text = to_json(*model->model, setup).dump();
         r->session = std::make_unique<RepairSession>(model->model, std::move(setup), limits_);
+        r->answer = std::make_unique<RepairAnswerWriter>(*model->writer);
     } catch (const InputError& e) {
         return error_reply(400, e.what());
     }

@@ -50,7 +50,8 @@ private:
     struct Repair;
 
     [[nodiscard]] std::shared_ptr<Repair> find_repair(const std::string& id) const;
-    [[nodiscard]] static std::string answer(const Repair& r);
+    // The repair as it stands (to_json(session) with its and its model's ids), under its mutex.
+    [[nodiscard]] static std::string answer(Repair& r);
     [[nodiscard]] static std::optional<Reply> unavailable(const Repair& r);
 
     std::unique_ptr<Store> store_;

@@ -49,6 +49,9 @@ target_link_libraries(physical_examples_test PRIVATE aoplan_reference)
 # The direct JSON-lines writer against the nlohmann-based one, on random products too.
 aoplan_test(jsonl_writer_test io/jsonl_writer_test.cpp)
 target_link_libraries(jsonl_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
+# The answer text of aoplan serve against the nlohmann document it replaces, on random repairs.
+aoplan_test(repair_answer_writer_test io/repair_answer_writer_test.cpp)
+target_link_libraries(repair_answer_writer_test PRIVATE aoplan_reference nlohmann_json::nlohmann_json)
 aoplan_test(part_set_test model/part_set_test.cpp)
 aoplan_test(feasibility_test feasibility/feasibility_test.cpp)
 aoplan_test(physical_setup_test feasibility/physical_setup_test.cpp)

@@ -1,7 +1,9 @@
 #include "aoplan/io/jsonl_writer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -45,16 +47,26 @@ std::vector<std::string> quoted(std::size_t n, auto&& text_of) {
     return out;
 }
 
-// A number as nlohmann::json writes it (shortest round trip, "4.0" for whole values).
-void append_number(std::string& out, double value) { out += nlohmann::json(value).dump(); }
+}  // namespace
 
-void append_integer(std::string& out, std::size_t value) {
+void append_json_number(std::string& out, double value) {
+    // What nlohmann::json's serializer does for a double (dump_float), without a document and
+    // an output adapter for each number: its own Grisu2 conversion, null for what JSON cannot
+    // write.
+    if (!std::isfinite(value)) {
+        out += "null";
+        return;
+    }
+    std::array<char, 64> digits{};
+    char* end = nlohmann::detail::to_chars(digits.data(), digits.data() + digits.size(), value);
+    out.append(digits.data(), static_cast<std::size_t>(end - digits.data()));
+}
+
+void append_json_integer(std::string& out, std::size_t value) {
     char digits[24];
     const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
     out.append(digits, end);
 }
-
-}  // namespace
 
 JsonlWriter::JsonlWriter(const Model& model)
     : model_(model),
@@ -96,9 +108,9 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step, const Grap
     out += '{';
     if (arc) {
         out += "\"children\":[";
-        append_integer(out, arc->first);
+        append_json_integer(out, arc->first);
         out += ',';
-        append_integer(out, arc->second);
+        append_json_integer(out, arc->second);
         out += "],";
     }
     out += t.declared_feasible ? "\"declared_feasible\":true,\"directions\":[" : "\"declared_feasible\":false,\"directions\":[";
@@ -111,7 +123,7 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step, const Grap
             const auto& v = model_.directions[t.directions[k]].vector;
             for (std::size_t j = 0; j < v.size(); ++j) {
                 if (j) out += ',';
-                append_number(out, v[j]);
+                append_json_number(out, v[j]);
             }
             out += "]}";
         } else {
@@ -138,7 +150,7 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step, const Grap
     append_parts(out, t.moving);
     if (arc) {
         out += ",\"parent\":";
-        append_integer(out, arc->parent);
+        append_json_integer(out, arc->parent);
     } else {
         out += ",\"node\":";
         append_parts(out, step.node);
@@ -147,18 +159,28 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step, const Grap
         out += ",\"releases\":";
         attachments();
     }
-    out += ",\"requires\":{";
+    out += ",\"requires\":";
+    append_requirement(out, t.requirement);
+    if (arc) {
+        out += ",\"time\":";
+        append_json_number(out, arc->time);
+    }
+    out += '}';
+}
+
+void JsonlWriter::append_requirement(std::string& out, const Requirement& requirement) const {
     // One object of the quantities and, when there are tools, "tools": keys sorted, and a
     // quantity named "tools" in place of the tools (to_json sets the tools first).
-    const auto& quantities = t.requirement.quantities;
-    bool tools = !t.requirement.tools.empty() && quantities.count("tools") == 0;
+    out += '{';
+    const auto& quantities = requirement.quantities;
+    bool tools = !requirement.tools.empty() && quantities.count("tools") == 0;
     bool first = true;
     const auto write_tools = [&] {
         if (!first) out += ',';
         first = false;
         out += "\"tools\":[";
         bool first_tool = true;
-        for (const std::string& tool : t.requirement.tools) {
+        for (const std::string& tool : requirement.tools) {
             if (!first_tool) out += ',';
             first_tool = false;
             append_json_string(out, tool);
@@ -172,15 +194,23 @@ void JsonlWriter::append_task(std::string& out, const TaskStep& step, const Grap
         first = false;
         append_json_string(out, name);
         out += ':';
-        append_number(out, value);
+        append_json_number(out, value);
     }
     if (tools) write_tools();
     out += '}';
-    if (arc) {
-        out += ",\"time\":";
-        append_number(out, arc->time);
+}
+
+void JsonlWriter::append_replacements(std::string& out, const std::vector<Replacement>& replacements) const {
+    out += '[';
+    for (std::size_t k = 0; k < replacements.size(); ++k) {
+        if (k) out += ',';
+        out += "{\"kind\":\"";
+        out += to_string(replacements[k].kind);
+        out += "\",\"piece\":";
+        append_parts(out, replacements[k].piece);
+        out += '}';
     }
-    out += '}';
+    out += ']';
 }
 
 void JsonlWriter::append_tasks(std::string& out, const std::vector<TaskStep>& steps) const {
@@ -215,22 +245,16 @@ void JsonlWriter::append_repair_tail(std::string& out, const std::vector<PartSet
         first = false;
         append_parts(out, p);
     }
-    out += "],\"replacements\":[";
-    for (std::size_t k = 0; k < replacements.size(); ++k) {
-        if (k) out += ',';
-        out += "{\"kind\":\"";
-        out += to_string(replacements[k].kind);
-        out += "\",\"piece\":";
-        append_parts(out, replacements[k].piece);
-        out += '}';
-    }
-    out += "]}\n";
+    out += "],\"replacements\":";
+    append_replacements(out, replacements);
+    out += '}';
 }
 
 void JsonlWriter::append_line(std::string& out, const RepairPlan& plan) const {
     append_repair_head(out, plan.faulty, plan.disassembly);
     append_tasks(out, plan.reassembly);
     append_repair_tail(out, plan.removed, plan.replacements);
+    out += '\n';
 }
 
 TreeJsonlWriter::TreeJsonlWriter(const JsonlWriter& writer, const AndOrGraph& graph, std::size_t cache_bytes)
@@ -313,6 +337,7 @@ void RepairJsonlWriter::append_line(std::string& out, const RepairPlanParts& pla
         writer_.append_repair_head(head_, plan.faulty, plan.disassembly.steps);
         tail_.clear();
         writer_.append_repair_tail(tail_, plan.disassembly.removed, plan.replacements);
+        tail_ += '\n';
         tasks_.reset();
         tasks_.emplace(writer_, plan.reassembly_graph);
     }

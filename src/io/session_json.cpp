@@ -222,4 +222,244 @@ json to_json(const RepairSession& session) {
     return doc;
 }
 
+namespace {
+
+// Whether two tasks have the same text: what JsonlWriter::append_task writes of them.
+bool same_text(const TaskStep& a, const TaskStep& b) {
+    const TaskDetails& x = a.details;
+    const TaskDetails& y = b.details;
+    return a.node == b.node && x.mode == y.mode && x.moving == y.moving && x.fixed == y.fixed && x.directions == y.directions &&
+           x.declared_feasible == y.declared_feasible && x.attachments == y.attachments && x.requirement == y.requirement;
+}
+
+void append_bool(std::string& out, bool value) { out += value ? "true" : "false"; }
+
+void append_numbers(std::string& out, const std::vector<double>& values) {
+    out += '[';
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        if (k) out += ',';
+        append_json_number(out, values[k]);
+    }
+    out += ']';
+}
+
+void append_scheduled(std::string& out, const std::vector<ScheduledTask>& tasks) {
+    out += '[';
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+        if (k) out += ',';
+        out += "{\"end\":";
+        append_json_number(out, tasks[k].end);
+        out += ",\"lane\":";
+        append_json_integer(out, tasks[k].lane + 1);
+        out += ",\"start\":";
+        append_json_number(out, tasks[k].start);
+        out += '}';
+    }
+    out += ']';
+}
+
+}  // namespace
+
+void RepairAnswerWriter::keep_plan_tasks(const RepairPlan& plan) {
+    std::vector<KeptTask> now;
+    now.reserve(plan.disassembly.size() + plan.reassembly.size());
+    // The tasks kept come in the same order as before: each is looked for from past the last
+    // one found. A text taken is left empty (no task's text is).
+    std::size_t from = 0;
+    for (const std::vector<TaskStep>* list : {&plan.disassembly, &plan.reassembly}) {
+        for (const TaskStep& step : *list) {
+            std::size_t found = kept_.size();
+            for (std::size_t k = 0; k < kept_.size() && found == kept_.size(); ++k) {
+                const std::size_t j = (from + k) % kept_.size();
+                if (!kept_[j].text.empty() && same_text(kept_[j].step, step)) found = j;
+            }
+            if (found < kept_.size()) {
+                now.push_back(std::move(kept_[found]));
+                kept_[found].text.clear();
+                from = found + 1;
+            } else {
+                KeptTask task{step, {}};
+                writer_.append_task(task.text, step);
+                now.push_back(std::move(task));
+            }
+        }
+    }
+    kept_ = std::move(now);
+}
+
+void RepairAnswerWriter::append_task(std::string& out, const TaskStep& step) const {
+    for (const KeptTask& k : kept_)
+        if (same_text(k.step, step)) {
+            out += k.text;
+            return;
+        }
+    writer_.append_task(out, step);
+}
+
+void RepairAnswerWriter::append_kept(std::string& out, std::size_t from, std::size_t to) const {
+    for (std::size_t k = from; k < to; ++k) {
+        if (k > from) out += ',';
+        out += kept_[k].text;
+    }
+}
+
+// As to_json(PlanCost) of json_writer.hpp: keys sorted, as nlohmann::json keeps them.
+void RepairAnswerWriter::append_cost(std::string& out, const PlanCost& c) const {
+    const bool changes = c.criterion == Criterion::changes;
+    out += "{\"criterion\":";
+    append_json_string(out, to_string(c.criterion));
+    out += ",\"critical_path\":";
+    append_json_number(out, c.critical_path);
+    if (changes) {
+        out += ",\"direction_changes\":";
+        append_json_integer(out, c.direction_changes);
+    }
+    out += ",\"disassembly\":";
+    append_numbers(out, c.disassembly_times);
+    out += ",\"reassembly\":";
+    append_numbers(out, c.reassembly_times);
+    out += ",\"replacement\":";
+    append_numbers(out, c.replacement_costs);
+    out += ",\"schedule\":{\"disassembly\":";
+    append_scheduled(out, c.schedule.disassembly);
+    out += ",\"lanes\":";
+    append_json_integer(out, c.schedule.lanes);
+    out += ",\"makespan\":";
+    append_json_number(out, c.schedule.makespan);
+    out += ",\"reassembly\":";
+    append_scheduled(out, c.schedule.reassembly);
+    out += ",\"replacement\":";
+    append_scheduled(out, c.schedule.replacements);
+    out += '}';
+    if (changes) {
+        out += ",\"tool_changes\":";
+        append_json_integer(out, c.tool_changes);
+    }
+    out += ",\"total\":";
+    append_json_number(out, c.total);
+    out += '}';
+}
+
+// As to_json(model, RepairState) above.
+void RepairAnswerWriter::append_state(std::string& out, const Model& model, const RepairState& state) const {
+    out += '{';
+    if (!state.bench.empty()) {
+        out += "\"bench\":[";
+        for (std::size_t k = 0; k < state.bench.size(); ++k) {
+            if (k) out += ',';
+            writer_.append_parts(out, state.bench[k]);
+        }
+        out += "],";
+    }
+    out += "\"failed\":[";
+    for (std::size_t k = 0; k < state.failed.size(); ++k) {
+        const FailedTask& t = state.failed[k];
+        if (k) out += ',';
+        out += "{\"mode\":";
+        append_json_string(out, to_string(t.mode));
+        out += ",\"split\":[";
+        writer_.append_parts(out, t.first);
+        out += ',';
+        writer_.append_parts(out, t.second);
+        out += "]}";
+    }
+    out += "],\"faulty\":";
+    writer_.append_parts(out, state.faulty);
+    out += ",\"lost_tools\":[";
+    for (std::size_t k = 0; k < state.lost_tools.size(); ++k) {
+        if (k) out += ',';
+        append_json_string(out, state.lost_tools[k]);
+    }
+    out += "],\"replaced\":";
+    append_bool(out, state.replaced);
+    if (state.resources) {
+        out += ",\"resources\":";
+        writer_.append_requirement(out, *state.resources);
+    }
+    out += ",\"seized\":[";
+    for (std::size_t k = 0; k < state.seized.size(); ++k) {
+        if (k) out += ',';
+        append_json_string(out, model.attachments[state.seized[k]].id);
+    }
+    out += "]}";
+}
+
+// The keys of to_json(session), and "id" and "model", in the order nlohmann::json keeps them
+// (sorted).
+std::string RepairAnswerWriter::write(const RepairSession& session, std::string_view id, std::string_view model_id) {
+    const Model& model = session.model();
+    const RepairOutcome& outcome = session.outcome();
+    if (outcome.best)
+        keep_plan_tasks(outcome.best->plan);
+    else
+        kept_.clear();
+    std::string out;
+    out.reserve(last_size_ + last_size_ / 8);
+    out += "{\"aoplan_version\":";
+    append_json_string(out, version);
+    if (outcome.best) {
+        out += ",\"breakdown\":";
+        append_cost(out, outcome.best->cost);
+    }
+    out += ",\"complete\":";
+    append_bool(out, session.complete());
+    if (outcome.best) {
+        out += ",\"cost\":";
+        append_json_number(out, outcome.best->cost.total);
+    }
+    out += ",\"criterion\":";
+    append_json_string(out, to_string(session.setup().criterion));
+    out += ",\"events\":";
+    append_json_integer(out, session.events());
+    out += ",\"id\":";
+    append_json_string(out, id);
+    out += ",\"model\":";
+    append_json_string(out, model_id);
+    out += ",\"modules\":";
+    append_bool(out, session.setup().use_modules);
+    out += ",\"next\":[";
+    const NextTasks next = session.next();
+    for (std::size_t k = 0; k < next.tasks.size(); ++k) {
+        if (k) out += ',';
+        append_task(out, next.tasks[k]);
+    }
+    if (!next.replacements.empty()) {
+        if (!next.tasks.empty()) out += ',';
+        out += "{\"replacements\":";
+        writer_.append_replacements(out, next.replacements);
+        out += '}';
+    }
+    out += "],\"part\":";
+    writer_.append_faulty(out, session.state().faulty);
+    out += ",\"plan\":";
+    if (outcome.best) {
+        const RepairPlan& plan = outcome.best->plan;
+        // As JsonlWriter::append_line(RepairPlan), the tasks from kept_.
+        out += "{\"disassembly\":[";
+        append_kept(out, 0, plan.disassembly.size());
+        out += "],\"part\":";
+        writer_.append_faulty(out, plan.faulty);
+        out += ",\"reassembly\":[";
+        append_kept(out, plan.disassembly.size(), kept_.size());
+        writer_.append_repair_tail(out, plan.removed, plan.replacements);
+    } else {
+        out += "null";
+    }
+    out += ",\"proven_optimal\":";
+    append_bool(out, outcome.proven_optimal);
+    if (!outcome.best) {
+        out += ",\"reason\":";
+        append_json_string(out, outcome.no_plan);
+    }
+    out += ",\"replanned\":";
+    append_bool(out, session.replanned());
+    out += ",\"schema\":";
+    append_json_string(out, schema_id::repair);
+    out += ",\"state\":";
+    append_state(out, model, session.state());
+    out += '}';
+    last_size_ = out.size();
+    return out;
+}
+
 }  // namespace aoplan

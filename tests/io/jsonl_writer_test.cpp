@@ -3,7 +3,10 @@
 // compact dump byte for byte. Plans of the bundled examples, of random products, repair plans,
 // requirements with tools and quantities, and ids that need escaping.
 
+#include <bit>
 #include <cstdint>
+#include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -243,6 +246,31 @@ TEST(JsonlWriter, StringsAreEscapedAsNlohmannJsonDoes) {
         aoplan::append_json_string(out, s);
         EXPECT_EQ(out, json(s).dump());
         EXPECT_EQ(json::parse(out).get<std::string>(), s);
+    }
+}
+
+TEST(JsonlWriter, NumbersAreWrittenAsNlohmannJsonDoes) {
+    // Whole and fractional values, halves and thirds, tiny and huge ones, negative zero, the
+    // limits, what JSON cannot write, and doubles of random bit patterns (fixed seed).
+    std::vector<double> values{0.0, -0.0, 1.0, -1.0, 4.0, 0.5, 1.0 / 3, 2.0 / 3, 0.1, 0.2 + 0.1, 1e-7, 1e-300, 5e-324, 1e21, 1e22,
+                               123456789012345678.0, 1e308, std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                               std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                               std::numeric_limits<double>::quiet_NaN()};
+    std::mt19937_64 rng(7);
+    for (int k = 0; k < 20000; ++k) {
+        values.push_back(std::bit_cast<double>(rng()));
+        values.push_back(static_cast<double>(rng() % 100000) / 8.0);
+        values.push_back(static_cast<double>(rng() % 1000000) * 0.001);
+    }
+    for (const double v : values) {
+        std::string out;
+        aoplan::append_json_number(out, v);
+        ASSERT_EQ(out, json(v).dump()) << v;
+    }
+    for (const std::size_t v : {std::size_t{0}, std::size_t{7}, std::size_t{1} << 40, std::numeric_limits<std::size_t>::max()}) {
+        std::string out;
+        aoplan::append_json_integer(out, v);
+        EXPECT_EQ(out, json(v).dump());
     }
 }
 

@@ -25,6 +25,11 @@ namespace aoplan {
 
 // Appends `s` to `out` as a JSON string, quotes included.
 void append_json_string(std::string& out, std::string_view s);
+// Appends a number as nlohmann::json::dump writes it: the shortest text that reads back as the
+// same double ("4.0" for whole values), null for NaN and infinities.
+void append_json_number(std::string& out, double value);
+// Appends an integer.
+void append_json_integer(std::string& out, std::size_t value);
 
 class JsonlWriter {
 public:
@@ -50,9 +55,13 @@ public:
     void append_faulty(std::string& out, const PartSet& faulty) const;
     // Part ids in index order, as a JSON array.
     void append_parts(std::string& out, const PartSet& parts) const;
+    // Tools and quantities as one object, as to_json(Requirement) of json_writer.hpp.
+    void append_requirement(std::string& out, const Requirement& requirement) const;
+    // [{"kind": ..., "piece": [...]}, ...]
+    void append_replacements(std::string& out, const std::vector<Replacement>& replacements) const;
 
     // A repair plan's line in two parts, around its reassembly tasks (comma separated):
-    // `{"disassembly":[...],"part":...,"reassembly":[` and `],"removed":[...],...}` with '\n'.
+    // `{"disassembly":[...],"part":...,"reassembly":[` and `],"removed":[...],...}` (no '\n').
     void append_repair_head(std::string& out, const PartSet& faulty, const std::vector<TaskStep>& disassembly) const;
     void append_repair_tail(std::string& out, const std::vector<PartSet>& removed,
                             const std::vector<Replacement>& replacements) const;

@@ -4,9 +4,12 @@
 // loaders do) and what it is sent (the repair: its state, its best plan, what can start now).
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "aoplan/io/jsonl_writer.hpp"
 #include "aoplan/repair/repair_session.hpp"
 
 namespace aoplan {
@@ -30,5 +33,36 @@ namespace aoplan {
 // The whole repair: its state, the best plan with the keys of `replan --best --json` ("plan": null
 // and "reason", the CLI's message, when there is none), the tasks that can start now ("next").
 [[nodiscard]] nlohmann::json to_json(const RepairSession& session);
+
+// The same document as text, for a service that answers every event with it: byte for byte
+// `to_json(session)` with "id" and "model" set, dumped, but written straight into a string (no
+// JSON tree), and each task's text kept from one answer to the next while the task stays in the
+// plan (a plan that stands loses one task an event; most of the answer is its tasks). One writer
+// follows one session; the text of a task depends on nothing but the task and the model, so a
+// task kept is written as before whatever happened in between.
+class RepairAnswerWriter {
+public:
+    // Keeps a reference to the writer, of the session's model, which must outlive it.
+    explicit RepairAnswerWriter(const JsonlWriter& writer) : writer_(writer) {}
+
+    [[nodiscard]] std::string write(const RepairSession& session, std::string_view id, std::string_view model_id);
+
+private:
+    struct KeptTask {
+        TaskStep step;
+        std::string text;
+    };
+    // kept_ becomes the plan's tasks in plan order, disassembly first, with the texts it had
+    // kept for them reused and the others written.
+    void keep_plan_tasks(const RepairPlan& plan);
+    void append_task(std::string& out, const TaskStep& step) const;  // its kept text, if any
+    void append_kept(std::string& out, std::size_t from, std::size_t to) const;  // comma separated
+    void append_cost(std::string& out, const PlanCost& cost) const;
+    void append_state(std::string& out, const Model& model, const RepairState& state) const;
+
+    const JsonlWriter& writer_;
+    std::vector<KeptTask> kept_;
+    std::size_t last_size_ = 0;  // of the last answer: reserved for the next
+};
 
 }  // namespace aoplan
