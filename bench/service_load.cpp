@@ -5,6 +5,11 @@
 // clients' own cost (parsing each answer, sending the next event) is small beside the server's
 // on a machine of few cores; the bench reports both.
 //
+// Each answer is checked as a controller would: status 200, then the whole text parsed as JSON
+// (nlohmann's SAX parser: a syntax error anywhere is an error), keeping what the next event
+// needs (the repair's id, "complete", the first task of "next", which is sent back as it is)
+// rather than a JSON tree of the whole answer (the plan and the state, 13 KB on sparse40).
+//
 //     service_load PORT MODEL_FILE CLIENTS REPAIRS
 //
 // Prints "started" when every repair is started, then one JSON line: {"events", "seconds",
@@ -19,6 +24,7 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -52,6 +58,98 @@ json post(httplib::Client& client, const std::string& path, const std::string& b
     return json::parse(res->body);
 }
 
+// What the walk takes from the answer of a repair.
+struct Repair {
+    std::string id;
+    bool complete = false;
+    json next_task;  // the first of "next"; null when "next" is empty
+};
+
+// A SAX handler (nlohmann::json::sax_parse) that keeps the top-level "id" and "complete" and
+// builds a JSON value of the first element of the top-level "next" only.
+class RepairReader {
+public:
+    using string_t = json::string_t;
+
+    explicit RepairReader(Repair& out) : out_(out) {}
+
+    bool null() { return value(nullptr); }
+    bool boolean(bool b) {
+        if (depth_ == 1 && key_ == "complete") out_.complete = b;
+        return value(b);
+    }
+    bool number_integer(json::number_integer_t n) { return value(n); }
+    bool number_unsigned(json::number_unsigned_t n) { return value(n); }
+    bool number_float(json::number_float_t x, const string_t&) { return value(x); }
+    bool string(string_t& s) {
+        if (depth_ == 1 && key_ == "id") out_.id = s;
+        return value(s);
+    }
+    bool binary(json::binary_t&) { return false; }
+    bool start_object(std::size_t) { return open(json::object()); }
+    bool start_array(std::size_t) { return open(json::array()); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+    bool key(string_t& k) {
+        if (!open_.empty())
+            member_ = k;
+        else if (depth_ == 1)
+            key_ = k;
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+private:
+    // Inside the task being built: added to the innermost open value.
+    json* add(json v) {
+        json& into = *open_.back();
+        if (into.is_object()) return &(into[member_] = std::move(v));
+        into.push_back(std::move(v));
+        return &into.back();
+    }
+    template <typename T>
+    bool value(T&& v) {
+        if (!open_.empty()) add(json(std::forward<T>(v)));
+        return true;
+    }
+    bool open(json empty) {
+        if (!open_.empty()) {
+            open_.push_back(add(std::move(empty)));
+        } else if (depth_ == 2 && key_ == "next" && !took_next_) {
+            took_next_ = true;
+            out_.next_task = std::move(empty);
+            open_.push_back(&out_.next_task);
+        }
+        ++depth_;
+        return true;
+    }
+    bool close() {
+        --depth_;
+        if (!open_.empty()) open_.pop_back();
+        return true;
+    }
+
+    Repair& out_;
+    int depth_ = 0;
+    std::string key_;     // the top-level key whose value is being read
+    std::string member_;  // the key inside the task being built
+    bool took_next_ = false;
+    std::vector<json*> open_;  // the task being built and its open values, innermost last
+};
+
+// The repair of the answer, or nothing (counted as an error) when the request failed or the
+// answer is not JSON.
+std::optional<Repair> post_repair(httplib::Client& client, const std::string& path, const std::string& body, Totals& totals) {
+    auto res = client.Post(path, body, "application/json");
+    Repair r;
+    RepairReader reader(r);
+    if (!res || (res->status != 200 && res->status != 201) || !json::sax_parse(res->body, &reader) || r.id.empty()) {
+        ++totals.errors;
+        return std::nullopt;
+    }
+    return r;
+}
+
 template <typename Start, typename Finish>
 void run_client(int port, const std::string& model, int repairs, Start& start, Finish& finish, Totals& totals) {
     httplib::Client client("127.0.0.1", port);
@@ -60,20 +158,20 @@ void run_client(int port, const std::string& model, int repairs, Start& start, F
     client.set_read_timeout(60, 0);
     const json added = post(client, "/v1/models", model, totals);
     const char* parts[] = {"p30", "p0", "p5", "p39", "p10"};
-    std::deque<json> live;
+    std::deque<Repair> live;
     for (int k = 0; k < repairs && !added.is_null(); ++k) {
-        json r = post(client, "/v1/repairs", json{{"model", added["id"]}, {"faulty", {parts[k % 5]}}}.dump(), totals);
-        if (!r.is_null()) live.push_back(std::move(r));
+        auto r = post_repair(client, "/v1/repairs", json{{"model", added["id"]}, {"faulty", {parts[k % 5]}}}.dump(), totals);
+        if (r) live.push_back(std::move(*r));
     }
     start.arrive_and_wait();
     while (!live.empty()) {
-        json r = std::move(live.back());
+        Repair r = std::move(live.back());
         live.pop_back();
-        if (r["complete"].get<bool>() || r["next"].empty()) continue;
-        json next = post(client, "/v1/repairs/" + r["id"].get<std::string>() + "/events", json{{"done", r["next"][0]}}.dump(), totals);
-        if (next.is_null()) continue;
+        if (r.complete || r.next_task.is_null()) continue;
+        auto next = post_repair(client, "/v1/repairs/" + r.id + "/events", json{{"done", r.next_task}}.dump(), totals);
+        if (!next) continue;
         ++totals.events;
-        live.push_front(std::move(next));
+        live.push_front(std::move(*next));
     }
     finish.arrive_and_wait();
 }
