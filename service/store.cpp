@@ -184,7 +184,8 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
     PendingWrite w{sql, texts, numbers, false, {}};
     std::unique_lock lock(queue_mutex_);
     queue_.push_back(&w);
-    if (gathering_) queue_grew_.notify_one();
+    // The commit that gathers its batch is woken once, by the write that completes it.
+    if (gathering_ && queue_.size() == last_batch_) queue_grew_.notify_one();
     while (!w.done) {
         if (committing_) {
             committed_.wait(lock);
@@ -206,33 +207,33 @@ void Store::write(const char* sql, const std::vector<std::string>& texts, const 
         try {
             commit(batch);
         } catch (const std::exception& e) {  // out of memory, say: the batch fails, the queue goes on
-            for (PendingWrite* p : batch) {
-                p->error = std::string("cannot write the service's state file (") + e.what() + ")";
-                p->done = true;
-            }
+            for (PendingWrite* p : batch) p->error = std::string("cannot write the service's state file (") + e.what() + ")";
         }
         const auto took = std::chrono::steady_clock::now() - start;
         lock.lock();
+        for (PendingWrite* p : batch) p->done = true;  // under queue_mutex_, where the writers read it
         last_commit_ = took;
         ++commits_;
         writes_ += batch.size();
         committing_ = false;
+        // Told after the lock is let go, so that the writers woken do not wake only to wait for
+        // it; this caller's own write was in the batch.
+        lock.unlock();
         committed_.notify_all();
+        break;
     }
     if (!w.error.empty()) throw InputError(path_, "", w.error);
 }
 
 // One transaction for the batch. A statement that fails (a constraint) is undone alone, as
 // SQLite undoes a failed statement, and only its caller is told; a failed commit fails them all.
+// Sets the writes' errors; write() marks them done.
 void Store::commit(const std::vector<PendingWrite*>& batch) {
     std::lock_guard lock(mutex_);
     std::string message;
     const auto error = [&](const char* what) { return fmt::format("{} ({})", what, message.empty() ? sqlite3_errmsg(db_) : message.c_str()); };
     const auto fail_all = [&](const std::string& why) {
-        for (PendingWrite* w : batch) {
-            w->error = why;
-            w->done = true;
-        }
+        for (PendingWrite* w : batch) w->error = why;
     };
     sqlite3_stmt* begin = statements_->get("BEGIN IMMEDIATE");
     if (!begin || !statements_->run(begin, message)) return fail_all(error("cannot write the service's state file"));
@@ -261,7 +262,6 @@ void Store::commit(const std::vector<PendingWrite*>& batch) {
         sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
         return fail_all(why);
     }
-    for (PendingWrite* w : batch) w->done = true;
 }
 
 Store::Counts Store::counts() {
