@@ -406,7 +406,7 @@ RepairCounts ReplacePart::count() {
         // the benches of a small product take (random20: 35 µs on one thread, 85 µs on two).
         std::vector<std::jthread> helpers;
         const std::size_t threads = std::min(std::max<std::size_t>(settings.threads, 1), passes.size());
-        const auto alone_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+        const auto alone_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1);
         std::function<void(bool)> work = [&](bool calling) {  // only the calling thread reports progress and starts helpers
             try {
                 for (std::size_t k; !failed.load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < passes.size();) {

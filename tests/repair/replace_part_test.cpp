@@ -81,7 +81,7 @@ TEST(ReplacePart, StreamedPlansAreDistinctAndAsManyAsCounted) {
 //   disassembly trees = sum over k of m!/(m-k)!,  plans = sequences = sum over k of C(m,k) k! (k+1)!.
 // For 12 parts that is 9,864,101 disassembly trees, counted over 1,024 benches.
 // The benches are counted on the settings' threads, which the calling thread starts only once
-// it has counted for a while (a fraction of a millisecond) with benches left: this count has
+// it has counted for a millisecond with benches left: this count has
 // thousands of benches and takes milliseconds, so 2 and 3 threads share them.
 TEST(ReplacePart, StarLeafCountedOverBenches) {
     for (std::size_t threads : {1, 2, 3}) {
