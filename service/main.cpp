@@ -2,9 +2,11 @@
 // requests to the Service; nothing here plans or stores. Run by `aoplan serve` with its own
 // arguments (serve_launcher.cpp), or directly as `aoplan-serve serve ...`.
 
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -182,6 +184,11 @@ int serve(const ServeOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // As many malloc arenas as cores, not glibc's eight a core: the server's 32 request threads
+    // each took an arena of their own as they came to serve, and its resident memory grew in
+    // steps of megabytes over a soak (11 MB to 18 MB over 300,000 events on 2 cores, flat at
+    // 14 MB with one arena; docs/PERFORMANCE.md, "Service").
+    mallopt(M_ARENA_MAX, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
     CLI::App app{"aoplan-serve: the repair service of `aoplan serve`", "aoplan"};
     app.require_subcommand(1);
     app.failure_message([](const CLI::App*, const CLI::Error& e) { return fmt::format("error: {}\nRun with --help for more information.\n", e.what()); });
