@@ -71,6 +71,7 @@ add_library(aoplan
   src/graph/goal_set.cpp
   src/graph/search_space.cpp
   src/graph/split_enumerator.cpp
+  src/search/bench_counter.cpp
   src/search/dense_counter.cpp
   src/search/diagnosis.cpp
   src/search/graph_counter.cpp

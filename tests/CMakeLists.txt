@@ -103,6 +103,8 @@ aoplan_test(paper_solve_assembly_test paper_solve_assembly_test.cpp ${PROJECT_SO
 # The files the command line writes, and standard output that fails.
 aoplan_test(output_file_test apps/output_file_test.cpp)
 add_dependencies(output_file_test aoplan_cli)
+aoplan_test(bench_counter_test search/bench_counter_test.cpp)
+target_link_libraries(bench_counter_test PRIVATE aoplan_reference)
 aoplan_test(graph_counter_test search/graph_counter_test.cpp)
 target_link_libraries(graph_counter_test PRIVATE aoplan_reference)
 aoplan_test(schedule_test plans/schedule_test.cpp)

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
-#include <functional>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <map>
+#include <stop_token>
+#include <thread>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -334,7 +335,7 @@ RepairCounts ReplacePart::count() {
     // disassemblies that reach the same state merge there. The reassembly count depends only
     // on the pieces on the bench: each set of pieces is counted once.
     // Each distinct bench with the disassembly trees and orders that leave it; its own counts
-    // come after the walk, the benches shared out over the threads (they are independent).
+    // are found on the settings' threads while the walk goes on (the benches are independent).
     struct Bench {
         Count trees;
         Count orders;
@@ -354,6 +355,59 @@ RepairCounts ReplacePart::count() {
                              nodes, arcs, seconds);
     };
 
+    // The reassembly counts of the benches, on the settings' threads, while the walk still
+    // finds others: the calling thread walks and queues each new bench; helper threads count
+    // them (one BenchCounter each, which keeps the task lists of the sets of parts the benches
+    // share); once the walk is over every thread counts what is left. A bench whose pieces are
+    // not all connected (only a replan's bench can say so) has its graph built on the calling
+    // thread at the end.
+    using Pass = std::pair<const std::vector<PartSet>*, Bench*>;
+    std::vector<Pass> passes;  // [0, taken): taken
+    std::size_t taken = 0;
+    bool walked = false;
+    std::mutex queue_mutex;
+    std::condition_variable_any queued;
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    // Whether a pass was taken (else the walk is over, or the counting stopped).
+    auto take = [&](Pass& pass, std::stop_token st, bool wait) {
+        std::unique_lock lock(queue_mutex);
+        if (wait) queued.wait(lock, st, [&] { return taken < passes.size() || walked || failed.load(); });
+        if (taken == passes.size() || failed.load() || st.stop_requested()) return false;
+        pass = passes[taken++];
+        return true;
+    };
+    auto fail = [&] {
+        const std::lock_guard lock(queue_mutex);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        queued.notify_all();
+    };
+    auto count_pass = [&](BenchCounter& counter, const Pass& pass) {
+        const GraphCounts g = counter.count(Pieces(feasibility_.part_count(), *pass.first));
+        pass.second->counts = {g.trees, g.sequences};
+    };
+    auto help = [&](std::stop_token st) {
+        try {
+            BenchCounter counter(feasibility_, Mode::assembly);
+            for (Pass pass; take(pass, st, true);) count_pass(counter, pass);
+        } catch (...) {
+            fail();
+        }
+    };
+    BenchCounter counter(feasibility_, Mode::assembly);  // the calling thread's
+    std::vector<Pass> disconnected;
+    // The helper threads start only once the calling thread has been at it for a while with
+    // benches queued: starting and joining them costs tens of microseconds, more than all the
+    // benches of a small product take (random20: 35 µs on one thread, 85 µs on two).
+    const std::size_t threads = std::max<std::size_t>(settings.threads, 1);
+    const auto alone_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1);
+    std::vector<std::jthread> helpers;  // after everything they use: destroyed (stopped, joined) first
+    auto start_helpers = [&] {
+        if (!helpers.empty() || threads < 2 || std::chrono::steady_clock::now() < alone_until) return;
+        for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(help);
+    };
+
     // The bench a finished state leaves: its tips and the bench pieces not taken apart.
     auto count_bench = [&](const DisassemblyState& state, const StateCounts& c) {
         Disassembly d;
@@ -362,9 +416,24 @@ RepairCounts ReplacePart::count() {
         for (const auto& choice : choices(d)) {
             std::vector<PartSet> pieces = reassembly_pieces(d, choice);
             std::sort(pieces.begin(), pieces.end());
-            Bench& bench = by_pieces[std::move(pieces)];
+            auto [it, inserted] = by_pieces.try_emplace(std::move(pieces));
+            Bench& bench = it->second;
             bench.trees += c.trees;
             bench.orders += c.orders;
+            if (!inserted) continue;
+            const bool connected = std::all_of(it->first.begin(), it->first.end(), [&](const PartSet& p) {
+                return p.size() == 1 || feasibility_.connected(p);
+            });
+            if (!connected) {
+                disconnected.emplace_back(&it->first, &bench);
+                continue;
+            }
+            {
+                const std::lock_guard lock(queue_mutex);
+                passes.emplace_back(&it->first, &bench);
+            }
+            queued.notify_one();
+            start_helpers();
         }
         done += c.trees;
     };
@@ -381,53 +450,28 @@ RepairCounts ReplacePart::count() {
                                        out.disassembly_trees.get_str(), by_pieces.size(), states_seen)});
     };
 
-    // The reassembly counts of every bench found, on the settings' threads. Without storing the
-    // graph when the pieces allow (connected: always, but for a bench of a replan that says
-    // otherwise); those graphs are built on this thread.
+    // After the walk: the calling thread counts with the helpers, then the disconnected benches.
     auto count_benches = [&] {
-        std::vector<std::pair<const std::vector<PartSet>*, Bench*>> passes;
-        for (auto& [pieces, bench] : by_pieces) {
-            const bool connected = std::all_of(pieces.begin(), pieces.end(), [&](const PartSet& p) {
-                return p.size() == 1 || feasibility_.connected(p);
-            });
-            if (connected) {
-                passes.emplace_back(&pieces, &bench);
-            } else {
-                Reassembly r(feasibility_, pieces);
-                bench.counts = TreeCounter(r.space).count(r.graph.root());
-            }
+        {
+            const std::lock_guard lock(queue_mutex);
+            walked = true;
         }
-        std::atomic<std::size_t> next{0};
-        std::atomic<bool> failed{false};
-        std::exception_ptr error;
-        std::mutex error_mutex;
-        // The helper threads start only once the calling thread has counted for a while with
-        // benches left: starting and joining them costs tens of microseconds, more than all
-        // the benches of a small product take (random20: 35 µs on one thread, 85 µs on two).
-        std::vector<std::jthread> helpers;
-        const std::size_t threads = std::min(std::max<std::size_t>(settings.threads, 1), passes.size());
-        const auto alone_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1);
-        std::function<void(bool)> work = [&](bool calling) {  // only the calling thread reports progress and starts helpers
-            try {
-                for (std::size_t k; !failed.load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < passes.size();) {
-                    if (calling) {
-                        report_progress();
-                        if (helpers.empty() && threads > 1 && k + 1 < passes.size() && std::chrono::steady_clock::now() >= alone_until)
-                            for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
-                    }
-                    const GraphCounts g =
-                        count_pieces_graph(feasibility_, Mode::assembly, Pieces(feasibility_.part_count(), *passes[k].first));
-                    passes[k].second->counts = {g.trees, g.sequences};
-                }
-            } catch (...) {
-                const std::lock_guard lock(error_mutex);
-                if (!error) error = std::current_exception();
-                failed.store(true, std::memory_order_relaxed);
+        queued.notify_all();
+        try {
+            for (Pass pass; take(pass, {}, false);) {
+                report_progress();
+                start_helpers();
+                count_pass(counter, pass);
             }
-        };
-        work(true);
-        helpers.clear();  // joins them
+        } catch (...) {
+            fail();
+        }
+        for (std::jthread& h : helpers) h.join();
         if (error) std::rethrow_exception(error);
+        for (const auto& [pieces, bench] : disconnected) {
+            Reassembly r(feasibility_, *pieces);
+            bench->counts = TreeCounter(r.space).count(r.graph.root());
+        }
         for (const auto& [pieces, bench] : by_pieces) {
             out.plans += bench.trees * bench.counts.trees;
             out.sequences += bench.orders * bench.counts.sequences;
@@ -462,12 +506,15 @@ RepairCounts ReplacePart::count() {
         place(level, open, {}, either, StateCounts{1, 1}, true);
     }
     std::size_t level_bytes = 0;
+    std::vector<const Level::value_type*> finished;  // the level's states with nothing left open
     std::optional<LimitExceeded> cut;  // a limit met by the count itself, between states
     try {
-        while (!level.empty() && !cut) {
+        while (!level.empty() && !cut && !failed.load()) {
             Level next;
             std::size_t next_bytes = 0;
-            for (const auto& [state, c] : level) {
+            for (const auto& entry : level) {
+                const auto& [state, c] = entry;
+                if (failed.load(std::memory_order_relaxed)) break;  // a bench's count stopped: count_benches says why
                 if ((++states_seen & 0x3FF) == 0) {
                     if (stop.interrupted() || stop.out_of_time()) {
                         cut = stopped(stop.interrupted() ? LimitExceeded::Kind::interrupted : LimitExceeded::Kind::time,
@@ -478,7 +525,7 @@ RepairCounts ReplacePart::count() {
                 }
                 const std::size_t open = state[0];
                 if (open == 0) {
-                    count_bench(state, c);
+                    finished.push_back(&entry);
                     continue;
                 }
                 for (std::size_t i = 0; i < open; ++i) {
@@ -502,6 +549,11 @@ RepairCounts ReplacePart::count() {
                     break;
                 }
             }
+            // The benches of the finished states, in the order of their tips: benches found one
+            // after the other then share most of their nodes, which BenchCounter keeps.
+            std::sort(finished.begin(), finished.end(), [](const auto* x, const auto* y) { return x->first < y->first; });
+            for (const auto* f : finished) count_bench(f->first, f->second);
+            finished.clear();
             level = std::move(next);
             level_bytes = next_bytes;
         }

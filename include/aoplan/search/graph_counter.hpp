@@ -14,6 +14,7 @@
 // with an estimate instead of running out of memory (the complete product of 30 parts).
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "aoplan/feasibility/feasibility.hpp"
@@ -46,6 +47,34 @@ struct GraphCounts {
 // TreeCounter would give for the reassembly of those pieces (one thread, no memory estimate, no
 // progress reports: it may be called on several threads at once, as ReplacePart::count does).
 [[nodiscard]] GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces);
+
+// count_pieces_graph for many benches of one product, one after another (one thread's: keep one
+// per thread). The pass over a bench treats its pieces as bits: sets of pieces are words, the
+// task test is a few word operations on what each piece touches and hits, the nodes are found
+// from the whole product down and counted from the pieces up (src/search/bench_counter.cpp).
+// The same counts, nodes and hyperarcs as count_pieces_graph, which it falls back to for a bench
+// of more than max_pieces pieces or a product with gravity, unstable sets or split notes (rules
+// that look at the parts of a side, not only at its pieces). No dead ends are looked for:
+// `dead_ends` is always empty. The limits of the settings apply to each bench, as there.
+class BenchCounter {
+public:
+    // Up to 23 pieces no count of trees or sequences exceeds 128 bits: the complete product of
+    // 23 pieces has 23! 22! / 2^22 sequences, under 2^123.
+    static constexpr std::size_t max_pieces = 23;
+
+    BenchCounter(const Feasibility& feasibility, Mode mode);
+    ~BenchCounter();
+    BenchCounter(const BenchCounter&) = delete;
+    BenchCounter& operator=(const BenchCounter&) = delete;
+
+    [[nodiscard]] GraphCounts count(const Pieces& pieces);
+
+private:
+    struct Pass;
+    const Feasibility& feasibility_;
+    Mode mode_;
+    std::unique_ptr<Pass> pass_;  // null where the rules need the parts
+};
 
 // Bytes per node of the counting pass, for estimates (AndOrGraph's own: and_or_graph.hpp).
 inline constexpr std::size_t counted_node_bytes = 64;     // count_full_graph

@@ -1,0 +1,318 @@
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "aoplan/errors.hpp"
+#include "aoplan/search/graph_counter.hpp"
+#include "search/counting.hpp"
+
+namespace aoplan {
+
+using detail::Wide;
+using detail::Word;
+
+// The tasks of a set of parts depend on the set alone, not on the bench it lies on: the benches
+// of one repair share the task lists of their nodes, found once at the level of parts (the split
+// generator and TaskTest of the depth-first pass) and kept. A bench's tasks of a node are then
+// the node's tasks whose halves are unions of the bench's pieces: each a test of a few words,
+// with no split generated, no task tested and no set hashed. The nodes of a bench are found from
+// the whole product down, keeping their tasks, and counted from the pieces up in unchecked
+// 128-bit arithmetic (with at most max_pieces pieces no count exceeds it).
+//
+// A node whose parts have too many splits (a large piece that is not one part: the splits cut
+// it every way), or a table grown past its budget, is left to count_pieces_graph: the bench
+// that needs it is counted there.
+struct BenchCounter::Pass {
+    // Splits one node may give at the level of parts, and bytes of the kept nodes and tasks.
+    static constexpr std::size_t max_node_splits = 4096;
+    static constexpr std::size_t max_bytes = std::size_t{64} << 20;
+
+    Pass(const Feasibility& f, Mode mode)
+        : f(f),
+          graph(detail::split_graph<Word>(f)),
+          test(f, mode),
+          algorithm(detail::algorithm_of(f.graph_settings().generator)),
+          whole(f.part_count() == 64 ? ~Word{0} : (Word{1} << f.part_count()) - 1) {
+        piece_parts.assign(128, 0);  // [64], [127]: nothing, for an empty boundary (the whole product in two)
+        for (std::size_t a = 0; a <= max_pieces; ++a)
+            for (std::size_t b = 0; a + b <= max_pieces; ++b)
+                interleavings[a][b] = static_cast<std::uint64_t>(detail::WideNumbers::binomial(a + b, a));
+        root = intern(whole);
+    }
+
+    // The counts, or nothing when a node is refused.
+    std::optional<GraphCounts> run(const std::vector<PartSet>& pieces) {
+        started = std::chrono::steady_clock::now();
+        if (++bench == 0) {  // the stamps wrapped around: none may look current
+            for (Kept& k : kept) k.stamp = 0;
+            bench = 1;
+        }
+        leaders = 0;
+        for (const PartSet& p : pieces) {
+            const Word w = detail::to_word(p);
+            leaders |= w & (~w + 1);
+            for (Word b = w; b != 0; b &= b - 1) piece_parts[static_cast<std::size_t>(std::countr_zero(b))] = w;
+        }
+        std::optional<GraphCounts> out;
+        if (find_nodes()) {
+            // With at most 15 pieces every count fits 64 bits, with at most 18 the trees do
+            // (the complete product: (2k - 3)!! trees, k! (k - 1)! / 2^(k - 1) sequences).
+            const std::size_t k = pieces.size();
+            const auto [trees, sequences] = k <= 15   ? count_nodes(trees64, sequences64)
+                                            : k <= 18 ? count_nodes(trees64, sequences128)
+                                                      : count_nodes(trees128, sequences128);
+            out = GraphCounts{found.size(), tasks.size(), trees, sequences, {}};
+        }
+        found.clear();
+        found_parts.clear();
+        tasks.clear();
+        return out;
+    }
+
+private:
+    // A set of parts kept across benches: its tasks (once expanded), and the current bench's
+    // number for it (when stamp is the bench's). One cache line holds all a bench reads of it.
+    struct Kept {
+        static constexpr std::uint32_t unexpanded = std::numeric_limits<std::uint32_t>::max();
+        static constexpr std::uint32_t refused = unexpanded - 1;
+        std::uint32_t stamp = 0;
+        std::uint32_t index = 0;
+        std::uint32_t begin = unexpanded;  // arcs[begin, end)
+        std::uint32_t end = 0;
+    };
+    // A task of a kept node: its halves, and what tells whether it keeps to a bench's pieces:
+    // one half's parts that touch the other half (`edge`: of the half whose boundary is
+    // smaller) and the other half's parts (`far`). A piece in both halves holds a contact
+    // between them (pieces are connected), so it holds a part of `edge`.
+    struct Arc {
+        Word edge = 0;
+        Word far = 0;
+        std::uint32_t near_half = 0, far_half = 0;
+    };
+
+    [[nodiscard]] std::size_t pieces_in(Word parts) const { return static_cast<std::size_t>(std::popcount(parts & leaders)); }
+
+    // The bench's nodes from the whole product down (in the order found) with their tasks.
+    bool find_nodes() {
+        local(root, whole);
+        task_start.assign(1, 0);
+        for (std::size_t k = 0; k < found.size(); ++k) {
+            const std::uint32_t id = found[k];
+            const Word s = found_parts[k];
+            // The kept nodes and their tasks are read at random from a table of megabytes: the
+            // nodes next in line are fetched ahead.
+            if (pieces_in(s) > 1) {
+                if (kept[id].begin == Kept::unexpanded) expand(id, s);
+                if (kept[id].begin == Kept::refused) return false;
+                // The arcs that keep to the pieces first, without a branch, then their halves.
+                const std::uint32_t begin = kept[id].begin, end = kept[id].end;
+                keeping.resize(end - begin);
+                std::size_t n = 0;
+                for (std::uint32_t a = begin; a < end; ++a) {
+                    keeping[n] = a;
+                    n += keeps_pieces(arcs[a]) ? 1 : 0;
+                }
+                for (std::size_t j = 0; j < n; ++j) {
+                    const Arc& arc = arcs[keeping[j]];
+                    const std::uint32_t near = local(arc.near_half, s ^ arc.far);
+                    tasks.emplace_back(near, local(arc.far_half, arc.far));
+                }
+                if ((++polls & 0xFF) == 0) poll();
+            }
+            task_start.push_back(static_cast<std::uint32_t>(tasks.size()));
+        }
+        return true;
+    }
+    // Without a branch on the answer (about half the tasks of a node keep to the pieces, at
+    // random): the boundary is one or two parts on a sparse product.
+    [[nodiscard]] bool keeps_pieces(const Arc& arc) const {
+        const Word e = arc.edge;
+        Word reach = piece_parts[static_cast<std::size_t>(std::countr_zero(e))] |
+                     piece_parts[static_cast<std::size_t>(63 ^ std::countl_zero(e))];
+        if (std::popcount(e) > 2) [[unlikely]]
+            for (Word rest = e; rest != 0; rest &= rest - 1) reach |= piece_parts[static_cast<std::size_t>(std::countr_zero(rest))];
+        return (reach & arc.far) == 0;
+    }
+    // The bench's number for a kept node, numbering it when first met.
+    std::uint32_t local(std::uint32_t id, Word parts) {
+        Kept& k = kept[id];
+        if (k.stamp == bench) return k.index;
+        const GraphSettings& settings = f.graph_settings();
+        if (settings.max_nodes != 0 && found.size() >= settings.max_nodes)
+            stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings.max_nodes));
+        k.stamp = bench;
+        k.index = static_cast<std::uint32_t>(found.size());
+        found.push_back(id);
+        found_parts.push_back(parts);
+        return k.index;
+    }
+
+    // Children have fewer pieces than their parents: by the number of pieces, from one up, in
+    // trees of type T and sequences of type Q (which the bench's counts fit).
+    template <class T, class Q>
+    std::pair<Count, Count> count_nodes(std::vector<T>& trees, std::vector<Q>& sequences) {
+        const std::size_t n = found.size();
+        order.resize(n);
+        std::array<std::uint32_t, max_pieces + 2> start{};
+        sizes.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            sizes[k] = static_cast<std::uint8_t>(pieces_in(found_parts[k]));
+            ++start[sizes[k] + std::size_t{1}];
+        }
+        for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+        for (std::uint32_t k = 0; k < n; ++k) order[start[sizes[k]]++] = k;
+        trees.resize(n);
+        sequences.resize(n);
+        for (const std::uint32_t k : order) {
+            const std::size_t size = sizes[k];
+            if (size == 1) {
+                trees[k] = 1;
+                sequences[k] = 1;
+                continue;
+            }
+            T t = 0;
+            Q q = 0;
+            for (std::uint32_t j = task_start[k]; j < task_start[k + 1]; ++j) {
+                const auto [a, b] = tasks[j];
+                t += trees[a] * trees[b];
+                const std::size_t left = sizes[a] - std::size_t{1};
+                q += sequences[a] * sequences[b] * interleavings[left][size - 2 - left];
+            }
+            trees[k] = t;
+            sequences[k] = q;
+        }
+        return {detail::WideNumbers::to_count(trees[0]), detail::WideNumbers::to_count(sequences[0])};
+    }
+
+    // A kept node's tasks at the level of parts (every bench that meets the node filters them).
+    void expand(std::uint32_t id, Word s) {
+        const std::size_t arcs_before = arcs.size();
+        std::size_t splits = 0;
+        struct Refused {};
+        auto emit = [&](const Word& a, const Word& b) {
+            if (++splits > max_node_splits) throw Refused{};
+            if (!test(a, b)) return;
+            const Word edge_a = a & graph.reach(b), edge_b = b & graph.reach(a);
+            const bool from_a = std::popcount(edge_a) <= std::popcount(edge_b);
+            const std::uint32_t ia = intern(a), ib = intern(b);
+            arcs.push_back(from_a ? Arc{edge_a, b, ia, ib} : Arc{edge_b, a, ib, ia});
+        };
+        try {
+            detail::splits(graph, algorithm, s, emit, s != whole);  // below the whole product, halves of splits
+            if (bytes() > max_bytes) throw Refused{};
+        } catch (const Refused&) {
+            arcs.resize(arcs_before);
+            kept[id].begin = Kept::refused;
+            return;
+        }
+        kept[id].begin = static_cast<std::uint32_t>(arcs_before);
+        kept[id].end = static_cast<std::uint32_t>(arcs.size());
+    }
+    [[nodiscard]] std::size_t bytes() const {
+        return kept.size() * (sizeof(Kept) + 2 * sizeof(Word) + sizeof(std::uint32_t)) + arcs.size() * sizeof(Arc);
+    }
+
+    std::uint32_t intern(Word s) {
+        if (2 * (kept.size() + 1) > keys.size()) grow();
+        const std::size_t i = slot(s);
+        if (keys[i] == s) return values[i];
+        const auto id = static_cast<std::uint32_t>(kept.size());
+        keys[i] = s;
+        values[i] = id;
+        kept.emplace_back();
+        kept_parts.push_back(s);
+        return id;
+    }
+    // Fibonacci hashing, as the depth-first pass's table (graph_counter.cpp).
+    [[nodiscard]] std::size_t slot(Word s) const {
+        const std::size_t mask = keys.size() - 1;
+        std::size_t i = static_cast<std::size_t>((s * 0x9E3779B97F4A7C15ULL) >> shift);
+        while (keys[i] != 0 && keys[i] != s) i = (i + 1) & mask;
+        return i;
+    }
+    void grow() {
+        keys.assign(keys.empty() ? 1024 : keys.size() * 2, 0);
+        values.assign(keys.size(), 0);
+        shift = 64 - static_cast<unsigned>(std::countr_zero(keys.size()));
+        for (std::uint32_t id = 0; id < kept_parts.size(); ++id) {
+            const std::size_t i = slot(kept_parts[id]);
+            keys[i] = kept_parts[id];
+            values[i] = id;
+        }
+    }
+
+    void poll() {
+        const GraphSettings& settings = f.graph_settings();
+        if (settings.stop.interrupted()) stop(LimitExceeded::Kind::interrupted, "interrupted");
+        if (settings.stop.out_of_time()) stop(LimitExceeded::Kind::time, "the time limit was reached");
+        if (settings.memory_limit != 0 && found.size() * counted_node_bytes > settings.memory_limit)
+            stop(LimitExceeded::Kind::memory, fmt::format("the memory limit ({} MB) was reached", settings.memory_limit >> 20));
+    }
+    [[noreturn]] void stop(LimitExceeded::Kind kind, const std::string& why) {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const std::size_t nodes_found = found.size(), arcs_found = tasks.size();
+        found.clear();
+        found_parts.clear();
+        tasks.clear();
+        throw LimitExceeded(kind, fmt::format("{} after {} nodes and {} hyperarcs in {:.1f} s", why, nodes_found, arcs_found, seconds),
+                            nodes_found, arcs_found, seconds);
+    }
+
+    const Feasibility& f;
+    detail::SplitGraph<Word> graph;
+    detail::TaskTest<Word> test;
+    detail::Algorithm algorithm;
+    Word whole;
+    std::array<std::array<std::uint64_t, max_pieces + 1>, max_pieces + 1> interleavings{};  // C(a + b, a)
+    // Kept across benches: the sets of parts met, by id, with their tasks.
+    std::vector<Word> keys;
+    std::vector<std::uint32_t> values;
+    unsigned shift = 0;
+    std::vector<Kept> kept;
+    std::vector<Word> kept_parts;
+    std::vector<Arc> arcs;
+    std::uint32_t root = 0;
+    // The bench's: its pieces, its nodes and their tasks.
+    std::vector<Word> piece_parts;  // [part]: the parts of its piece
+    Word leaders = 0;               // the lowest part of each piece
+    std::uint32_t bench = 0;
+    std::vector<std::uint32_t> found;       // [bench node]: the kept node
+    std::vector<Word> found_parts;          // [bench node]: its parts
+    std::vector<std::uint32_t> task_start;  // [bench node], [bench node + 1]: its tasks
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> tasks;
+    std::vector<std::uint32_t> keeping;  // a node's arcs that keep to the pieces
+    std::vector<std::uint8_t> sizes;     // [bench node]: its pieces
+    std::vector<std::uint32_t> order;
+    std::vector<std::uint64_t> trees64, sequences64;
+    std::vector<Wide> trees128, sequences128;
+    std::size_t polls = 0;
+    std::chrono::steady_clock::time_point started;
+};
+
+BenchCounter::BenchCounter(const Feasibility& feasibility, Mode mode) : feasibility_(feasibility), mode_(mode) {
+    if (feasibility.part_count() >= 2 && feasibility.part_count() <= 64) pass_ = std::make_unique<Pass>(feasibility, mode);
+}
+
+BenchCounter::~BenchCounter() = default;
+
+GraphCounts BenchCounter::count(const Pieces& pieces) {
+    for (const PartSet& p : pieces.all())
+        if (p.size() > 1 && !feasibility_.connected(p)) throw std::invalid_argument("BenchCounter: a piece is not connected");
+    if (pieces.all().size() == 1) return {1, 0, 1, 1, {}};
+    if (pass_ && pieces.all().size() <= max_pieces)
+        if (auto counted = pass_->run(pieces.all())) return *std::move(counted);
+    GraphCounts c = count_pieces_graph(feasibility_, mode_, pieces);
+    c.dead_ends.clear();
+    return c;
+}
+
+}  // namespace aoplan
