@@ -7,7 +7,6 @@
 #include <exception>
 #include <mutex>
 #include <stdexcept>
-#include <map>
 #include <stop_token>
 #include <thread>
 #include <unordered_map>
@@ -270,6 +269,7 @@ std::vector<Replacement> ReplacePart::replacements(const Disassembly& d, const s
 
 std::vector<PartSet> ReplacePart::reassembly_pieces(const Disassembly& d, const std::vector<ReplacementKind>& choice) const {
     std::vector<PartSet> pieces;
+    pieces.reserve(d.pieces.size() + 8);
     for (const PartSet& p : d.pieces)
         if (std::find(d.held.begin(), d.held.end(), p) == d.held.end()) pieces.push_back(p);
     for (std::size_t i = 0; i < d.held.size(); ++i) {
@@ -316,6 +316,14 @@ struct StateCounts {
     Count orders;
 };
 
+struct PiecesHash {
+    std::size_t operator()(const std::vector<PartSet>& pieces) const {
+        std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+        for (const PartSet& p : pieces) h = (h ^ p.hash()) * 0xBF58476D1CE4E5B9ULL;
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+};
+
 // Bytes a state takes in its table, about (the ids, the table entry, two integers): for the
 // memory limit.
 std::size_t state_bytes(const DisassemblyState& s) { return 160 + sizeof(NodeId) * s.size(); }
@@ -341,7 +349,7 @@ RepairCounts ReplacePart::count() {
         Count orders;
         TreeCounts counts;
     };
-    std::map<std::vector<PartSet>, Bench> by_pieces;
+    std::unordered_map<std::vector<PartSet>, Bench, PiecesHash> by_pieces;  // elements never move: passes point at them
     const GraphSettings& settings = feasibility_.graph_settings();
     const TerminationCondition& stop = settings.stop;
     Count done = 0;  // disassembly trees whose bench has been counted
@@ -479,21 +487,28 @@ RepairCounts ReplacePart::count() {
     };
 
     using Level = std::unordered_map<DisassemblyState, StateCounts, DisassemblyStateHash>;
+    // The walk's working lists, kept from task to task (only a new state allocates).
+    std::vector<NodeId> open_nodes, tip_nodes, either_nodes, opened, ended;
+    DisassemblyState after;
     // Adds the states with these open nodes and tips, each optional goal in `either` taken both
     // ways: as a tip, or open (then it is split). Returns the bytes of the states it created.
     auto place = [&](Level& into, const std::vector<NodeId>& open, const std::vector<NodeId>& tips,
                      const std::vector<NodeId>& either, const StateCounts& c, bool trees) {
         std::size_t bytes = 0;
         for (std::size_t way = 0; way < (std::size_t{1} << either.size()); ++way) {
-            std::vector<NodeId> opened = open, ended = tips;
+            opened = open;
+            ended = tips;
             for (std::size_t k = 0; k < either.size(); ++k) ((way >> k & 1) != 0 ? opened : ended).push_back(either[k]);
             std::sort(opened.begin(), opened.end());
             std::sort(ended.begin(), ended.end());
-            DisassemblyState after{static_cast<NodeId>(opened.size())};
+            after.assign(1, static_cast<NodeId>(opened.size()));
             after.insert(after.end(), opened.begin(), opened.end());
             after.insert(after.end(), ended.begin(), ended.end());
-            auto [it, inserted] = into.try_emplace(std::move(after));
-            if (inserted) bytes += state_bytes(it->first);
+            auto it = into.find(after);
+            if (it == into.end()) {
+                it = into.emplace(after, StateCounts{}).first;
+                bytes += state_bytes(it->first);
+            }
             it->second.orders += c.orders;
             if (trees) it->second.trees += c.trees;
         }
@@ -535,12 +550,17 @@ RepairCounts ReplacePart::count() {
                         if (!disassembly_->space.solvable(h.first) || !disassembly_->space.solvable(h.second)) continue;
                         // The open nodes without this one, with its halves that are no goals; the tips
                         // with its goal halves; an optional goal either way.
-                        std::vector<NodeId> opened, either, tips(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
+                        open_nodes.clear();
+                        either_nodes.clear();
+                        tip_nodes.assign(state.begin() + 1 + static_cast<std::ptrdiff_t>(open), state.end());
                         for (std::size_t j = 0; j < open; ++j)
-                            if (j != i) opened.push_back(state[1 + j]);
+                            if (j != i) open_nodes.push_back(state[1 + j]);
                         for (NodeId half : {h.first, h.second})
-                            (disassembly_->space.is_goal(half) ? tips : disassembly_->space.may_stop(half) ? either : opened).push_back(half);
-                        next_bytes += place(next, opened, tips, either, c, i == 0);
+                            (disassembly_->space.is_goal(half)     ? tip_nodes
+                             : disassembly_->space.may_stop(half) ? either_nodes
+                                                                   : open_nodes)
+                                .push_back(half);
+                        next_bytes += place(next, open_nodes, tip_nodes, either_nodes, c, i == 0);
                     }
                 }
                 if (settings.memory_limit != 0 && level_bytes + next_bytes > settings.memory_limit) {

@@ -42,10 +42,10 @@ struct BenchCounter::Pass {
           test(f, mode),
           algorithm(detail::algorithm_of(f.graph_settings().generator)),
           whole(f.part_count() == 64 ? ~Word{0} : (Word{1} << f.part_count()) - 1) {
-        piece_parts.assign(128, 0);  // [64], [127]: nothing, for an empty boundary (the whole product in two)
+        piece_parts.assign(65, 0);  // [64]: nothing, for an empty edge (the whole product in two)
         for (std::size_t a = 0; a <= max_pieces; ++a)
             for (std::size_t b = 0; a + b <= max_pieces; ++b)
-                interleavings[a][b] = static_cast<std::uint64_t>(detail::WideNumbers::binomial(a + b, a));
+                interleavings[a + b][a] = static_cast<std::uint64_t>(detail::WideNumbers::binomial(a + b, a));
         root = intern(whole);
     }
 
@@ -64,13 +64,9 @@ struct BenchCounter::Pass {
         }
         std::optional<GraphCounts> out;
         if (find_nodes()) {
-            // With at most 15 pieces every count fits 64 bits, with at most 18 the trees do
-            // (the complete product: (2k - 3)!! trees, k! (k - 1)! / 2^(k - 1) sequences).
-            const std::size_t k = pieces.size();
-            const auto [trees, sequences] = k <= 15   ? count_nodes(trees64, sequences64)
-                                            : k <= 18 ? count_nodes(trees64, sequences128)
-                                                      : count_nodes(trees128, sequences128);
-            out = GraphCounts{found.size(), tasks.size(), trees, sequences, {}};
+            count_nodes();
+            out = GraphCounts{found.size(), tasks.size(), detail::WideNumbers::to_count(trees[0]),
+                              detail::WideNumbers::to_count(sequences[0]), {}};
         }
         found.clear();
         found_parts.clear();
@@ -81,20 +77,23 @@ struct BenchCounter::Pass {
 private:
     // A set of parts kept across benches: its tasks (once expanded), and the current bench's
     // number for it (when stamp is the bench's). One cache line holds all a bench reads of it.
+    // Its tasks are arcs[begin, begin + few + many): first those whose edge (below) is one or
+    // two parts, then the others.
     struct Kept {
         static constexpr std::uint32_t unexpanded = std::numeric_limits<std::uint32_t>::max();
         static constexpr std::uint32_t refused = unexpanded - 1;
         std::uint32_t stamp = 0;
         std::uint32_t index = 0;
-        std::uint32_t begin = unexpanded;  // arcs[begin, end)
-        std::uint32_t end = 0;
+        std::uint32_t begin = unexpanded;
+        std::uint16_t few = 0, many = 0;
     };
     // A task of a kept node: its halves, and what tells whether it keeps to a bench's pieces:
-    // one half's parts that touch the other half (`edge`: of the half whose boundary is
-    // smaller) and the other half's parts (`far`). A piece in both halves holds a contact
-    // between them (pieces are connected), so it holds a part of `edge`.
+    // one half's parts that touch the other half (its edge: of the half whose edge is smaller)
+    // and the other half's parts (`far`). A piece in both halves holds a contact between them
+    // (pieces are connected), so it holds a part of the edge. The edge is edges[arc], and for
+    // the tasks whose edge is one or two parts also the indices of those, touch[arc] (64 for
+    // none: the whole product in two).
     struct Arc {
-        Word edge = 0;
         Word far = 0;
         std::uint32_t near_half = 0, far_half = 0;
     };
@@ -108,18 +107,23 @@ private:
         for (std::size_t k = 0; k < found.size(); ++k) {
             const std::uint32_t id = found[k];
             const Word s = found_parts[k];
-            // The kept nodes and their tasks are read at random from a table of megabytes: the
-            // nodes next in line are fetched ahead.
             if (pieces_in(s) > 1) {
                 if (kept[id].begin == Kept::unexpanded) expand(id, s);
                 if (kept[id].begin == Kept::refused) return false;
-                // The arcs that keep to the pieces first, without a branch, then their halves.
-                const std::uint32_t begin = kept[id].begin, end = kept[id].end;
-                keeping.resize(end - begin);
+                // The arcs that keep to the pieces first, without a branch (about half of them
+                // do, at random), then their halves.
+                const Kept& node = kept[id];
+                keeping.resize(std::size_t{node.few} + node.many);
                 std::size_t n = 0;
-                for (std::uint32_t a = begin; a < end; ++a) {
+                for (std::uint32_t a = node.begin, end = a + node.few; a < end; ++a) {
                     keeping[n] = a;
-                    n += keeps_pieces(arcs[a]) ? 1 : 0;
+                    n += ((piece_parts[touch[a][0]] | piece_parts[touch[a][1]]) & arcs[a].far) == 0 ? 1 : 0;
+                }
+                for (std::uint32_t a = node.begin + node.few, end = a + node.many; a < end; ++a) {
+                    Word reach = 0;
+                    for (Word e = edges[a]; e != 0; e &= e - 1) reach |= piece_parts[static_cast<std::size_t>(std::countr_zero(e))];
+                    keeping[n] = a;
+                    n += (reach & arcs[a].far) == 0 ? 1 : 0;
                 }
                 for (std::size_t j = 0; j < n; ++j) {
                     const Arc& arc = arcs[keeping[j]];
@@ -131,16 +135,6 @@ private:
             task_start.push_back(static_cast<std::uint32_t>(tasks.size()));
         }
         return true;
-    }
-    // Without a branch on the answer (about half the tasks of a node keep to the pieces, at
-    // random): the boundary is one or two parts on a sparse product.
-    [[nodiscard]] bool keeps_pieces(const Arc& arc) const {
-        const Word e = arc.edge;
-        Word reach = piece_parts[static_cast<std::size_t>(std::countr_zero(e))] |
-                     piece_parts[static_cast<std::size_t>(63 ^ std::countl_zero(e))];
-        if (std::popcount(e) > 2) [[unlikely]]
-            for (Word rest = e; rest != 0; rest &= rest - 1) reach |= piece_parts[static_cast<std::size_t>(std::countr_zero(rest))];
-        return (reach & arc.far) == 0;
     }
     // The bench's number for a kept node, numbering it when first met.
     std::uint32_t local(std::uint32_t id, Word parts) {
@@ -156,10 +150,12 @@ private:
         return k.index;
     }
 
-    // Children have fewer pieces than their parents: by the number of pieces, from one up, in
-    // trees of type T and sequences of type Q (which the bench's counts fit).
-    template <class T, class Q>
-    std::pair<Count, Count> count_nodes(std::vector<T>& trees, std::vector<Q>& sequences) {
+    // Children have fewer pieces than their parents: by the number of pieces, from one up. A
+    // node of k pieces has at most as many trees and sequences as the complete product of k
+    // parts, (2k - 3)!! and k! (k - 1)! / 2^(k - 1): its sums are done in 64 bits where those
+    // fit (trees up to 18 pieces, sequences up to 15; the children's counts then fit too, and
+    // are read as such), in 128 bits above.
+    void count_nodes() {
         const std::size_t n = found.size();
         order.resize(n);
         std::array<std::uint32_t, max_pieces + 2> start{};
@@ -177,20 +173,27 @@ private:
             if (size == 1) {
                 trees[k] = 1;
                 sequences[k] = 1;
-                continue;
+            } else if (size <= 15) {
+                sum<std::uint64_t, std::uint64_t>(k, size);
+            } else if (size <= 18) {
+                sum<std::uint64_t, Wide>(k, size);
+            } else {
+                sum<Wide, Wide>(k, size);
             }
-            T t = 0;
-            Q q = 0;
-            for (std::uint32_t j = task_start[k]; j < task_start[k + 1]; ++j) {
-                const auto [a, b] = tasks[j];
-                t += trees[a] * trees[b];
-                const std::size_t left = sizes[a] - std::size_t{1};
-                q += sequences[a] * sequences[b] * interleavings[left][size - 2 - left];
-            }
-            trees[k] = t;
-            sequences[k] = q;
         }
-        return {detail::WideNumbers::to_count(trees[0]), detail::WideNumbers::to_count(sequences[0])};
+    }
+    template <class T, class Q>
+    void sum(std::uint32_t k, std::size_t size) {
+        const std::uint64_t* ways = interleavings[size - 2].data();  // C(size - 2, tasks of the first half)
+        T t = 0;
+        Q q = 0;
+        for (std::uint32_t j = task_start[k]; j < task_start[k + 1]; ++j) {
+            const auto [a, b] = tasks[j];
+            t += static_cast<T>(trees[a]) * static_cast<T>(trees[b]);
+            q += static_cast<Q>(sequences[a]) * static_cast<Q>(sequences[b]) * ways[sizes[a] - 1];
+        }
+        trees[k] = t;
+        sequences[k] = q;
     }
 
     // A kept node's tasks at the level of parts (every bench that meets the node filters them).
@@ -198,27 +201,36 @@ private:
         const std::size_t arcs_before = arcs.size();
         std::size_t splits = 0;
         struct Refused {};
+        found_arcs.clear();
         auto emit = [&](const Word& a, const Word& b) {
             if (++splits > max_node_splits) throw Refused{};
             if (!test(a, b)) return;
             const Word edge_a = a & graph.reach(b), edge_b = b & graph.reach(a);
             const bool from_a = std::popcount(edge_a) <= std::popcount(edge_b);
             const std::uint32_t ia = intern(a), ib = intern(b);
-            arcs.push_back(from_a ? Arc{edge_a, b, ia, ib} : Arc{edge_b, a, ib, ia});
+            found_arcs.push_back(from_a ? Found{{b, ia, ib}, edge_a} : Found{{a, ib, ia}, edge_b});
         };
         try {
             detail::splits(graph, algorithm, s, emit, s != whole);  // below the whole product, halves of splits
-            if (bytes() > max_bytes) throw Refused{};
+            if (bytes() + found_arcs.size() * arc_bytes > max_bytes) throw Refused{};
         } catch (const Refused&) {
-            arcs.resize(arcs_before);
             kept[id].begin = Kept::refused;
             return;
         }
+        const auto few = std::stable_partition(found_arcs.begin(), found_arcs.end(), [](const Found& f) { return std::popcount(f.edge) <= 2; });
+        for (const Found& f : found_arcs) {
+            arcs.push_back(f.arc);
+            edges.push_back(f.edge);
+            const auto first = static_cast<std::uint8_t>(f.edge == 0 ? 64 : std::countr_zero(f.edge));
+            const auto last = static_cast<std::uint8_t>(f.edge == 0 ? 64 : 63 - std::countl_zero(f.edge));
+            touch.push_back({first, last});
+        }
         kept[id].begin = static_cast<std::uint32_t>(arcs_before);
-        kept[id].end = static_cast<std::uint32_t>(arcs.size());
+        kept[id].few = static_cast<std::uint16_t>(few - found_arcs.begin());
+        kept[id].many = static_cast<std::uint16_t>(found_arcs.end() - few);
     }
     [[nodiscard]] std::size_t bytes() const {
-        return kept.size() * (sizeof(Kept) + 2 * sizeof(Word) + sizeof(std::uint32_t)) + arcs.size() * sizeof(Arc);
+        return kept.size() * (sizeof(Kept) + 2 * sizeof(Word) + sizeof(std::uint32_t)) + arcs.size() * arc_bytes;
     }
 
     std::uint32_t intern(Word s) {
@@ -272,7 +284,7 @@ private:
     detail::TaskTest<Word> test;
     detail::Algorithm algorithm;
     Word whole;
-    std::array<std::array<std::uint64_t, max_pieces + 1>, max_pieces + 1> interleavings{};  // C(a + b, a)
+    std::array<std::array<std::uint64_t, max_pieces + 1>, max_pieces + 1> interleavings{};  // [n][k]: C(n, k)
     // Kept across benches: the sets of parts met, by id, with their tasks.
     std::vector<Word> keys;
     std::vector<std::uint32_t> values;
@@ -280,6 +292,15 @@ private:
     std::vector<Kept> kept;
     std::vector<Word> kept_parts;
     std::vector<Arc> arcs;
+    std::vector<Word> edges;                         // [arc]
+    std::vector<std::array<std::uint8_t, 2>> touch;  // [arc]
+    static constexpr std::size_t arc_bytes = sizeof(Arc) + sizeof(Word) + 2;
+    struct Found {
+        Arc arc;
+        Word edge;
+    };
+    std::vector<Found> found_arcs;  // of the node being expanded
+    static_assert(max_node_splits <= std::numeric_limits<std::uint16_t>::max(), "Kept counts its tasks in 16 bits");
     std::uint32_t root = 0;
     // The bench's: its pieces, its nodes and their tasks.
     std::vector<Word> piece_parts;  // [part]: the parts of its piece
@@ -292,8 +313,7 @@ private:
     std::vector<std::uint32_t> keeping;  // a node's arcs that keep to the pieces
     std::vector<std::uint8_t> sizes;     // [bench node]: its pieces
     std::vector<std::uint32_t> order;
-    std::vector<std::uint64_t> trees64, sequences64;
-    std::vector<Wide> trees128, sequences128;
+    std::vector<Wide> trees, sequences;  // [bench node]
     std::size_t polls = 0;
     std::chrono::steady_clock::time_point started;
 };
