@@ -377,10 +377,14 @@ RepairCounts ReplacePart::count() {
     std::condition_variable_any queued;
     std::atomic<bool> failed{false};
     std::exception_ptr error;
-    // Whether a pass was taken (else the walk is over, or the counting stopped).
+    // Whether a pass was taken (else the walk is over, or the counting stopped). A helper that
+    // finds the queue empty sleeps until `batch` benches wait: woken for each, it cost more than
+    // the small products' benches (grid3x3: 4.1 against 3.2 ms).
+    constexpr std::size_t batch = 16;
     auto take = [&](Pass& pass, std::stop_token st, bool wait) {
         std::unique_lock lock(queue_mutex);
-        if (wait) queued.wait(lock, st, [&] { return taken < passes.size() || walked || failed.load(); });
+        if (wait && taken == passes.size())
+            queued.wait(lock, st, [&] { return passes.size() - taken >= batch || walked || failed.load(); });
         if (taken == passes.size() || failed.load() || st.stop_requested()) return false;
         pass = passes[taken++];
         return true;
@@ -436,11 +440,13 @@ RepairCounts ReplacePart::count() {
                 disconnected.emplace_back(&it->first, &bench);
                 continue;
             }
+            bool wake = false;
             {
                 const std::lock_guard lock(queue_mutex);
                 passes.emplace_back(&it->first, &bench);
+                wake = passes.size() - taken == batch;
             }
-            queued.notify_one();
+            if (wake) queued.notify_all();
             start_helpers();
         }
         done += c.trees;

@@ -26,11 +26,12 @@ using detail::Word;
 // the node's tasks whose halves are unions of the bench's pieces: each a test of a few words,
 // with no split generated, no task tested and no set hashed. The nodes of a bench are found from
 // the whole product down, keeping their tasks, and counted from the pieces up in unchecked
-// 128-bit arithmetic (with at most max_pieces pieces no count exceeds it).
+// arithmetic, 64 or 128 bits by what each node's number of pieces allows (with at most
+// max_pieces pieces no count exceeds 128 bits).
 //
-// A node whose parts have too many splits (a large piece that is not one part: the splits cut
-// it every way), or a table grown past its budget, is left to count_pieces_graph: the bench
-// that needs it is counted there.
+// A node whose parts have too many splits (a large piece that is not one part, on a dense
+// product: the splits cut it every way), or a table grown past its budget, is left to
+// count_pieces_graph: the bench that needs it is counted there.
 struct BenchCounter::Pass {
     // Splits one node may give at the level of parts, and bytes of the kept nodes and tasks.
     static constexpr std::size_t max_node_splits = 4096;
@@ -230,36 +231,13 @@ private:
         kept[id].many = static_cast<std::uint16_t>(found_arcs.end() - few);
     }
     [[nodiscard]] std::size_t bytes() const {
-        return kept.size() * (sizeof(Kept) + 2 * sizeof(Word) + sizeof(std::uint32_t)) + arcs.size() * arc_bytes;
+        return kept.size() * (sizeof(Kept) + 2 * (sizeof(Word) + sizeof(std::uint32_t))) + arcs.size() * arc_bytes;  // the table: half full
     }
 
     std::uint32_t intern(Word s) {
-        if (2 * (kept.size() + 1) > keys.size()) grow();
-        const std::size_t i = slot(s);
-        if (keys[i] == s) return values[i];
-        const auto id = static_cast<std::uint32_t>(kept.size());
-        keys[i] = s;
-        values[i] = id;
-        kept.emplace_back();
-        kept_parts.push_back(s);
+        const auto [id, inserted] = table.insert(s, static_cast<std::uint32_t>(kept.size()));
+        if (inserted) kept.emplace_back();
         return id;
-    }
-    // Fibonacci hashing, as the depth-first pass's table (graph_counter.cpp).
-    [[nodiscard]] std::size_t slot(Word s) const {
-        const std::size_t mask = keys.size() - 1;
-        std::size_t i = static_cast<std::size_t>((s * 0x9E3779B97F4A7C15ULL) >> shift);
-        while (keys[i] != 0 && keys[i] != s) i = (i + 1) & mask;
-        return i;
-    }
-    void grow() {
-        keys.assign(keys.empty() ? 1024 : keys.size() * 2, 0);
-        values.assign(keys.size(), 0);
-        shift = 64 - static_cast<unsigned>(std::countr_zero(keys.size()));
-        for (std::uint32_t id = 0; id < kept_parts.size(); ++id) {
-            const std::size_t i = slot(kept_parts[id]);
-            keys[i] = kept_parts[id];
-            values[i] = id;
-        }
     }
 
     void poll() {
@@ -286,11 +264,8 @@ private:
     Word whole;
     std::array<std::array<std::uint64_t, max_pieces + 1>, max_pieces + 1> interleavings{};  // [n][k]: C(n, k)
     // Kept across benches: the sets of parts met, by id, with their tasks.
-    std::vector<Word> keys;
-    std::vector<std::uint32_t> values;
-    unsigned shift = 0;
+    detail::HashTable table;
     std::vector<Kept> kept;
-    std::vector<Word> kept_parts;
     std::vector<Arc> arcs;
     std::vector<Word> edges;                         // [arc]
     std::vector<std::array<std::uint8_t, 2>> touch;  // [arc]

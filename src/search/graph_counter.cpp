@@ -30,48 +30,7 @@ using detail::split_graph;
 
 
 // Node tables: set -> node id.
-class HashTable {  // open addressing; 0 (the empty set) is never a node
-public:
-    HashTable() : keys_(1024, 0), values_(1024, 0) {}
-    std::pair<std::uint32_t, bool> insert(Word w, std::uint32_t next) {
-        if (2 * (used_ + 1) > keys_.size()) grow();
-        std::size_t i = slot(w);
-        if (keys_[i] == w) return {values_[i], false};
-        keys_[i] = w;
-        values_[i] = next;
-        ++used_;
-        return {next, true};
-    }
-    void erase(Word) {}  // only before giving up: the table is dropped
-    [[nodiscard]] std::uint32_t find(Word w) const { return values_[slot(w)]; }  // of a set inserted
-
-private:
-    // Fibonacci hashing: the slot is the top bits of the product, which depend on every bit of
-    // the set (the low bits of a product do not depend on the high bits of a part set).
-    [[nodiscard]] std::size_t slot(Word w) const {
-        const std::size_t mask = keys_.size() - 1;
-        std::size_t i = static_cast<std::size_t>((w * 0x9E3779B97F4A7C15ULL) >> shift_);
-        while (keys_[i] != 0 && keys_[i] != w) i = (i + 1) & mask;
-        return i;
-    }
-    void grow() {
-        std::vector<Word> keys(keys_.size() * 2, 0);
-        std::vector<std::uint32_t> values(keys.size(), 0);
-        --shift_;
-        keys.swap(keys_);
-        values.swap(values_);
-        for (std::size_t k = 0; k < keys.size(); ++k)
-            if (keys[k] != 0) {
-                const std::size_t i = slot(keys[k]);
-                keys_[i] = keys[k];
-                values_[i] = values[k];
-            }
-    }
-    std::vector<Word> keys_;
-    std::vector<std::uint32_t> values_;
-    std::size_t used_ = 0;
-    unsigned shift_ = 64 - 10;  // 64 - log2 of the size
-};
+using detail::HashTable;
 
 template <class Set, class Hash = std::hash<Set>>
 class SetTable {

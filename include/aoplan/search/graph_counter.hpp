@@ -49,13 +49,14 @@ struct GraphCounts {
 [[nodiscard]] GraphCounts count_pieces_graph(const Feasibility& feasibility, Mode mode, const Pieces& pieces);
 
 // count_pieces_graph for many benches of one product, one after another (one thread's: keep one
-// per thread). The pass over a bench treats its pieces as bits: sets of pieces are words, the
-// task test is a few word operations on what each piece touches and hits, the nodes are found
-// from the whole product down and counted from the pieces up (src/search/bench_counter.cpp).
-// The same counts, nodes and hyperarcs as count_pieces_graph, which it falls back to for a bench
-// of more than max_pieces pieces or a product with gravity, unstable sets or split notes (rules
-// that look at the parts of a side, not only at its pieces). No dead ends are looked for:
-// `dead_ends` is always empty. The limits of the settings apply to each bench, as there.
+// per thread). The tasks of a set of parts are the same on every bench: the counter keeps each
+// set it meets with its tasks at the level of parts, and a bench's tasks of a node are those
+// whose halves keep to its pieces; the nodes are found from the whole product down and counted
+// from the pieces up (src/search/bench_counter.cpp). The same counts, nodes and hyperarcs as
+// count_pieces_graph, which it falls back to for a bench of more than max_pieces pieces, a
+// product of more than 64 parts, or a node with too many splits to keep. No dead ends are
+// looked for: `dead_ends` is always empty. The limits of the settings apply to each bench, as
+// there (the kept sets and tasks, at most 64 MB, are not counted against the memory limit).
 class BenchCounter {
 public:
     // Up to 23 pieces no count of trees or sequences exceeds 128 bits: the complete product of
@@ -73,7 +74,7 @@ private:
     struct Pass;
     const Feasibility& feasibility_;
     Mode mode_;
-    std::unique_ptr<Pass> pass_;  // null where the rules need the parts
+    std::unique_ptr<Pass> pass_;  // null beyond 64 parts
 };
 
 // Bytes per node of the counting pass, for estimates (AndOrGraph's own: and_or_graph.hpp).
