@@ -44,7 +44,7 @@ FullPlanRanking rank_full_plans(const Feasibility& feasibility, Mode mode, Crite
 }
 
 RepairPlanRanking rank_repair_plans(ReplacePart& repair, const CostModel& costs, Criterion criterion, std::size_t wanted,
-                                    const Deadline& deadline, double time_limit) {
+                                    const Deadline& deadline, double time_limit, double look_ahead) {
     RepairPlanRanking out;
     if (criterion == Criterion::changes) {
         SequenceSearchResult r = best_repair_sequences(repair, costs, wanted, deadline);
@@ -56,6 +56,13 @@ RepairPlanRanking rank_repair_plans(ReplacePart& repair, const CostModel& costs,
             auto p = ranker.next();
             if (!p) break;
             out.plans.push_back(std::move(*p));
+        }
+        if (look_ahead > 0 && !out.plans.empty()) {
+            try {
+                ranker.take_in(out.plans.back().cost.total * (1 + look_ahead));
+            } catch (const LimitExceeded&) {
+                // The graph stays whole (a node stops unexpanded); the plans stand.
+            }
         }
     }
     stop_if_cut_short(out.plans.empty(), out.proven_optimal, time_limit);

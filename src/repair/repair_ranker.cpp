@@ -117,6 +117,11 @@ void RepairRanker::open_forest(const std::vector<std::uint32_t>& ranks) {
     }
 }
 
+// A plan's cost is at least its forest's bound plus the least replacements and joins (the key
+// of the forest in the heap), so a plan costing `cost` passes only through nodes within
+// `cost` less those of every root's trees.
+void RepairRanker::take_in(double cost) { disassembly_.take_in(cost - replacement_bound_ - reassembly_bound_); }
+
 std::optional<RankedPlan> RepairRanker::next() {
     while (!heap_.empty()) {
         const Entry e = heap_.top();

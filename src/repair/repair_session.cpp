@@ -83,6 +83,14 @@ AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now
 }
 
 
+// How far past the first plan's cost a repair's start expands its disassembly graph (every node
+// of a plan costing up to 1.2 times as much): the replan after an event that makes the best
+// plan dearer by up to that much (an attachment found seized, a task failed) then expands no
+// node, and on examples/sparse40.json the start does, all told, no more work than before
+// (docs/PERFORMANCE.md, "Service"). Further on, the expansion at the start grows faster than
+// what it saves later.
+constexpr double start_look_ahead = 0.2;
+
 }  // namespace
 
 struct RepairSession::Compiled {
@@ -98,7 +106,7 @@ RepairSession::RepairSession(std::shared_ptr<const Model> model, RepairSetup set
     state_.faulty = setup_.faulty;
     state_.resources = setup_.resources;
     compiled_ = compile(state_);
-    outcome_ = replan(*compiled_, disassembly_, state_);
+    outcome_ = replan(*compiled_, disassembly_, state_, start_look_ahead);
 }
 
 RepairSession::~RepairSession() = default;
@@ -109,7 +117,8 @@ std::unique_ptr<RepairSession::Compiled> RepairSession::compile(const RepairStat
     return c;
 }
 
-RepairOutcome RepairSession::replan(Compiled& c, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state) const {
+RepairOutcome RepairSession::replan(Compiled& c, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state,
+                                    double look_ahead) const {
     const Deadline deadline = limits_.time_limit > 0 ? Deadline(std::chrono::duration<double>(limits_.time_limit)) : Deadline();
     GraphSettings settings = c.feasibility.graph_settings();
     settings.stop = TerminationCondition(deadline, limits_.stop);
@@ -123,7 +132,7 @@ RepairOutcome RepairSession::replan(Compiled& c, std::shared_ptr<RepairDisassemb
         const RepairRequest request = request_from(state, {}, setup_.use_modules);
         if (!kept || !kept->serves(c.feasibility, request)) kept = std::make_shared<RepairDisassembly>(c.feasibility, request);
         ReplacePart repair(c.feasibility, request, kept);
-        RepairPlanRanking ranking = rank_repair_plans(repair, c.costs, setup_.criterion, 1, deadline, limits_.time_limit);
+        RepairPlanRanking ranking = rank_repair_plans(repair, c.costs, setup_.criterion, 1, deadline, limits_.time_limit, look_ahead);
         out.proven_optimal = ranking.proven_optimal;
         if (!ranking.plans.empty())
             out.best = std::move(ranking.plans.front());

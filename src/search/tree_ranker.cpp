@@ -93,6 +93,13 @@ bool TreeRanker::raise_budget(std::optional<double> above) {
     return true;
 }
 
+void TreeRanker::take_in(double budget) {
+    if (!best_first_ || whole_graph_ || !(budget > budget_)) return;
+    budget_ = budget;
+    ranks_.clear();  // ranked on fewer nodes: found again on the nodes taken in
+    settle();
+}
+
 bool TreeRanker::usable(std::size_t arc) {
     if (!best_first_ || whole_graph_) return true;
     const Hyperarc h = space_.graph().hyperarc(arc);

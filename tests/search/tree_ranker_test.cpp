@@ -131,6 +131,60 @@ TEST(TreeRanker, BestFirstRanksTheTreesOfTheWholeGraph) {
     EXPECT_GT(pruned, compared / 10);  // the comparison covers searches that left nodes out
 }
 
+// take_in(budget) after a first ranking: every task node of every tree of the whole graph that
+// costs no more than the budget is expanded (what a later search up to that cost will look at
+// is there), and the ranking goes on as before, the same trees as the whole graph's.
+TEST(TreeRanker, TakeInExpandsTheNodesOfEveryTreeWithinItsBudget) {
+    reference::RandomModelOptions options;
+    options.min_parts = 6;
+    options.max_parts = 10;
+    options.costs = true;
+    std::size_t checked = 0, grown = 0;
+    for (std::uint64_t seed = 0; seed < testing::scaled(40); ++seed) {
+        const Loaded l(reference::random_model_json(seed, options));
+        const CostModel costs(l.feasibility);
+        for (PartIndex part = 0; part < l.model.part_count(); ++part)
+            for (Combine combine : {Combine::sum, Combine::max}) {
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " part p" << part << (combine == Combine::sum ? " sum" : " max"));
+                auto weight = [&](const PartSet& a, const PartSet& b) { return costs.task_weight(a, b, Mode::disassembly, Criterion::time); };
+                ReplacePart whole(l.feasibility, repair_of(PartSet::single(part)));
+                ReplacePart best_first(l.feasibility, repair_of(PartSet::single(part)));
+                if (whole.disassembly_roots().empty()) continue;
+                const NodeId root = whole.disassembly_roots()[0];
+                const NodeId lazy_root = best_first.disassembly_roots()[0];
+                TreeRanker all(whole.disassembly_space(), weight, combine);
+                TreeRanker lazy(best_first.disassembly_space(), weight, combine, best_first.disassembly_roots(),
+                                [&](NodeId, const PartSet&) { return costs.least_task_weight(Mode::disassembly, Criterion::time); });
+                const auto best = lazy.cost(lazy_root, 0);
+                if (!best) continue;
+                const std::size_t before = expanded_nodes(best_first.disassembly_graph());
+                const double budget = *best * (1 + 0.1 * static_cast<double>(seed % 5));
+                lazy.take_in(budget);
+                if (expanded_nodes(best_first.disassembly_graph()) > before) ++grown;
+                const AndOrGraph& g = whole.disassembly_graph();
+                const AndOrGraph& h = best_first.disassembly_graph();
+                for (std::size_t k = 0; k < 2000; ++k) {
+                    const auto c = all.cost(root, k);
+                    if (!c || *c > budget) break;
+                    for (const SolutionTree::Vertex& v : all.tree(root, k).vertices) {
+                        if (v.arc == SolutionTree::tip) continue;
+                        const auto n = h.find(g.parts(v.node));
+                        ASSERT_TRUE(n && h.expanded(*n)) << "tree " << k << " of cost " << *c << " within " << budget;
+                    }
+                    ++checked;
+                }
+                const auto want = first_trees(all, root, g, kTop);
+                const auto got = first_trees(lazy, lazy_root, h, kTop);
+                EXPECT_EQ(got.costs, want.costs);
+                if (got.all_ties && want.all_ties) {
+                    EXPECT_EQ(got.trees, want.trees);
+                }
+            }
+    }
+    EXPECT_GT(checked, 20 * testing::scaled(40));
+    EXPECT_GT(grown, testing::scaled(40) / 2);  // budgets that reached nodes the first ranking had not (34 in the release build)
+}
+
 TEST(TreeRanker, BestFirstWithZeroWeightsRanksEveryTree) {
     // All weights zero: every tree ties at cost 0, the budget stays at 0, and every node must
     // still be taken in, all of them at the same bound. Chain of 7 parts, repair of p3 (its

@@ -35,9 +35,14 @@ struct RepairPlanRanking {
 [[nodiscard]] FullPlanRanking rank_full_plans(const Feasibility& feasibility, Mode mode, Criterion criterion,
                                               std::size_t wanted, const Deadline& deadline, double time_limit);
 
-// Repair plans of `repair`'s request, the same way.
+// Repair plans of `repair`'s request, the same way. With `look_ahead` > 0 and a tree criterion,
+// once the plans are found, the disassembly nodes that a plan costing up to (1 + look_ahead)
+// times the last one could pass through are expanded too (RepairRanker::take_in), for a repair
+// in progress whose later replans search the same graph (RepairSession); a limit reached
+// meanwhile stops that, not the ranking.
 [[nodiscard]] RepairPlanRanking rank_repair_plans(ReplacePart& repair, const CostModel& costs, Criterion criterion,
-                                                  std::size_t wanted, const Deadline& deadline, double time_limit);
+                                                  std::size_t wanted, const Deadline& deadline, double time_limit,
+                                                  double look_ahead = 0);
 
 // Why no plan replaces the faulty parts of `repair` ("no plan replaces M: ..."), as the command
 // line, the Python module and the service all say it.

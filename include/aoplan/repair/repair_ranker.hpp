@@ -40,6 +40,11 @@ public:
     // The next cheapest plan, or nothing when all have been given.
     [[nodiscard]] std::optional<RankedPlan> next();
 
+    // Expands every disassembly node that a plan costing up to `cost` could pass through
+    // (TreeRanker::take_in), for the replans of a repair in progress, which keep the graph; the
+    // plans to come stay the same.
+    void take_in(double cost);
+
 private:
     struct Stream;
     struct Entry {

@@ -12,7 +12,9 @@
 // (AndOrGraph::narrow) rather than building it again; the search for the best plan then runs
 // afresh on it, expanding only the nodes no earlier replan reached, with the lower bounds by
 // node that earlier searches worked out kept with the graph (RepairDisassembly;
-// docs/PERFORMANCE.md, "Service"). The reassembly graphs are built per replan.
+// docs/PERFORMANCE.md, "Service"). The start expands the graph a little past what its plan
+// needs, so that a replan after an event that makes the plan somewhat dearer expands nothing.
+// The reassembly graphs are built per replan.
 
 #include <atomic>
 #include <memory>
@@ -109,8 +111,10 @@ private:
     [[nodiscard]] std::vector<PartSet> bench() const;  // the untouched product as one piece
     void check(const BenchTask& task, const std::string& file, const char* key) const;
     [[nodiscard]] bool plan_stands(const RepairEvent& event) const;
-    // `kept`: the disassembly graph of the repair on `compiled` (made if null or not of it).
-    [[nodiscard]] RepairOutcome replan(Compiled& compiled, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state) const;
+    // `kept`: the disassembly graph of the repair on `compiled` (made if null or not of it);
+    // `look_ahead`: rank_repair_plans's.
+    [[nodiscard]] RepairOutcome replan(Compiled& compiled, std::shared_ptr<RepairDisassembly>& kept, const RepairState& state,
+                                       double look_ahead = 0) const;
     [[nodiscard]] std::unique_ptr<Compiled> compile(const RepairState& state) const;
 
     std::shared_ptr<const Model> model_;

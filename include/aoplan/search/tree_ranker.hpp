@@ -58,6 +58,12 @@ public:
     // That tree (std::out_of_range when n has no k-th tree).
     [[nodiscard]] SolutionTree tree(NodeId n, std::size_t k);
 
+    // Best-first: takes in every node whose bound is within `budget` (expanding it, its lower
+    // bound worked out), as ranking the roots' trees up to that cost would. What the ranker
+    // gives does not change (it is exact for any budget); the graph grows ahead of searches to
+    // come on it (a repair in progress: the replans after events that raise the best cost).
+    void take_in(double budget);
+
 private:
     struct Derivation {
         double cost;
