@@ -106,7 +106,7 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
     return nodes_[n].arcs;
 }
 
-void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out) {
+void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out, std::vector<std::size_t>* kept_from) {
     if (now.part_count() != feasibility_->part_count())
         throw std::invalid_argument("AndOrGraph::narrow: the feasibility is of another product");
     // Each expanded node's hyperarcs lie together, nodes one after another: one pass moves the
@@ -114,6 +114,10 @@ void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out) {
     for (Node& node : nodes_)
         if (node.expanded) node.arcs = {0, 0};
     std::size_t kept = 0;
+    if (kept_from) {
+        kept_from->clear();
+        kept_from->reserve(arcs_.size());
+    }
     NodeId parent = free_slot;
     bool asked = false;  // whether the hyperarcs of `parent` may be ruled out
     for (std::size_t k = 0; k < arcs_.size(); ++k) {
@@ -124,6 +128,7 @@ void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out) {
             asked = ruled_out.node(nodes_[parent].parts);
         }
         if (asked && ruled_out.task(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
+        if (kept_from) kept_from->push_back(k);
         arcs_[kept++] = h;
         nodes_[parent].arcs.end = kept;
     }

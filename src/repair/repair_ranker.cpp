@@ -35,7 +35,8 @@ RepairRanker::RepairRanker(ReplacePart& repair, const CostModel& costs, Criterio
       disassembly_(
           repair.disassembly_space(),
           [this](const PartSet& a, const PartSet& b) { return costs_.task_weight(a, b, Mode::disassembly, criterion_) + join_bound(); },
-          combine_for(criterion), repair.disassembly_roots(), [this](NodeId n, const PartSet& s) { return disassembly_bound(n, s); }) {
+          combine_for(criterion), repair.disassembly_roots(), [this](NodeId n, const PartSet& s) { return disassembly_bound(n, s); },
+          &repair.disassembly_weights(criterion)) {
     const RepairRequest& request = repair.request();
     if (!request.replaced) {
         // Each faulty part is replaced in some piece; with modules one piece may hold them all.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -90,7 +91,16 @@ bool RepairDisassembly::serves(const Feasibility& feasibility, const RepairReque
 }
 
 void RepairDisassembly::narrow(const Feasibility& now, const AndOrGraph::RuledOut& ruled_out) {
-    graph.narrow(now, ruled_out);
+    if (task_weights.empty()) {
+        graph.narrow(now, ruled_out);
+    } else {
+        std::vector<std::size_t> kept_from;
+        graph.narrow(now, ruled_out, &kept_from);
+        std::vector<double> moved(kept_from.size(), std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t k = 0; k < kept_from.size(); ++k)
+            if (kept_from[k] < task_weights.size()) moved[k] = task_weights[kept_from[k]];
+        task_weights = std::move(moved);
+    }
     space.graph_narrowed();
 }
 
@@ -119,6 +129,14 @@ std::size_t ReplacePart::healthy_components(NodeId n) {
     if (known[n] == RepairDisassembly::unknown_components)
         known[n] = static_cast<std::uint32_t>(feasibility_.components(disassembly_->graph.parts(n) - request_.faulty));
     return known[n];
+}
+
+std::vector<double>& ReplacePart::disassembly_weights(Criterion c) {
+    if (disassembly_->weights_criterion != c) {
+        disassembly_->task_weights.clear();
+        disassembly_->weights_criterion = c;
+    }
+    return disassembly_->task_weights;
 }
 
 std::vector<Consumable> consumables_of(const Model& model) {

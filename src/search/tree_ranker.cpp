@@ -17,9 +17,11 @@ constexpr std::size_t stop_here = static_cast<std::size_t>(-1);
 TreeRanker::TreeRanker(SearchSpace& space, Weight weight, Combine combine)
     : space_(space), weight_(std::move(weight)), combine_(combine) {}
 
-TreeRanker::TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::vector<NodeId> roots, LowerBound lower_bound)
+TreeRanker::TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::vector<NodeId> roots, LowerBound lower_bound,
+                       std::vector<double>* weights)
     : space_(space), weight_(std::move(weight)), combine_(combine), best_first_(true), roots_(std::move(roots)),
       lower_bound_(std::move(lower_bound)) {
+    if (weights) arc_weights_ = weights;
     for (NodeId r : roots_) {
         bound(r).path = 0;
         open_.emplace(rest(r), r);
@@ -34,9 +36,32 @@ TreeRanker::Bound& TreeRanker::grown_bound(NodeId n) {
 }
 
 double TreeRanker::rest(NodeId n) {
-    double& r = bound(n).rest;
-    if (std::isnan(r))
-        r = space_.is_goal(n) || space_.may_stop(n) ? 0.0 : std::max(0.0, lower_bound_(n, space_.graph().parts(n)));
+    if (const double r = bound(n).rest; !std::isnan(r)) return r;
+    double r = 0.0;
+    if (!space_.is_goal(n) && !space_.may_stop(n)) {
+        r = std::max(0.0, lower_bound_(n, space_.graph().parts(n)));
+        AndOrGraph& g = space_.graph();
+        if (g.expanded(n)) {
+            // Expanded by an earlier search: the least its hyperarcs give, the halves' bounds
+            // worked out the same way first (they are smaller, so this ends).
+            const ArcRange arcs = g.hyperarcs(n);
+            double least = unreached;
+            for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
+                const double w = arc_weight(a);
+                if (w < 0) {
+                    least = unreached;  // outside the contract: settle() gives up pruning
+                    break;
+                }
+                const Hyperarc h = g.hyperarc(a);
+                const double first = space_.is_goal(h.first) ? 0.0 : rest(h.first);
+                const double second = space_.is_goal(h.second) ? 0.0 : rest(h.second);
+                least = std::min(least, combine_ == Combine::sum ? w + first + second : w + std::max(first, second));
+            }
+            // No hyperarc: no tree, which the search finds; the bound stays finite.
+            if (least != unreached) r = std::max(r, least);
+        }
+    }
+    bound(n).rest = r;  // after the halves': their bounds may have grown the table
     return r;
 }
 
@@ -114,8 +139,9 @@ TreeRanker::NodeRanks& TreeRanker::grown_ranks(NodeId n) {
 }
 
 double TreeRanker::arc_weight(std::size_t arc) {
-    if (arc_weights_.size() <= arc) arc_weights_.resize(std::max(space_.graph().hyperarc_count(), arc + 1), unknown);
-    double& w = arc_weights_[arc];
+    std::vector<double>& weights = *arc_weights_;
+    if (weights.size() <= arc) weights.resize(std::max(space_.graph().hyperarc_count(), arc + 1), unknown);
+    double& w = weights[arc];
     if (std::isnan(w)) {
         const Hyperarc& h = space_.graph().hyperarc(arc);
         w = weight_(space_.graph().parts(h.first), space_.graph().parts(h.second));

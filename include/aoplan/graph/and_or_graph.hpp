@@ -75,11 +75,13 @@ public:
     // must outlive the graph. Hyperarc indices change; node ids do not. `node` is asked once for
     // each expanded node: false says that none of its hyperarcs is ruled out, and `task` is not
     // asked of them (most nodes hold no two parts of an attachment an event seized).
+    // `kept_from`, when given, is set to the index each hyperarc kept had before, in the new
+    // order (for what callers keep by hyperarc index).
     struct RuledOut {
         std::function<bool(const PartSet& node)> node;
         std::function<bool(const PartSet& first, const PartSet& second)> task;
     };
-    void narrow(const Feasibility& now, const RuledOut& ruled_out);
+    void narrow(const Feasibility& now, const RuledOut& ruled_out, std::vector<std::size_t>* kept_from = nullptr);
 
     // Expands everything reachable from the root (on the calling thread: see
     // docs/ARCHITECTURE.md, "Threads").

@@ -17,6 +17,7 @@
 #include "aoplan/graph/and_or_graph.hpp"
 #include "aoplan/graph/goal_set.hpp"
 #include "aoplan/graph/search_space.hpp"
+#include "aoplan/plans/cost_model.hpp"
 #include "aoplan/plans/plan.hpp"
 #include "aoplan/search/tree_counter.hpp"
 #include "aoplan/search/tree_enumerator.hpp"
@@ -105,6 +106,11 @@ struct RepairDisassembly {
     // (whose hashing cost a one-shot command more than it saved): 4 bytes a node.
     static constexpr std::uint32_t unknown_components = static_cast<std::uint32_t>(-1);
     std::vector<std::uint32_t> healthy_components;
+    // By hyperarc index, the best-plan search's weight of the task under `weights_criterion`
+    // (RepairRanker; NaN until asked for), moved along by narrow(): an event changes no task's
+    // cost (DESIGN §3), it only rules tasks out.
+    std::vector<double> task_weights;
+    Criterion weights_criterion = Criterion::time;
 };
 
 class ReplacePart {
@@ -159,6 +165,10 @@ public:
     // The connected pieces of disassembly node n without its faulty parts (the best plan's lower
     // bounds: RepairRanker), memoised with the disassembly graph.
     [[nodiscard]] std::size_t healthy_components(NodeId n);
+    // The disassembly tasks' weights under `c` by hyperarc index, kept with the disassembly
+    // graph for the searches of later replans (RepairDisassembly::task_weights; emptied when
+    // another criterion asks).
+    [[nodiscard]] std::vector<double>& disassembly_weights(Criterion c);
     // The side a disassembly task sets aside (no damaged part), or empty when both sides hold one.
     [[nodiscard]] PartSet removed_side(const PartSet& a, const PartSet& b) const;
     [[nodiscard]] std::vector<std::vector<ReplacementKind>> all_choices(const Disassembly& d) const;

@@ -22,6 +22,14 @@
 // budget are exactly those of the whole graph, in the same order; an answer above the budget
 // raises the budget and ranks again. A repair's disassembly, whose
 // goals end most paths early, then never pays for the far side of the graph.
+//
+// On a graph that earlier searches expanded (a repair in progress keeps its disassembly graph
+// from one replan to the next), the bound below a node already expanded is what its hyperarcs
+// give, where that is more than the caller's: the least over them of the weight and the halves'
+// bounds (goals 0, nodes not expanded the caller's bound, expanded ones the same way), worked
+// out when the search first needs it. That is still a lower bound (by induction over the node's
+// size: its hyperarcs are all there), and exact below a node whose cheapest trees lie in the
+// expanded part; the search then takes in little more than the nodes of the cheapest trees.
 
 #include <cstdint>
 #include <deque>
@@ -49,8 +57,15 @@ public:
     // given its id and its parts.
     using LowerBound = std::function<double(NodeId node, const PartSet& parts)>;
 
-    // Trees of `roots` only, best-first.
-    TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::vector<NodeId> roots, LowerBound lower_bound);
+    // Trees of `roots` only, best-first. `weights`, when given, keeps the weights by hyperarc
+    // index outside the ranker (NaN: not known yet), for rankers of the same weight one after
+    // another on a graph kept between them; it must outlive the ranker.
+    TreeRanker(SearchSpace& space, Weight weight, Combine combine, std::vector<NodeId> roots, LowerBound lower_bound,
+               std::vector<double>* weights = nullptr);
+
+    // Not copied: the weights may be its own, by address.
+    TreeRanker(const TreeRanker&) = delete;
+    TreeRanker& operator=(const TreeRanker&) = delete;
 
     // The cost of the k-th cheapest tree of node n (k from 0), if n has that many trees.
     // Best-first: std::invalid_argument unless n is one of the roots.
@@ -103,13 +118,16 @@ private:
     bool raise_budget(std::optional<double> above);
     Bound& bound(NodeId n) { return n < bounds_.size() ? bounds_[n] : grown_bound(n); }
     Bound& grown_bound(NodeId n);
-    double rest(NodeId n);  // 0 at a goal, lower_bound_ elsewhere
+    // 0 at a goal; elsewhere lower_bound_, or at a node already expanded what its hyperarcs
+    // give where that is more.
+    double rest(NodeId n);
 
     SearchSpace& space_;
     Weight weight_;
     Combine combine_;
     std::deque<NodeRanks> ranks_;  // a deque: growing it keeps references valid
-    std::vector<double> arc_weights_;  // NaN until first asked for
+    std::vector<double> own_weights_;
+    std::vector<double>* arc_weights_ = &own_weights_;  // NaN until first asked for
 
     // Best-first only.
     bool best_first_ = false;
