@@ -109,28 +109,36 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
 void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out, std::vector<std::size_t>* kept_from) {
     if (now.part_count() != feasibility_->part_count())
         throw std::invalid_argument("AndOrGraph::narrow: the feasibility is of another product");
-    // Each expanded node's hyperarcs lie together, nodes one after another: one pass moves the
-    // kept ones down and gives each node its new range.
+    // Each expanded node's hyperarcs lie together, nodes one after another: one pass over the
+    // nodes' ranges moves the kept ones down and gives each node its new range. A node whose
+    // hyperarcs none are ruled out (most) moves as a block, asking nothing of each.
     for (Node& node : nodes_)
-        if (node.expanded) node.arcs = {0, 0};
+        if (node.expanded && node.arcs.begin == node.arcs.end) node.arcs = {0, 0};
     std::size_t kept = 0;
     if (kept_from) {
         kept_from->clear();
         kept_from->reserve(arcs_.size());
     }
-    NodeId parent = free_slot;
-    bool asked = false;  // whether the hyperarcs of `parent` may be ruled out
-    for (std::size_t k = 0; k < arcs_.size(); ++k) {
-        const Hyperarc h = arcs_[k];
-        if (h.parent != parent) {
-            parent = h.parent;
-            nodes_[parent].arcs = {kept, kept};
-            asked = ruled_out.node(nodes_[parent].parts);
+    for (std::size_t k = 0; k < arcs_.size();) {
+        Node& node = nodes_[arcs_[k].parent];
+        const std::size_t end = node.arcs.end;  // its range before
+        const std::size_t begin = kept;
+        if (!ruled_out.node(node.parts)) {
+            if (kept_from)
+                for (std::size_t a = k; a < end; ++a) kept_from->push_back(a);
+            if (kept != k) std::copy(arcs_.begin() + static_cast<std::ptrdiff_t>(k), arcs_.begin() + static_cast<std::ptrdiff_t>(end),
+                                     arcs_.begin() + static_cast<std::ptrdiff_t>(kept));
+            kept += end - k;
+        } else {
+            for (std::size_t a = k; a < end; ++a) {
+                const Hyperarc h = arcs_[a];
+                if (ruled_out.task(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
+                if (kept_from) kept_from->push_back(a);
+                arcs_[kept++] = h;
+            }
         }
-        if (asked && ruled_out.task(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
-        if (kept_from) kept_from->push_back(k);
-        arcs_[kept++] = h;
-        nodes_[parent].arcs.end = kept;
+        node.arcs = {begin, kept};
+        k = end;
     }
     arcs_.resize(kept);
     feasibility_ = &now;

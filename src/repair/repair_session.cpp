@@ -63,14 +63,14 @@ AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now
         if (now.attachment_stops(k, mode) && !before.attachment_stops(k, mode)) stopped.push_back(now.attachment_parts()[k]);
     failed.erase(std::remove_if(failed.begin(), failed.end(), [&](const FailedTask& t) { return t.mode != mode; }), failed.end());
     const bool annotated = !now.model().tasks.empty();
+    std::vector<PartSet> failed_nodes;
+    for (const FailedTask& t : failed) failed_nodes.push_back(t.first | t.second);
     AndOrGraph::RuledOut out;
-    out.node = [annotated, stopped, failed](const PartSet& node) {
+    out.node = [annotated, stopped, failed_nodes = std::move(failed_nodes)](const PartSet& node) {
         if (annotated) return true;
         for (const PartSet& parts : stopped)
-            if ((parts & node).size() >= 2) return true;
-        for (const FailedTask& t : failed)
-            if ((t.first | t.second) == node) return true;
-        return false;
+            if (parts.common(node) >= 2) return true;
+        return !failed_nodes.empty() && std::find(failed_nodes.begin(), failed_nodes.end(), node) != failed_nodes.end();
     };
     out.task = [&now, mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const PartSet& a, const PartSet& b) {
         for (const PartSet& parts : stopped)

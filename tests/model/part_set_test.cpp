@@ -41,6 +41,7 @@ TEST(PartSet, MatchesStdSetAcrossWords) {
         ASSERT_EQ((a & b).hash(), from(i).hash());  // canonical: equal sets hash equal
         ASSERT_EQ(a.size(), x.size());
         ASSERT_EQ(a.intersects(b), !i.empty());
+        ASSERT_EQ(a.common(b), i.size());
         ASSERT_EQ(a.is_subset_of(b), d.empty());
         ASSERT_EQ(a.lowest(), x.empty() ? PartSet::npos : *x.begin());
         ASSERT_EQ(a.indices(), std::vector<std::size_t>(x.begin(), x.end()));

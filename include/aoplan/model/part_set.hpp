@@ -76,6 +76,13 @@ public:
             if ((high_[w] & o.high_[w]) != 0) return true;
         return false;
     }
+    // How many parts the two sets share (the size of their intersection, without making it).
+    [[nodiscard]] std::size_t common(const PartSet& o) const {
+        std::size_t n = static_cast<std::size_t>(std::popcount(low_ & o.low_));
+        const std::size_t words = std::min(high_.size(), o.high_.size());
+        for (std::size_t w = 0; w < words; ++w) n += static_cast<std::size_t>(std::popcount(high_[w] & o.high_[w]));
+        return n;
+    }
     [[nodiscard]] bool is_subset_of(const PartSet& o) const {
         if ((low_ & ~o.low_) != 0) return false;
         for (std::size_t w = 0; w < high_.size(); ++w) {
