@@ -133,7 +133,8 @@ TEST(TreeRanker, BestFirstRanksTheTreesOfTheWholeGraph) {
 
 // take_in(budget) after a first ranking: every task node of every tree of the whole graph that
 // costs no more than the budget is expanded (what a later search up to that cost will look at
-// is there), and the ranking goes on as before, the same trees as the whole graph's.
+// is there), and the ranking goes on as before, the same trees as the whole graph's; and so does
+// a ranker made afterwards on the graph expanded, with the bounds and weights that gives it.
 TEST(TreeRanker, TakeInExpandsTheNodesOfEveryTreeWithinItsBudget) {
     reference::RandomModelOptions options;
     options.min_parts = 6;
@@ -178,6 +179,22 @@ TEST(TreeRanker, TakeInExpandsTheNodesOfEveryTreeWithinItsBudget) {
                 EXPECT_EQ(got.costs, want.costs);
                 if (got.all_ties && want.all_ties) {
                     EXPECT_EQ(got.trees, want.trees);
+                }
+                // A second ranker on the graph the first expanded, as a repair's next replan:
+                // its bounds below the expanded nodes come from their hyperarcs, its weights
+                // from those the first ranker kept; the same trees again.
+                std::vector<double> kept_weights;
+                {
+                    TreeRanker first(best_first.disassembly_space(), weight, combine, best_first.disassembly_roots(),
+                                     [&](NodeId, const PartSet&) { return 0.0; }, &kept_weights);
+                    (void)first.cost(lazy_root, 0);
+                }
+                TreeRanker again(best_first.disassembly_space(), weight, combine, best_first.disassembly_roots(),
+                                 [&](NodeId, const PartSet&) { return 0.0; }, &kept_weights);
+                const auto got_again = first_trees(again, lazy_root, h, kTop);
+                EXPECT_EQ(got_again.costs, want.costs);
+                if (got_again.all_ties && want.all_ties) {
+                    EXPECT_EQ(got_again.trees, want.trees);
                 }
             }
     }
