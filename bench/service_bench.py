@@ -3,7 +3,8 @@
 
 1. Replan after `seized` on examples/sparse40.json (part p30, the bolt of the plan's second
    disassembly task), over loopback with the journal on, against `aoplan replan --best --json` as
-   a process on the same state: p50 and p99.
+   a process on the same state: p50 and p99, from Python (aoplan.Client) and, when built, from
+   C++ (bench/service_load's latency mode), which measures the service rather than the client.
 2. Throughput: 8 clients sending `done` events (each walking 30 repairs of its own, one request
    at a time on one kept-alive connection), with the journal on and off, each on a fresh server:
    8 Python processes (aoplan.Client), then 8 C++ threads (bench/service_load, when built), so
@@ -74,6 +75,19 @@ def latency(build, url, runs=200, cli_runs=30):
                            check=True, stdout=subprocess.DEVNULL)
             cli.append(time.perf_counter() - t)
     return service, cli
+
+
+def cpp_latency(build, url, runs=200):
+    """The same seizures from bench/service_load's latency mode (C++, one connection), or None
+    when it is not built: each seizure's seconds."""
+    load = build / "bench" / "service_load"
+    if not load.exists():
+        return None
+    out = subprocess.run([str(load), url.rsplit(":", 1)[1], SPARSE40, "latency", str(runs)],
+                         check=True, stdout=subprocess.PIPE, text=True).stdout
+    result = json.loads(out)
+    assert result["errors"] == 0 and result["runs"] == runs, result
+    return result["seconds"]
 
 
 def cpu_seconds(pid):
@@ -222,6 +236,11 @@ def main():
                   f"p99 {percentile(service, .99) * 1e3:.2f} ms ({len(service)} events); "
                   f"aoplan replan as a process p50 {percentile(cli, .5) * 1e3:.2f} ms, p99 {percentile(cli, .99) * 1e3:.2f} ms "
                   f"({len(cli)} runs); ratio at the median {percentile(cli, .5) / percentile(service, .5):.1f}x")
+            cpp = cpp_latency(build, url)
+            if cpp:
+                print(f"the same seizures from C++ (bench/service_load latency): service p50 {percentile(cpp, .5) * 1e3:.2f} ms, "
+                      f"p99 {percentile(cpp, .99) * 1e3:.2f} ms ({len(cpp)} events); "
+                      f"ratio at the median {percentile(cli, .5) / percentile(cpp, .5):.1f}x")
         finally:
             server.terminate()
             server.wait()

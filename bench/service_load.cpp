@@ -14,6 +14,13 @@
 //
 // Prints "started" when every repair is started, then one JSON line: {"events", "seconds",
 // "client_cpu_seconds", "errors"} of the events' phase.
+//
+//     service_load PORT MODEL_FILE latency RUNS
+//
+// The latency of bench/service_bench.py's seizure from C++, one connection: RUNS times, a
+// repair of p30 started, its first next task done, the attachment its plan's first releasing
+// disassembly task releases seized (only this request timed, its answer read as above), the
+// repair removed. Prints one JSON line: {"runs", "seconds" (each seizure's), "errors"}.
 
 #include <time.h>
 
@@ -176,11 +183,44 @@ void run_client(int port, const std::string& model, int repairs, Start& start, F
     finish.arrive_and_wait();
 }
 
+// The seizure latency (see the top): each seizure's seconds; an error ends the runs.
+std::vector<double> seizure_latency(int port, const std::string& model, int runs, Totals& totals) {
+    httplib::Client client("127.0.0.1", port);
+    client.set_keep_alive(true);
+    client.set_tcp_nodelay(true);
+    client.set_read_timeout(60, 0);
+    std::vector<double> out;
+    const json added = post(client, "/v1/models", model, totals);
+    for (int k = 0; k < runs && !added.is_null() && totals.errors == 0; ++k) {
+        const json started = post(client, "/v1/repairs", json{{"model", added["id"]}, {"faulty", {"p30"}}}.dump(), totals);
+        if (started.is_null() || started["next"].empty()) break;
+        const std::string events = "/v1/repairs/" + started["id"].get<std::string>() + "/events";
+        const json done = post(client, events, json{{"done", started["next"][0]}}.dump(), totals);
+        if (done.is_null()) break;
+        json bolt;
+        for (const json& step : done["plan"]["disassembly"])
+            if (step.contains("releases") && !step["releases"].empty()) {
+                bolt = step["releases"][0];
+                break;
+            }
+        if (bolt.is_null()) break;
+        const std::string body = json{{"seized", {bolt}}}.dump();
+        const auto t = std::chrono::steady_clock::now();
+        const auto after = post_repair(client, events, body, totals);
+        out.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+        if (!after) break;
+        auto removed = client.Delete("/v1/repairs/" + started["id"].get<std::string>());
+        if (!removed || removed->status != 200) ++totals.errors;
+    }
+    if (static_cast<int>(out.size()) < runs) ++totals.errors;
+    return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 5) {
-        std::cerr << "usage: service_load PORT MODEL_FILE CLIENTS REPAIRS\n";
+        std::cerr << "usage: service_load PORT MODEL_FILE CLIENTS REPAIRS | service_load PORT MODEL_FILE latency RUNS\n";
         return 2;
     }
     const int port = std::stoi(argv[1]);
@@ -192,6 +232,12 @@ int main(int argc, char** argv) {
     std::stringstream text;
     text << in.rdbuf();
     const std::string model = text.str();
+    if (std::string(argv[3]) == "latency") {
+        Totals totals;
+        const std::vector<double> seconds = seizure_latency(port, model, std::stoi(argv[4]), totals);
+        std::cout << json{{"runs", seconds.size()}, {"seconds", seconds}, {"errors", totals.errors.load()}}.dump() << std::endl;
+        return totals.errors.load() == 0 ? 0 : 1;
+    }
     const int clients = std::stoi(argv[3]);
     const int repairs = std::stoi(argv[4]);
 
