@@ -63,6 +63,7 @@ if(AOPLAN_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(apps/docs_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 aoplan_test(tree_enumerator_test search/tree_enumerator_test.cpp)
+target_link_libraries(tree_enumerator_test PRIVATE aoplan_reference)
 
 # Importing models from matrices and meshes (aoplan_import).
 function(aoplan_import_test name)

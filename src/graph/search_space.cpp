@@ -19,7 +19,7 @@ bool SearchSpace::find_may_stop(NodeId n) {
     return m == yes;
 }
 
-bool SearchSpace::solvable(NodeId n) {
+bool SearchSpace::find_solvable(NodeId n) {
     if (slot(solvable_, n) != unknown) return solvable_[n] == yes;
     bool found = is_goal(n) || may_stop(n);
     if (!found) {

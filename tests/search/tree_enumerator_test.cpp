@@ -1,6 +1,8 @@
 // The lazy enumeration of solution trees: as many trees as the closed form says, each valid and
-// none twice, on graphs too large to compare against the brute-force reference.
+// none twice, on graphs too large to compare against the brute-force reference; and the same
+// trees in the same order as the cursor enumerator it replaced (cursor_tree_enumerator.hpp).
 
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -10,9 +12,13 @@
 
 #include "aoplan/graph/and_or_graph.hpp"
 #include "aoplan/graph/search_space.hpp"
+#include "aoplan/repair/replace_part.hpp"
 #include "aoplan/search/tree_enumerator.hpp"
+#include "cursor_tree_enumerator.hpp"
+#include "reference/random_model.hpp"
 #include "support/loaded.hpp"
 #include "support/products.hpp"
+#include "support/scale.hpp"
 
 namespace aoplan {
 namespace {
@@ -110,6 +116,86 @@ TEST(TreeEnumerator, NoTreeWhenTheRootIsUnsolvable) {
     SearchSpace assembly_space(assembly, goals);
     TreeEnumerator assembly_trees(assembly_space, assembly.root());
     EXPECT_TRUE(assembly_trees.next());
+}
+
+// Up to `limit` trees of `root`, from the odometer (its own tree, through advance(), and a copy
+// through next(SolutionTree&)) against the cursor enumerator: vertex for vertex, the same
+// sequence, ending together. Returns how many trees were compared.
+std::size_t compare_with_cursors(SearchSpace& space, NodeId root, std::size_t limit) {
+    TreeEnumerator odometer(space, root);
+    TreeEnumerator copying(space, root);
+    testing::CursorTreeEnumerator cursors(space, root);
+    SolutionTree copy;
+    std::size_t n = 0;
+    for (;; ++n) {
+        const auto expected = cursors.next();
+        const bool more = odometer.advance();
+        EXPECT_EQ(copying.next(copy), more);
+        EXPECT_EQ(more, expected.has_value()) << "after " << n << " trees";
+        if (!more || !expected || n == limit) break;
+        const auto& got = odometer.tree().vertices;
+        const auto& want = expected->vertices;
+        EXPECT_EQ(copy.vertices.size(), got.size());
+        EXPECT_EQ(got.size(), want.size()) << "tree " << n;
+        for (std::size_t k = 0; k < got.size() && k < want.size() && k < copy.vertices.size(); ++k) {
+            EXPECT_EQ(got[k].node, want[k].node) << "tree " << n << " vertex " << k;
+            EXPECT_EQ(got[k].arc, want[k].arc) << "tree " << n << " vertex " << k;
+            EXPECT_EQ(got[k].first, want[k].first) << "tree " << n << " vertex " << k;
+            EXPECT_EQ(got[k].second, want[k].second) << "tree " << n << " vertex " << k;
+            EXPECT_EQ(copy.vertices[k].arc, want[k].arc) << "tree " << n << " vertex " << k;
+            EXPECT_EQ(copy.vertices[k].second, want[k].second) << "tree " << n << " vertex " << k;
+        }
+        if (::testing::Test::HasFailure()) break;
+    }
+    return n;
+}
+
+TEST(TreeEnumerator, SameTreesAsTheCursorEnumeratorOnCompleteChainAndStarProducts) {
+    const std::pair<std::string, std::size_t> products[] = {
+        {testing::complete_product(7), 10395},  // 11!!
+        {testing::chain_product(8), 429},       // Catalan(7)
+        {testing::star_product(6), 0},
+        {testing::four_part_product(), 8},      // DESIGN §8
+    };
+    for (const auto& [text, trees] : products) {
+        const testing::Loaded p(text);
+        for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+            AndOrGraph graph(p.feasibility, mode);
+            SinglePartGoals goals;
+            SearchSpace space(graph, goals);
+            const std::size_t n = compare_with_cursors(space, graph.root(), 1'000'000);
+            if (trees) {
+                EXPECT_EQ(n, trees);
+            }
+        }
+    }
+}
+
+// Random products in both modes, and the disassembly spaces of their repairs (goals that are
+// whole pieces; with modules, optional goals that a tree may stop at or go through).
+TEST(TreeEnumerator, SameTreesAsTheCursorEnumeratorOnRandomProductsAndRepairs) {
+    reference::RandomModelOptions options;
+    options.max_parts = 9;
+    std::size_t trees = 0, repair_trees = 0;
+    for (std::uint64_t seed = 0; seed < testing::scaled(200); ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const testing::Loaded p(reference::random_model_json(seed, options));
+        for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+            AndOrGraph graph(p.feasibility, mode);
+            SinglePartGoals goals;
+            SearchSpace space(graph, goals);
+            trees += compare_with_cursors(space, graph.root(), 3000);
+        }
+        for (PartIndex faulty = 0; faulty < p.model.part_count(); ++faulty)
+            for (bool modules : {false, true}) {
+                ReplacePart repair(p.feasibility, repair_of(PartSet::single(faulty), modules));
+                for (NodeId root : repair.disassembly_roots())
+                    repair_trees += compare_with_cursors(repair.disassembly_space(), root, 3000);
+            }
+        if (HasFailure()) break;
+    }
+    EXPECT_GT(trees, 10000u);
+    EXPECT_GT(repair_trees, 1000u);
 }
 
 }  // namespace

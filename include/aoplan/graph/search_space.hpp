@@ -25,8 +25,10 @@ public:
     [[nodiscard]] bool may_stop(NodeId n) {
         return n < may_stop_.size() && may_stop_[n] != unknown ? may_stop_[n] == yes : find_may_stop(n);
     }
-    // Has a solution tree. Goal nodes are never expanded.
-    [[nodiscard]] bool solvable(NodeId n);
+    // Has a solution tree. Goal nodes are never expanded. Inline where known, as is_goal.
+    [[nodiscard]] bool solvable(NodeId n) {
+        return n < solvable_.size() && solvable_[n] != unknown ? solvable_[n] == yes : find_solvable(n);
+    }
     // The hyperarcs of a non-goal node (optional goals included) whose two halves are both
     // solvable.
     [[nodiscard]] std::vector<std::size_t> solvable_arcs(NodeId n);
@@ -39,6 +41,7 @@ private:
     std::uint8_t& slot(std::vector<std::uint8_t>& memo, NodeId n);
     bool find_goal(NodeId n);
     bool find_may_stop(NodeId n);
+    bool find_solvable(NodeId n);
 
     AndOrGraph& graph_;
     const GoalSet& goals_;
