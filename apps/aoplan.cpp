@@ -309,11 +309,10 @@ std::size_t stream_full_plans(const Options& o, const Model& model, const AndOrG
     TreeJsonlWriter lines(writer, graph);
     cli::LineStream out(std::cout);
     std::size_t listed = 0;
-    SolutionTree tree;  // one for all: no allocation per plan
     while (o.within_limit(listed)) {
         stop_at_limits(graph.feasibility(), listed, out.good());
-        if (!trees.next(tree)) break;
-        out.add([&](std::string& buffer) { lines.append_line(buffer, tree); });
+        if (!trees.advance()) break;  // the enumerator's own tree: no copy, no allocation per plan
+        out.add([&](std::string& buffer) { lines.append_line(buffer, trees.tree()); });
         ++listed;
     }
     return listed;

@@ -285,43 +285,94 @@ void TreeJsonlWriter::append_task(std::string& out, std::size_t arc) {
                                                                                            graph_.parts(h.second), graph_.mode())});
 }
 
-// The order of SolutionTree::task_order, walked without its allocations: preorder (vertex,
-// first, second) in disassembly; in assembly the reverse of the preorder (vertex, second, first),
-// which is the postorder (first, second, vertex).
-void TreeJsonlWriter::collect_arcs(const SolutionTree& tree, std::size_t k) {
-    const SolutionTree::Vertex& v = tree.vertices[k];
-    if (v.arc == SolutionTree::tip) return;
-    const bool disassembly = graph_.mode() == Mode::disassembly;
-    if (disassembly) arcs_.push_back(v.arc);
-    collect_arcs(tree, static_cast<std::size_t>(v.first));
-    collect_arcs(tree, static_cast<std::size_t>(v.second));
-    if (!disassembly) arcs_.push_back(v.arc);
+// The order of SolutionTree::task_order, walked without its allocations: preorder (the order
+// of the vertices) in disassembly; in assembly the postorder (first, second, vertex), which is
+// the reverse of the preorder (vertex, second, first).
+void TreeJsonlWriter::collect_arcs(const SolutionTree& tree) {
+    next_arcs_.clear();
+    if (graph_.mode() == Mode::disassembly) {
+        for (const SolutionTree::Vertex& v : tree.vertices)
+            if (v.arc != SolutionTree::tip) next_arcs_.push_back(v.arc);
+        return;
+    }
+    if (tree.vertices.empty()) return;
+    stack_.assign(1, 0);
+    while (!stack_.empty()) {
+        const SolutionTree::Vertex& v = tree.vertices[stack_.back()];
+        stack_.pop_back();
+        if (v.arc == SolutionTree::tip) continue;
+        next_arcs_.push_back(v.arc);
+        stack_.push_back(static_cast<std::size_t>(v.first));
+        stack_.push_back(static_cast<std::size_t>(v.second));
+    }
+    std::reverse(next_arcs_.begin(), next_arcs_.end());
+}
+
+void TreeJsonlWriter::rewrite_all() {
+    text_.clear();
+    starts_.clear();
+    for (std::size_t k = 0; k < next_arcs_.size(); ++k) {
+        starts_.push_back(text_.size());
+        if (k) text_ += ',';
+        append_task(text_, next_arcs_[k]);
+    }
+    starts_.push_back(text_.size());
+    arcs_.swap(next_arcs_);
 }
 
 void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
-    arcs_.clear();
-    if (!tree.vertices.empty()) collect_arcs(tree, 0);
-    // Kept texts are copied in one go: the line's length first, then one resize.
-    std::size_t bytes = arcs_.empty() ? 0 : arcs_.size() - 1;
-    for (const std::size_t arc : arcs_) {
-        if (!cache(arc)) {  // past the cache: written one by one
-            for (std::size_t k = 0; k < arcs_.size(); ++k) {
-                if (k) out += ',';
-                append_task(out, arcs_[k]);
-            }
+    collect_arcs(tree);
+    const std::vector<std::size_t>& old = arcs_;
+    const std::vector<std::size_t>& now = next_arcs_;
+    // The tasks kept: `same_start` at the start, `same_end` at the end. The text of a task
+    // holds the comma before it, so one kept at the end must stay at the start of the list, or
+    // stay off it.
+    std::size_t same_start = 0;
+    const std::size_t shorter = std::min(old.size(), now.size());
+    while (same_start < shorter && old[same_start] == now[same_start]) ++same_start;
+    std::size_t same_end = 0;
+    while (same_start + same_end < shorter && old[old.size() - 1 - same_end] == now[now.size() - 1 - same_end]) ++same_end;
+    if (same_start == 0 && same_end > 0 && (old.size() == same_end) != (now.size() == same_end)) --same_end;
+    // The new tasks between them, from the kept texts; past the cache, the whole list afresh.
+    const std::size_t changed_end = now.size() - same_end;
+    std::size_t bytes = 0;
+    for (std::size_t k = same_start; k < changed_end; ++k) {
+        if (!cache(now[k])) {
+            rewrite_all();
+            out += text_;
             return;
         }
-        bytes += where_[arc].second;
+        bytes += where_[now[k]].second + (k ? 1 : 0);
     }
-    std::size_t at = out.size();
-    out.resize(at + bytes);
-    char* to = out.data() + at;
-    for (std::size_t k = 0; k < arcs_.size(); ++k) {
-        if (k) *to++ = ',';
-        const auto [from, length] = where_[arcs_[k]];
-        std::memcpy(to, tasks_.data() + from, length);
-        to += length;
+    const std::size_t from = starts_[same_start];
+    const std::size_t old_to = starts_[old.size() - same_end];
+    const std::size_t tail = text_.size() - old_to;
+    const std::size_t to = from + bytes;
+    if (to > old_to) text_.resize(text_.size() + (to - old_to));
+    std::memmove(text_.data() + to, text_.data() + old_to, tail);
+    if (to < old_to) text_.resize(text_.size() - (old_to - to));
+    // starts_ follows: the starts kept at the end (and the end) move by to - old_to.
+    const std::size_t old_kept = old.size() - same_end;
+    if (changed_end > old_kept) {
+        starts_.resize(now.size() + 1);
+        std::move_backward(starts_.begin() + static_cast<std::ptrdiff_t>(old_kept),
+                           starts_.begin() + static_cast<std::ptrdiff_t>(old.size() + 1), starts_.end());
+    } else if (changed_end < old_kept) {
+        std::move(starts_.begin() + static_cast<std::ptrdiff_t>(old_kept), starts_.begin() + static_cast<std::ptrdiff_t>(old.size() + 1),
+                  starts_.begin() + static_cast<std::ptrdiff_t>(changed_end));
+        starts_.resize(now.size() + 1);
     }
+    for (std::size_t k = changed_end; k <= now.size(); ++k) starts_[k] = starts_[k] + to - old_to;  // modulo 2^64
+    char* at = text_.data() + from;
+    for (std::size_t k = same_start; k < changed_end; ++k) {
+        starts_[k] = static_cast<std::size_t>(at - text_.data());
+        if (k) *at++ = ',';
+        const auto [start, length] = where_[now[k]];
+        std::memcpy(at, tasks_.data() + start, length);
+        at += length;
+    }
+    arcs_.swap(next_arcs_);
+    out += text_;
 }
 
 void TreeJsonlWriter::append_line(std::string& out, const SolutionTree& tree) {

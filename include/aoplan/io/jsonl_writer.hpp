@@ -81,7 +81,10 @@ private:
 // Full plans given as solution trees of one graph: the line of
 // `AssemblyPlan{graph.mode(), task_steps(tree, graph)}`, with each hyperarc's task written once
 // and kept (up to `cache_bytes` of text in all; past that, tasks are written afresh each time).
-// Keeps references to the writer and the graph, which must outlive it.
+// Consecutive trees of an enumeration share most of their tasks, so the writer keeps the
+// previous tree's task list as text and rewrites only the tasks between the longest common
+// start and end of the two lists (in the order written). Keeps references to the writer and
+// the graph, which must outlive it.
 class TreeJsonlWriter {
 public:
     static constexpr std::size_t default_cache_bytes = std::size_t{64} << 20;
@@ -95,7 +98,8 @@ public:
 private:
     void append_task(std::string& out, std::size_t arc);
     bool cache(std::size_t arc);  // false if its text is not kept (the cache is full)
-    void collect_arcs(const SolutionTree& tree, std::size_t k);  // into arcs_, in task order
+    void collect_arcs(const SolutionTree& tree);  // into next_arcs_, in task order
+    void rewrite_all();                           // text_ and starts_ from next_arcs_, task by task
 
     const JsonlWriter& writer_;
     const AndOrGraph& graph_;
@@ -105,7 +109,13 @@ private:
     // not written yet.
     std::string tasks_;
     std::vector<std::pair<std::size_t, std::size_t>> where_;
-    std::vector<std::size_t> arcs_;  // the tasks of the current tree
+    // The previous tree's tasks: their hyperarcs in task order, their text (comma separated) and
+    // where each task's text starts in it, its comma included (one more: the end).
+    std::vector<std::size_t> arcs_;
+    std::string text_;
+    std::vector<std::size_t> starts_{0};
+    std::vector<std::size_t> next_arcs_;  // the tasks of the tree being written
+    std::vector<std::size_t> stack_;      // for collect_arcs
 };
 
 // Repair plans of one ReplacePart's stream, as its next_plan_parts gives them: the line of the
