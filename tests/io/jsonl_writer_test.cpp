@@ -152,6 +152,127 @@ TEST(JsonlWriter, RandomProducts) {
     EXPECT_GT(plans, 1000u);
 }
 
+// TreeJsonlWriter rewrites only the tasks that changed from the previous tree: long streams
+// (as `plan --jsonl` writes them, the enumerator's own tree into one buffer that is emptied now
+// and then) against JsonlWriter's line of each AssemblyPlan, written whole, byte for byte; with
+// the task cache, with none, and with one that fills up during the stream.
+std::size_t compare_streamed_full_plans(const Loaded& l, aoplan::Mode mode, std::size_t limit) {
+    using namespace aoplan;
+    AndOrGraph graph(l.feasibility, mode);
+    SinglePartGoals goals;
+    SearchSpace space(graph, goals);
+    TreeEnumerator trees(space, graph.root());
+    const JsonlWriter writer(l.model);
+    TreeJsonlWriter cached(writer, graph);
+    TreeJsonlWriter uncached(writer, graph, 0);
+    TreeJsonlWriter filling(writer, graph, 3000);
+    std::string whole, streamed[3];
+    std::size_t n = 0;
+    for (; n < limit && trees.advance(); ++n) {
+        if (n % 97 == 0) {
+            whole.clear();
+            for (std::string& s : streamed) s.clear();
+        }
+        writer.append_line(whole, AssemblyPlan{mode, task_steps(trees.tree(), graph)});
+        cached.append_line(streamed[0], trees.tree());
+        uncached.append_line(streamed[1], trees.tree());
+        filling.append_line(streamed[2], trees.tree());
+        for (const std::string& s : streamed) EXPECT_EQ(s, whole) << "plan " << n;
+        if (::testing::Test::HasFailure()) break;
+    }
+    return n;
+}
+
+TEST(JsonlWriter, StreamedPlansOfRandomAndCompleteProducts) {
+    aoplan::reference::RandomModelOptions options;
+    options.costs = true;
+    options.max_parts = 9;
+    std::size_t plans = 0;
+    for (std::uint64_t seed = 0; seed < aoplan::testing::scaled(40); ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Loaded l(aoplan::reference::random_model_json(seed, options));
+        plans += compare_streamed_full_plans(l, aoplan::Mode::assembly, 3000);
+        plans += compare_streamed_full_plans(l, aoplan::Mode::disassembly, 3000);
+        if (HasFailure()) break;
+    }
+    EXPECT_GT(plans, 20000u);
+    const Loaded complete(aoplan::testing::complete_product(7));
+    EXPECT_EQ(compare_streamed_full_plans(complete, aoplan::Mode::assembly, 20000), 10395u);  // 11!!
+    EXPECT_EQ(compare_streamed_full_plans(complete, aoplan::Mode::disassembly, 20000), 10395u);
+}
+
+// Trees of different sizes in any order (of every node of the graph, shuffled with a fixed
+// seed): kept tasks at the start and the end of lists of other lengths, and empty lists.
+TEST(JsonlWriter, StreamedTreesOfEveryNodeInRandomOrder) {
+    using namespace aoplan;
+    const Loaded l(aoplan::testing::complete_product(6));
+    for (Mode mode : {Mode::assembly, Mode::disassembly}) {
+        AndOrGraph graph(l.feasibility, mode);
+        graph.expand_all();
+        SinglePartGoals goals;
+        SearchSpace space(graph, goals);
+        std::vector<SolutionTree> trees;
+        for (NodeId node = 0; node < graph.node_count(); ++node) {
+            TreeEnumerator of_node(space, node);
+            while (auto t = of_node.next()) trees.push_back(std::move(*t));
+        }
+        ASSERT_GT(trees.size(), 1000u);
+        std::mt19937_64 rng(14);
+        const JsonlWriter writer(l.model);
+        TreeJsonlWriter streamed(writer, graph);
+        std::string whole, got;
+        std::size_t at = 0, previous_tasks = 0, other_length = 0;
+        for (std::size_t n = 0; n < 30000; ++n) {
+            // Mostly near the last tree in the list (trees that share tasks), now and then a jump.
+            at = rng() % 8 == 0 ? rng() % trees.size() : (at + 1 + rng() % 3) % trees.size();
+            const SolutionTree& tree = trees[at];
+            whole.clear();
+            got.clear();
+            writer.append_line(whole, AssemblyPlan{mode, task_steps(tree, graph)});
+            streamed.append_line(got, tree);
+            ASSERT_EQ(got, whole) << "tree " << at;
+            other_length += tree.task_count() != previous_tasks ? 1 : 0;
+            previous_tasks = tree.task_count();
+        }
+        EXPECT_GT(other_length, 1000u);
+    }
+}
+
+// The repair stream the same way: RepairJsonlWriter (its reassembly tasks rewritten where they
+// changed) against JsonlWriter's line of each RepairPlan, on many plans in a row.
+TEST(JsonlWriter, StreamedRepairPlansOfRandomProducts) {
+    using namespace aoplan;
+    reference::RandomModelOptions options;
+    options.max_parts = 8;
+    std::size_t plans = 0;
+    for (std::uint64_t seed = 0; seed < aoplan::testing::scaled(30); ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const Loaded l(reference::random_model_json(seed, options));
+        const JsonlWriter writer(l.model);
+        for (PartIndex p = 0; p < l.model.part_count(); ++p) {
+            ReplacePart whole(l.feasibility, repair_of(PartSet::single(p), p % 2 == 0));
+            ReplacePart parts(l.feasibility, repair_of(PartSet::single(p), p % 2 == 0));
+            RepairJsonlWriter streamed(writer);
+            std::string expected, got;
+            for (std::size_t n = 0; n < 2000; ++n, ++plans) {
+                auto plan = whole.next_plan();
+                auto view = parts.next_plan_parts();
+                ASSERT_EQ(plan.has_value(), view.has_value());
+                if (!plan) break;
+                writer.append_line(expected, *plan);
+                streamed.append_line(got, *view);
+                ASSERT_EQ(got, expected) << "part " << p << " plan " << n;
+                if (n % 89 == 0) {
+                    expected.clear();
+                    got.clear();
+                }
+            }
+        }
+        if (HasFailure()) break;
+    }
+    EXPECT_GT(plans, 5000u);
+}
+
 // write_graph_json writes its text directly; here the document is built as it was before, as
 // nlohmann::json objects (to_json of each task, less its node, with parent, children, time and
 // the directions' vectors), and dumped: the same bytes.
