@@ -38,7 +38,7 @@ LineStream::~LineStream() {
 }
 
 void LineStream::flush() {
-    std::lock_guard lock(mutex_);
+    const Hold hold(*this);
     write_out();
 }
 
@@ -50,10 +50,19 @@ void LineStream::write_out() {
 }
 
 void LineStream::flush_periodically(const std::stop_token& stop) {
+    // While the other thread holds the buffer (it is adding a line, or writing a full buffer),
+    // this one tries again a little later instead of waiting for it.
+    constexpr std::chrono::milliseconds retry{1};
     std::unique_lock lock(mutex_);
     while (!stop.stop_requested()) {
         wake_.wait_for(lock, stop, max_delay, [] { return false; });
+        bool held = false;
+        while (!stop.stop_requested() && !(held = !busy_.exchange(true, std::memory_order_acquire)))
+            wake_.wait_for(lock, stop, retry, [] { return false; });
+        if (!held) break;
         if (!buffer_.empty()) write_out();
+        busy_.store(false, std::memory_order_release);
+        busy_.notify_one();
     }
 }
 

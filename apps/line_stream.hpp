@@ -33,7 +33,7 @@ public:
     // what it appended is taken back.
     template <class Write>
     void add(Write&& write) {
-        std::lock_guard lock(mutex_);
+        const Hold hold(*this);
         const std::size_t before = buffer_.size();
         try {
             write(buffer_);
@@ -48,19 +48,37 @@ public:
     void flush();
 
     // False once a write failed (a full disk, a reader that is gone): what follows is lost.
-    // Asked before every line, so it reads an atomic flag instead of taking the lock.
+    // Asked before every line, so it reads an atomic flag instead of taking the buffer.
     [[nodiscard]] bool good() const { return !failed_.load(std::memory_order_relaxed); }
 
 private:
-    void write_out();  // with mutex_ held
+    // The buffer is held by one thread at a time: the one that adds lines, or now and then the
+    // background thread. Taken with one atomic exchange and given back with a plain store by
+    // the thread that adds lines (a mutex, locked and unlocked for every line, was 7% of a
+    // stream of short plans); the background thread only takes it when it is free, and wakes
+    // the other thread if that one waited meanwhile.
+    class Hold {
+    public:
+        explicit Hold(LineStream& s) : s_(s) {
+            while (s_.busy_.exchange(true, std::memory_order_acquire)) s_.busy_.wait(true, std::memory_order_relaxed);
+        }
+        ~Hold() { s_.busy_.store(false, std::memory_order_release); }
+        Hold(const Hold&) = delete;
+        Hold& operator=(const Hold&) = delete;
+
+    private:
+        LineStream& s_;
+    };
+    void write_out();  // with the buffer held
     void flush_periodically(const std::stop_token& stop);
 
     std::ostream& out_;
     bool every_line_;
-    std::mutex mutex_;
+    std::atomic<bool> busy_ = false;  // the buffer is held
+    std::mutex mutex_;                // for the background thread's timed waits alone
     std::condition_variable_any wake_;
     std::string buffer_;
-    std::atomic<bool> failed_ = false;  // written with mutex_ held
+    std::atomic<bool> failed_ = false;  // written with the buffer held
     std::jthread flusher_;  // last: started when the rest is ready
 };
 

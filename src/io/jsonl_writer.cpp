@@ -290,22 +290,32 @@ void TreeJsonlWriter::append_task(std::string& out, std::size_t arc) {
 // the reverse of the preorder (vertex, second, first).
 void TreeJsonlWriter::collect_arcs(const SolutionTree& tree) {
     next_arcs_.clear();
+    const SolutionTree::Vertex* v = tree.vertices.data();
     if (graph_.mode() == Mode::disassembly) {
-        for (const SolutionTree::Vertex& v : tree.vertices)
-            if (v.arc != SolutionTree::tip) next_arcs_.push_back(v.arc);
+        for (std::size_t k = 0; k < tree.vertices.size(); ++k)
+            if (v[k].arc != SolutionTree::tip) next_arcs_.push_back(v[k].arc);
         return;
     }
-    if (tree.vertices.empty()) return;
-    stack_.assign(1, 0);
-    while (!stack_.empty()) {
-        const SolutionTree::Vertex& v = tree.vertices[stack_.back()];
-        stack_.pop_back();
-        if (v.arc == SolutionTree::tip) continue;
-        next_arcs_.push_back(v.arc);
-        stack_.push_back(static_cast<std::size_t>(v.first));
-        stack_.push_back(static_cast<std::size_t>(v.second));
+    if (tree.vertices.empty() || v[0].arc == SolutionTree::tip) return;
+    // Every task has two halves and a tip none: a tree of n vertices has (n - 1) / 2 tasks. They
+    // are written from the back, and the halves that are tasks pushed without a branch (which
+    // of them are is no pattern a branch predictor learns).
+    const std::size_t tasks = (tree.vertices.size() - 1) / 2;
+    next_arcs_.resize(tasks);
+    std::size_t* out = next_arcs_.data() + tasks;
+    // Each task is on the stack at most once: it never holds more than the tree's tasks.
+    if (stack_.size() < tasks + 1) stack_.resize(tasks + 1);
+    std::size_t* stack = stack_.data();
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top) {
+        const SolutionTree::Vertex& task = v[stack[--top]];
+        *--out = task.arc;
+        const auto first = static_cast<std::size_t>(task.first);
+        const auto second = static_cast<std::size_t>(task.second);
+        if (v[first].arc != SolutionTree::tip) stack[top++] = first;
+        if (v[second].arc != SolutionTree::tip) stack[top++] = second;
     }
-    std::reverse(next_arcs_.begin(), next_arcs_.end());
 }
 
 void TreeJsonlWriter::rewrite_all() {
@@ -317,7 +327,19 @@ void TreeJsonlWriter::rewrite_all() {
         append_task(text_, next_arcs_[k]);
     }
     starts_.push_back(text_.size());
+    begin_ = 0;
+    end_ = text_.size();
     arcs_.swap(next_arcs_);
+}
+
+void TreeJsonlWriter::open_left(std::size_t room) {
+    const std::size_t length = end_ - begin_;
+    const std::size_t begin = room + length;
+    if (text_.size() < begin + 2 * length + room) text_.resize(begin + 2 * length + room);
+    std::memmove(text_.data() + begin, text_.data() + begin_, length);
+    for (std::size_t& start : starts_) start = start + begin - begin_;  // modulo 2^64
+    begin_ = begin;
+    end_ = begin + length;
 }
 
 void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
@@ -344,15 +366,10 @@ void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
         }
         bytes += where_[now[k]].second + (k ? 1 : 0);
     }
-    const std::size_t from = starts_[same_start];
-    const std::size_t old_to = starts_[old.size() - same_end];
-    const std::size_t tail = text_.size() - old_to;
-    const std::size_t to = from + bytes;
-    if (to > old_to) text_.resize(text_.size() + (to - old_to));
-    std::memmove(text_.data() + to, text_.data() + old_to, tail);
-    if (to < old_to) text_.resize(text_.size() - (old_to - to));
-    // starts_ follows: the starts kept at the end (and the end) move by to - old_to.
+    // starts_ gets the new task list's entries: those of the kept end move to their new index.
     const std::size_t old_kept = old.size() - same_end;
+    std::size_t from = starts_[same_start];
+    std::size_t old_to = starts_[old_kept];
     if (changed_end > old_kept) {
         starts_.resize(now.size() + 1);
         std::move_backward(starts_.begin() + static_cast<std::ptrdiff_t>(old_kept),
@@ -362,17 +379,39 @@ void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
                   starts_.begin() + static_cast<std::ptrdiff_t>(changed_end));
         starts_.resize(now.size() + 1);
     }
-    for (std::size_t k = changed_end; k <= now.size(); ++k) starts_[k] = starts_[k] + to - old_to;  // modulo 2^64
-    char* at = text_.data() + from;
+    // The shorter of the kept start and the kept end moves to make room for the new tasks (in
+    // assembly the tasks that change most often come first, in disassembly last).
+    const std::size_t head = from - begin_;
+    const std::size_t tail = end_ - old_to;
+    const std::size_t removed = old_to - from;
+    std::size_t at = from;
+    if (head <= tail) {
+        if (begin_ + removed < bytes) {
+            open_left(std::max<std::size_t>(bytes, 4096));
+            from = begin_ + head;
+            old_to = from + removed;
+        }
+        const std::size_t begin = begin_ + removed - bytes;
+        std::memmove(text_.data() + begin, text_.data() + begin_, head);
+        for (std::size_t k = 0; k < same_start; ++k) starts_[k] = starts_[k] + begin - begin_;  // modulo 2^64
+        begin_ = begin;
+        at = begin + head;
+    } else {
+        if (from + bytes + tail > text_.size()) text_.resize(2 * (from + bytes + tail));
+        std::memmove(text_.data() + from + bytes, text_.data() + old_to, tail);
+        for (std::size_t k = changed_end; k <= now.size(); ++k) starts_[k] = starts_[k] + from + bytes - old_to;  // modulo 2^64
+        end_ = from + bytes + tail;
+    }
+    char* to = text_.data() + at;
     for (std::size_t k = same_start; k < changed_end; ++k) {
-        starts_[k] = static_cast<std::size_t>(at - text_.data());
-        if (k) *at++ = ',';
+        starts_[k] = static_cast<std::size_t>(to - text_.data());
+        if (k) *to++ = ',';
         const auto [start, length] = where_[now[k]];
-        std::memcpy(at, tasks_.data() + start, length);
-        at += length;
+        std::memcpy(to, tasks_.data() + start, length);
+        to += length;
     }
     arcs_.swap(next_arcs_);
-    out += text_;
+    out.append(text_, begin_, end_ - begin_);
 }
 
 void TreeJsonlWriter::append_line(std::string& out, const SolutionTree& tree) {

@@ -100,6 +100,7 @@ private:
     bool cache(std::size_t arc);  // false if its text is not kept (the cache is full)
     void collect_arcs(const SolutionTree& tree);  // into next_arcs_, in task order
     void rewrite_all();                           // text_ and starts_ from next_arcs_, task by task
+    void open_left(std::size_t room);             // moves the text so that `room` bytes fit before it
 
     const JsonlWriter& writer_;
     const AndOrGraph& graph_;
@@ -109,10 +110,13 @@ private:
     // not written yet.
     std::string tasks_;
     std::vector<std::pair<std::size_t, std::size_t>> where_;
-    // The previous tree's tasks: their hyperarcs in task order, their text (comma separated) and
-    // where each task's text starts in it, its comma included (one more: the end).
+    // The previous tree's tasks: their hyperarcs in task order, their text (comma separated:
+    // text_[begin_, end_), with room on both sides) and where each task's text starts in text_,
+    // its comma included (one more: the end).
     std::vector<std::size_t> arcs_;
     std::string text_;
+    std::size_t begin_ = 0;
+    std::size_t end_ = 0;
     std::vector<std::size_t> starts_{0};
     std::vector<std::size_t> next_arcs_;  // the tasks of the tree being written
     std::vector<std::size_t> stack_;      // for collect_arcs
