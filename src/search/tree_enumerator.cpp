@@ -36,49 +36,63 @@ TreeEnumerator& TreeEnumerator::operator=(TreeEnumerator&& other) noexcept {
     return *this;
 }
 
-// Puts vertex k on the first hyperarc from `from` on (up to its range's end) whose halves are
-// both solvable, and its halves on pending_ (the first on top).
-bool TreeEnumerator::first_solvable_arc(std::size_t k, std::size_t from) {
+// The first hyperarc in [from, end) whose halves are both solvable, or `end`.
+std::size_t TreeEnumerator::first_solvable_arc(std::size_t from, std::size_t end) {
     const AndOrGraph& g = space_->graph();
-    for (std::size_t a = from, end = frames_[k].end; a < end; ++a) {
-        const Hyperarc h = g.hyperarc(a);  // a copy: solvable() may grow the graph
-        if (!space_->solvable(h.first) || !space_->solvable(h.second)) continue;
-        tree_.vertices[k].arc = a;
-        pending_.push_back({h.second, static_cast<int>(k), true});
-        pending_.push_back({h.first, static_cast<int>(k), false});
-        return true;
+    for (; from < end; ++from) {
+        const Hyperarc h = g.hyperarc(from);  // a copy: solvable() may grow the graph
+        if (space_->solvable(h.first) && space_->solvable(h.second)) break;
     }
-    return false;
+    return from;
 }
 
+// Vertex k to its next tree through another hyperarc, if it has one.
 bool TreeEnumerator::move_vertex(std::size_t k) {
     SolutionTree::Vertex& v = tree_.vertices[k];
     Frame& f = frames_[k];
-    if (v.arc != SolutionTree::tip) return first_solvable_arc(k, v.arc + 1);
-    if (!f.expands) return false;  // a goal
-    // An optional goal goes on from its trivial tree to the trees through its hyperarcs.
-    const ArcRange arcs = space_->graph().hyperarcs(v.node);
-    f.end = arcs.end;
-    return first_solvable_arc(k, arcs.begin);
+    std::size_t from = v.arc + 1;
+    if (v.arc == SolutionTree::tip) {
+        if (!f.expands) return false;  // a goal
+        // An optional goal goes on from its trivial tree to the trees through its hyperarcs.
+        const ArcRange arcs = space_->graph().hyperarcs(v.node);
+        f.end = arcs.end;
+        from = arcs.begin;
+    }
+    const std::size_t arc = first_solvable_arc(from, f.end);
+    if (arc == f.end) return false;
+    v.arc = arc;
+    return true;
 }
 
-void TreeEnumerator::complete() {
-    while (!pending_.empty()) {
-        const Pending p = pending_.back();
-        pending_.pop_back();
-        const std::size_t k = tree_.vertices.size();
-        tree_.vertices.push_back({p.node, SolutionTree::tip, -1, -1});
-        if (p.parent >= 0) {
-            SolutionTree::Vertex& parent = tree_.vertices[static_cast<std::size_t>(p.parent)];
-            (p.second ? parent.second : parent.first) = static_cast<int>(k);
+// Places `next` and then what waits on pending_ (second halves), each on its first tree: from
+// each vertex down its first halves, which preorder puts right after it, to a tip, leaving the
+// second halves on pending_ on the way.
+void TreeEnumerator::complete(Pending next) {
+    SearchSpace& space = *space_;
+    for (;;) {
+        const auto k = static_cast<int>(tree_.vertices.size());
+        tree_.vertices.push_back({next.node, SolutionTree::tip, -1, -1});
+        if (next.parent >= 0) {
+            SolutionTree::Vertex& parent = tree_.vertices[static_cast<std::size_t>(next.parent)];
+            (next.second ? parent.second : parent.first) = k;
         }
-        frames_.push_back({0, p.parent, !space_->is_goal(p.node)});
+        const bool expands = !space.is_goal(next.node);
+        frames_.push_back({0, next.parent, expands});
         // A goal, or an optional goal, starts at its trivial tree.
-        if (!frames_[k].expands || space_->may_stop(p.node)) continue;
-        const ArcRange arcs = space_->graph().hyperarcs(p.node);
-        frames_[k].end = arcs.end;
-        // Never false: only solvable nodes are placed, and this one is no goal.
-        first_solvable_arc(k, arcs.begin);
+        if (expands && !space.may_stop(next.node)) {
+            const ArcRange arcs = space.graph().hyperarcs(next.node);
+            // Never arcs.end: only solvable nodes are placed, and this one is no goal.
+            const std::size_t arc = first_solvable_arc(arcs.begin, arcs.end);
+            const Hyperarc h = space.graph().hyperarc(arc);
+            tree_.vertices[static_cast<std::size_t>(k)].arc = arc;
+            frames_[static_cast<std::size_t>(k)].end = arcs.end;
+            pending_.push_back({h.second, k, true});
+            next = {h.first, k, false};
+            continue;
+        }
+        if (pending_.empty()) return;
+        next = pending_.back();
+        pending_.pop_back();
     }
 }
 
@@ -92,16 +106,16 @@ bool TreeEnumerator::advance() {
         }
         tree_.vertices.clear();
         frames_.clear();
-        pending_.assign(1, {root_, -1, false});
-        complete();
+        pending_.clear();
+        complete({root_, -1, false});
         return true;
     }
-    pending_.clear();
     for (std::size_t k = tree_.vertices.size(); k-- > 0;) {
+        if (tree_.vertices[k].arc == SolutionTree::tip && !frames_[k].expands) continue;  // a goal: most of them
         if (!move_vertex(k)) continue;
-        // pending_ holds k's halves, the first on top. The vertices after k's subtree in
-        // preorder are the second halves of the ancestors whose first half holds k: they go
-        // below, the nearest ancestor's nearest the top.
+        // After k's subtree in preorder come the second halves of the ancestors whose first
+        // half holds k, the nearest ancestor's first: they wait on pending_, under k's own.
+        pending_.clear();
         for (std::size_t child = k; frames_[child].parent >= 0;) {
             const auto parent = static_cast<std::size_t>(frames_[child].parent);
             if (child == parent + 1)  // the first half (preorder puts it next to its parent)
@@ -109,10 +123,11 @@ bool TreeEnumerator::advance() {
             child = parent;
         }
         std::reverse(pending_.begin(), pending_.end());
-        std::swap(pending_[pending_.size() - 2], pending_.back());
+        const Hyperarc h = space_->graph().hyperarc(tree_.vertices[k].arc);
+        pending_.push_back({h.second, static_cast<int>(k), true});
         tree_.vertices.resize(k + 1);
         frames_.resize(k + 1);
-        complete();
+        complete({h.first, static_cast<int>(k), false});
         return true;
     }
     finished_ = true;

@@ -51,9 +51,9 @@ private:
         int parent;
         bool second;
     };
-    bool move_vertex(std::size_t k);  // to its next tree through another hyperarc
-    bool first_solvable_arc(std::size_t k, std::size_t from);
-    void complete();  // places pending_ in preorder, each on its first tree
+    bool move_vertex(std::size_t k);
+    std::size_t first_solvable_arc(std::size_t from, std::size_t end);
+    void complete(Pending next);
 
     SearchSpace* space_;
     NodeId root_;
