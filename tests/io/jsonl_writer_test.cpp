@@ -42,28 +42,36 @@ void expect_line(const std::string& line, const json& expected) {
     EXPECT_EQ(line, expected.dump() + "\n");
 }
 
+// A product's full plans in one mode, and the writer of their lines.
+struct FullPlans {
+    FullPlans(const Loaded& l, aoplan::Mode mode)
+        : graph(l.feasibility, mode), space(graph, goals), trees(space, graph.root()), writer(l.model), cached(writer, graph),
+          uncached(writer, graph, 0) {}
+    aoplan::AndOrGraph graph;
+    aoplan::SinglePartGoals goals;
+    aoplan::SearchSpace space;
+    aoplan::TreeEnumerator trees;
+    const aoplan::JsonlWriter writer;
+    aoplan::TreeJsonlWriter cached;    // tasks kept
+    aoplan::TreeJsonlWriter uncached;  // tasks written afresh each time
+};
+
 // Every full plan of the mode (at most `limit`), written three ways: through the JSON tree
 // (the reference), from the AssemblyPlan, and from the tree with tasks cached by hyperarc (with
 // the cache and without). Returns how many plans were compared.
 std::size_t compare_full_plans(const Loaded& l, aoplan::Mode mode, std::size_t limit) {
     using namespace aoplan;
-    AndOrGraph graph(l.feasibility, mode);
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    TreeEnumerator trees(space, graph.root());
-    const JsonlWriter writer(l.model);
-    TreeJsonlWriter cached(writer, graph);
-    TreeJsonlWriter uncached(writer, graph, 0);
+    FullPlans p(l, mode);
     std::size_t n = 0;
     for (; n < limit; ++n) {
-        auto tree = trees.next();
+        auto tree = p.trees.next();
         if (!tree) break;
-        const AssemblyPlan plan{mode, task_steps(*tree, graph)};
+        const AssemblyPlan plan{mode, task_steps(*tree, p.graph)};
         const json expected = to_json(l.model, plan);
         std::string line;
-        writer.append_line(line, plan);
+        p.writer.append_line(line, plan);
         expect_line(line, expected);
-        for (TreeJsonlWriter* w : {&cached, &uncached}) {
+        for (TreeJsonlWriter* w : {&p.cached, &p.uncached}) {
             line.clear();
             w->append_line(line, *tree);
             expect_line(line, expected);
@@ -158,25 +166,19 @@ TEST(JsonlWriter, RandomProducts) {
 // the task cache, with none, and with one that fills up during the stream.
 std::size_t compare_streamed_full_plans(const Loaded& l, aoplan::Mode mode, std::size_t limit) {
     using namespace aoplan;
-    AndOrGraph graph(l.feasibility, mode);
-    SinglePartGoals goals;
-    SearchSpace space(graph, goals);
-    TreeEnumerator trees(space, graph.root());
-    const JsonlWriter writer(l.model);
-    TreeJsonlWriter cached(writer, graph);
-    TreeJsonlWriter uncached(writer, graph, 0);
-    TreeJsonlWriter filling(writer, graph, 3000);
+    FullPlans p(l, mode);
+    TreeJsonlWriter filling(p.writer, p.graph, 3000);
     std::string whole, streamed[3];
     std::size_t n = 0;
-    for (; n < limit && trees.advance(); ++n) {
+    for (; n < limit && p.trees.advance(); ++n) {
         if (n % 97 == 0) {
             whole.clear();
             for (std::string& s : streamed) s.clear();
         }
-        writer.append_line(whole, AssemblyPlan{mode, task_steps(trees.tree(), graph)});
-        cached.append_line(streamed[0], trees.tree());
-        uncached.append_line(streamed[1], trees.tree());
-        filling.append_line(streamed[2], trees.tree());
+        p.writer.append_line(whole, AssemblyPlan{mode, task_steps(p.trees.tree(), p.graph)});
+        p.cached.append_line(streamed[0], p.trees.tree());
+        p.uncached.append_line(streamed[1], p.trees.tree());
+        filling.append_line(streamed[2], p.trees.tree());
         for (const std::string& s : streamed) EXPECT_EQ(s, whole) << "plan " << n;
         if (::testing::Test::HasFailure()) break;
     }
