@@ -285,43 +285,133 @@ void TreeJsonlWriter::append_task(std::string& out, std::size_t arc) {
                                                                                            graph_.parts(h.second), graph_.mode())});
 }
 
-// The order of SolutionTree::task_order, walked without its allocations: preorder (vertex,
-// first, second) in disassembly; in assembly the reverse of the preorder (vertex, second, first),
-// which is the postorder (first, second, vertex).
-void TreeJsonlWriter::collect_arcs(const SolutionTree& tree, std::size_t k) {
-    const SolutionTree::Vertex& v = tree.vertices[k];
-    if (v.arc == SolutionTree::tip) return;
-    const bool disassembly = graph_.mode() == Mode::disassembly;
-    if (disassembly) arcs_.push_back(v.arc);
-    collect_arcs(tree, static_cast<std::size_t>(v.first));
-    collect_arcs(tree, static_cast<std::size_t>(v.second));
-    if (!disassembly) arcs_.push_back(v.arc);
+// The order of SolutionTree::task_order, walked without its allocations: preorder (the order
+// of the vertices) in disassembly; in assembly the postorder (first, second, vertex), which is
+// the reverse of the preorder (vertex, second, first).
+void TreeJsonlWriter::collect_arcs(const SolutionTree& tree) {
+    next_arcs_.clear();
+    const SolutionTree::Vertex* v = tree.vertices.data();
+    if (graph_.mode() == Mode::disassembly) {
+        for (std::size_t k = 0; k < tree.vertices.size(); ++k)
+            if (v[k].arc != SolutionTree::tip) next_arcs_.push_back(v[k].arc);
+        return;
+    }
+    if (tree.vertices.empty() || v[0].arc == SolutionTree::tip) return;
+    // Every task has two halves and a tip none: a tree of n vertices has (n - 1) / 2 tasks. They
+    // are written from the back, and the halves that are tasks pushed without a branch (which
+    // of them are is no pattern a branch predictor learns).
+    const std::size_t tasks = (tree.vertices.size() - 1) / 2;
+    next_arcs_.resize(tasks);
+    std::size_t* out = next_arcs_.data() + tasks;
+    // Each task is on the stack at most once: it never holds more than the tree's tasks.
+    if (stack_.size() < tasks + 1) stack_.resize(tasks + 1);
+    std::size_t* stack = stack_.data();
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top) {
+        const SolutionTree::Vertex& task = v[stack[--top]];
+        *--out = task.arc;
+        const auto first = static_cast<std::size_t>(task.first);
+        const auto second = static_cast<std::size_t>(task.second);
+        if (v[first].arc != SolutionTree::tip) stack[top++] = first;
+        if (v[second].arc != SolutionTree::tip) stack[top++] = second;
+    }
+}
+
+void TreeJsonlWriter::rewrite_all() {
+    text_.clear();
+    starts_.clear();
+    for (std::size_t k = 0; k < next_arcs_.size(); ++k) {
+        starts_.push_back(text_.size());
+        if (k) text_ += ',';
+        append_task(text_, next_arcs_[k]);
+    }
+    starts_.push_back(text_.size());
+    begin_ = 0;
+    end_ = text_.size();
+    arcs_.swap(next_arcs_);
+}
+
+void TreeJsonlWriter::open_left(std::size_t room) {
+    const std::size_t length = end_ - begin_;
+    const std::size_t begin = room + length;
+    if (text_.size() < begin + 2 * length + room) text_.resize(begin + 2 * length + room);
+    std::memmove(text_.data() + begin, text_.data() + begin_, length);
+    for (std::size_t& start : starts_) start = start + begin - begin_;  // modulo 2^64
+    begin_ = begin;
+    end_ = begin + length;
 }
 
 void TreeJsonlWriter::append_tasks(std::string& out, const SolutionTree& tree) {
-    arcs_.clear();
-    if (!tree.vertices.empty()) collect_arcs(tree, 0);
-    // Kept texts are copied in one go: the line's length first, then one resize.
-    std::size_t bytes = arcs_.empty() ? 0 : arcs_.size() - 1;
-    for (const std::size_t arc : arcs_) {
-        if (!cache(arc)) {  // past the cache: written one by one
-            for (std::size_t k = 0; k < arcs_.size(); ++k) {
-                if (k) out += ',';
-                append_task(out, arcs_[k]);
-            }
+    collect_arcs(tree);
+    const std::vector<std::size_t>& old = arcs_;
+    const std::vector<std::size_t>& now = next_arcs_;
+    // The tasks kept: `same_start` at the start, `same_end` at the end. The text of a task
+    // holds the comma before it, so one kept at the end must stay at the start of the list, or
+    // stay off it.
+    std::size_t same_start = 0;
+    const std::size_t shorter = std::min(old.size(), now.size());
+    while (same_start < shorter && old[same_start] == now[same_start]) ++same_start;
+    std::size_t same_end = 0;
+    while (same_start + same_end < shorter && old[old.size() - 1 - same_end] == now[now.size() - 1 - same_end]) ++same_end;
+    if (same_start == 0 && same_end > 0 && (old.size() == same_end) != (now.size() == same_end)) --same_end;
+    // The new tasks between them, from the kept texts; past the cache, the whole list afresh.
+    const std::size_t changed_end = now.size() - same_end;
+    std::size_t bytes = 0;
+    for (std::size_t k = same_start; k < changed_end; ++k) {
+        if (!cache(now[k])) {
+            rewrite_all();
+            out += text_;
             return;
         }
-        bytes += where_[arc].second;
+        bytes += where_[now[k]].second + (k ? 1 : 0);
     }
-    std::size_t at = out.size();
-    out.resize(at + bytes);
-    char* to = out.data() + at;
-    for (std::size_t k = 0; k < arcs_.size(); ++k) {
+    // starts_ gets the new task list's entries: those of the kept end move to their new index.
+    const std::size_t old_kept = old.size() - same_end;
+    std::size_t from = starts_[same_start];
+    std::size_t old_to = starts_[old_kept];
+    if (changed_end > old_kept) {
+        starts_.resize(now.size() + 1);
+        std::move_backward(starts_.begin() + static_cast<std::ptrdiff_t>(old_kept),
+                           starts_.begin() + static_cast<std::ptrdiff_t>(old.size() + 1), starts_.end());
+    } else if (changed_end < old_kept) {
+        std::move(starts_.begin() + static_cast<std::ptrdiff_t>(old_kept), starts_.begin() + static_cast<std::ptrdiff_t>(old.size() + 1),
+                  starts_.begin() + static_cast<std::ptrdiff_t>(changed_end));
+        starts_.resize(now.size() + 1);
+    }
+    // The shorter of the kept start and the kept end moves to make room for the new tasks (in
+    // assembly the tasks that change most often come first, in disassembly last).
+    const std::size_t head = from - begin_;
+    const std::size_t tail = end_ - old_to;
+    const std::size_t removed = old_to - from;
+    std::size_t at = from;
+    if (head <= tail) {
+        if (begin_ + removed < bytes) {
+            open_left(std::max<std::size_t>(bytes, 4096));
+            from = begin_ + head;
+            old_to = from + removed;
+        }
+        const std::size_t begin = begin_ + removed - bytes;
+        std::memmove(text_.data() + begin, text_.data() + begin_, head);
+        for (std::size_t k = 0; k < same_start; ++k) starts_[k] = starts_[k] + begin - begin_;  // modulo 2^64
+        begin_ = begin;
+        at = begin + head;
+    } else {
+        if (from + bytes + tail > text_.size()) text_.resize(2 * (from + bytes + tail));
+        std::memmove(text_.data() + from + bytes, text_.data() + old_to, tail);
+        for (std::size_t k = changed_end; k <= now.size(); ++k) starts_[k] = starts_[k] + from + bytes - old_to;  // modulo 2^64
+        end_ = from + bytes + tail;
+    }
+    char* to = text_.data() + at;
+    for (std::size_t k = same_start; k < changed_end; ++k) {
+        starts_[k] = static_cast<std::size_t>(to - text_.data());
         if (k) *to++ = ',';
-        const auto [from, length] = where_[arcs_[k]];
-        std::memcpy(to, tasks_.data() + from, length);
+        const auto [start, length] = where_[now[k]];
+        std::memcpy(to, tasks_.data() + start, length);
         to += length;
     }
+    arcs_.swap(next_arcs_);
+    out.append(text_, begin_, end_ - begin_);
 }
 
 void TreeJsonlWriter::append_line(std::string& out, const SolutionTree& tree) {

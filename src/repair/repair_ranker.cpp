@@ -35,7 +35,8 @@ RepairRanker::RepairRanker(ReplacePart& repair, const CostModel& costs, Criterio
       disassembly_(
           repair.disassembly_space(),
           [this](const PartSet& a, const PartSet& b) { return costs_.task_weight(a, b, Mode::disassembly, criterion_) + join_bound(); },
-          combine_for(criterion), repair.disassembly_roots(), [this](NodeId n, const PartSet& s) { return disassembly_bound(n, s); }) {
+          combine_for(criterion), repair.disassembly_roots(), [this](NodeId n, const PartSet& s) { return disassembly_bound(n, s); },
+          &repair.disassembly_weights(criterion)) {
     const RepairRequest& request = repair.request();
     if (!request.replaced) {
         // Each faulty part is replaced in some piece; with modules one piece may hold them all.
@@ -116,6 +117,11 @@ void RepairRanker::open_forest(const std::vector<std::uint32_t>& ranks) {
         }
     }
 }
+
+// A plan's cost is at least its forest's bound plus the least replacements and joins (the key
+// of the forest in the heap), so a plan costing `cost` passes only through nodes within
+// `cost` less those of every root's trees.
+void RepairRanker::take_in(double cost) { disassembly_.take_in(cost - replacement_bound_ - reassembly_bound_); }
 
 std::optional<RankedPlan> RepairRanker::next() {
     while (!heap_.empty()) {
