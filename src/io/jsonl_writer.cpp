@@ -297,9 +297,9 @@ void TreeJsonlWriter::collect_arcs(const SolutionTree& tree) {
         return;
     }
     if (tree.vertices.empty() || v[0].arc == SolutionTree::tip) return;
-    // Every task has two halves and a tip none: a tree of n vertices has (n - 1) / 2 tasks. They
-    // are written from the back, and the halves that are tasks pushed without a branch (which
-    // of them are is no pattern a branch predictor learns).
+    // Every task has two halves and a tip none: a tree of n vertices has (n - 1) / 2 tasks. A
+    // walk of (vertex, second, first) from the stack, written from the back of the list, gives
+    // the postorder without reversing it.
     const std::size_t tasks = (tree.vertices.size() - 1) / 2;
     next_arcs_.resize(tasks);
     std::size_t* out = next_arcs_.data() + tasks;

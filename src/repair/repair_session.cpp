@@ -86,9 +86,9 @@ AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now
 // How far past the first plan's cost a repair's start expands its disassembly graph (every node
 // of a plan costing up to 1.2 times as much): the replan after an event that makes the best
 // plan dearer by up to that much (an attachment found seized, a task failed) then expands no
-// node, and on examples/sparse40.json the start does, all told, no more work than before
-// (docs/PERFORMANCE.md, "Service"). Further on, the expansion at the start grows faster than
-// what it saves later.
+// node. On examples/sparse40.json the start takes 1.57 times the instructions it took without,
+// the start and one seizure's replan together 0.89 times (docs/PERFORMANCE.md, "Service").
+// Further on, the expansion at the start grows faster than what it saves later.
 constexpr double start_look_ahead = 0.2;
 
 }  // namespace
