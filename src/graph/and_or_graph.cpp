@@ -1,5 +1,6 @@
 #include "aoplan/graph/and_or_graph.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -64,7 +65,7 @@ NodeId AndOrGraph::intern(const PartSet& s) {
     if (settings_->max_nodes != 0 && nodes_.size() >= settings_->max_nodes)
         stop(LimitExceeded::Kind::nodes, fmt::format("the node limit ({}) was reached", settings_->max_nodes));
     const auto n = static_cast<NodeId>(nodes_.size());
-    nodes_.push_back({s, false, {}});
+    nodes_.push_back({s, false, 0, {}});
     index_[k] = n;
     tags_[k] = static_cast<std::uint32_t>(h >> 32);
     return n;
@@ -86,7 +87,10 @@ void AndOrGraph::poll() {
 }
 
 ArcRange AndOrGraph::hyperarcs(NodeId n) {
-    if (nodes_[n].expanded) return nodes_[n].arcs;
+    if (nodes_[n].expanded) {
+        if (nodes_[n].narrowed != narrowings_.size()) narrow_node(nodes_[n]);
+        return nodes_[n].arcs;
+    }
     poll();
     const PartSet s = nodes_[n].parts;  // copy: interning children may move the node table
     const std::size_t begin = arcs_.size();
@@ -102,49 +106,63 @@ ArcRange AndOrGraph::hyperarcs(NodeId n) {
         throw;
     }
     nodes_[n].expanded = true;
+    nodes_[n].narrowed = static_cast<std::uint32_t>(narrowings_.size());  // expanded under the latest
     nodes_[n].arcs = {begin, arcs_.size()};
     return nodes_[n].arcs;
 }
 
-void AndOrGraph::narrow(const Feasibility& now, const RuledOut& ruled_out, std::vector<std::size_t>* kept_from) {
+void AndOrGraph::narrow(const Feasibility& now, RuledOut ruled_out) {
     if (now.part_count() != feasibility_->part_count())
         throw std::invalid_argument("AndOrGraph::narrow: the feasibility is of another product");
-    // Each expanded node's hyperarcs lie together, nodes one after another: one pass over the
-    // nodes' ranges moves the kept ones down and gives each node its new range. A node whose
-    // hyperarcs none are ruled out (most) moves as a block, asking nothing of each.
-    for (Node& node : nodes_)
-        if (node.expanded && node.arcs.begin == node.arcs.end) node.arcs = {0, 0};
-    std::size_t kept = 0;
-    if (kept_from) {
-        kept_from->clear();
-        kept_from->reserve(arcs_.size());
-    }
-    for (std::size_t k = 0; k < arcs_.size();) {
-        Node& node = nodes_[arcs_[k].parent];
-        const std::size_t end = node.arcs.end;  // its range before
-        const std::size_t begin = kept;
-        if (!ruled_out.node(node.parts)) {
-            if (kept_from)
-                for (std::size_t a = k; a < end; ++a) kept_from->push_back(a);
-            if (kept != k) std::copy(arcs_.begin() + static_cast<std::ptrdiff_t>(k), arcs_.begin() + static_cast<std::ptrdiff_t>(end),
-                                     arcs_.begin() + static_cast<std::ptrdiff_t>(kept));
-            kept += end - k;
-        } else {
-            for (std::size_t a = k; a < end; ++a) {
-                const Hyperarc h = arcs_[a];
-                if (ruled_out.task(nodes_[h.first].parts, nodes_[h.second].parts)) continue;
-                if (kept_from) kept_from->push_back(a);
-                arcs_[kept++] = h;
-            }
-        }
-        node.arcs = {begin, kept};
-        k = end;
-    }
-    arcs_.resize(kept);
-    feasibility_ = &now;
-    settings_ = &now.graph_settings();
+    if (narrowings_.size() >= std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("AndOrGraph::narrow: too many narrowings");
+    narrowings_.reserve(narrowings_.size() + 1);
     const SplitGenerator generator = splitter_->generator();
     splitter_.emplace(now, pieces_, generator);
+    narrowings_.push_back(std::move(ruled_out));
+    feasibility_ = &now;
+    settings_ = &now.graph_settings();
+}
+
+// The node's hyperarcs that a narrowing since its last rules out are dropped, the others moved
+// down in their order. Whether each stays is worked out before anything moves, so that a
+// throwing test leaves the node as it was.
+void AndOrGraph::narrow_node(Node& node) {
+    asking_.clear();
+    for (std::size_t k = node.narrowed; k < narrowings_.size(); ++k)
+        if (narrowings_[k].node(node.parts)) asking_.push_back(&narrowings_[k]);
+    if (!asking_.empty()) {
+        const ArcRange arcs = node.arcs;
+        kept_.assign(arcs.end - arcs.begin, 1);
+        for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
+            const PartSet& first = nodes_[arcs_[a].first].parts;
+            const PartSet& second = nodes_[arcs_[a].second].parts;
+            for (const RuledOut* r : asking_)
+                if (r->task(*feasibility_, first, second)) {
+                    kept_[a - arcs.begin] = 0;
+                    break;
+                }
+        }
+        // Runs of hyperarcs kept move down together.
+        std::size_t to = arcs.begin;
+        for (std::size_t a = arcs.begin; a < arcs.end;) {
+            if (!kept_[a - arcs.begin]) {
+                ++a;
+                continue;
+            }
+            std::size_t run = a + 1;
+            while (run < arcs.end && kept_[run - arcs.begin]) ++run;
+            if (to != a) {
+                std::copy(arcs_.begin() + static_cast<std::ptrdiff_t>(a), arcs_.begin() + static_cast<std::ptrdiff_t>(run),
+                          arcs_.begin() + static_cast<std::ptrdiff_t>(to));
+                if (moved_) moved_(a, to, run - a);
+            }
+            to += run - a;
+            a = run;
+        }
+        node.arcs.end = to;
+    }
+    node.narrowed = static_cast<std::uint32_t>(narrowings_.size());
 }
 
 void AndOrGraph::expand_all() {

@@ -72,7 +72,11 @@ AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now
             if (parts.common(node) >= 2) return true;
         return !failed_nodes.empty() && std::find(failed_nodes.begin(), failed_nodes.end(), node) != failed_nodes.end();
     };
-    out.task = [&now, mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const PartSet& a, const PartSet& b) {
+    // Asked later, as the search reaches each node, under the feasibility of the latest event:
+    // it rules out at least what `now` does, so judging the annotations under it rules out the
+    // same.
+    out.task = [mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const Feasibility& now, const PartSet& a,
+                                                                                          const PartSet& b) {
         for (const PartSet& parts : stopped)
             if (parts.intersects(a) && parts.intersects(b)) return true;
         for (const FailedTask& t : failed)

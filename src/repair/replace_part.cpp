@@ -84,24 +84,26 @@ RepairDisassembly::RepairDisassembly(const Feasibility& feasibility, const Repai
       spared(feasibility.model().spares | request.extra_spares | request.faulty),
       goals(request.faulty, spared, feasibility.model().spare_modules, request.use_modules, consumables_of(feasibility.model())),
       graph(feasibility, Mode::disassembly),
-      space(graph, goals) {}
+      space(graph, goals) {
+    // The weights follow their hyperarcs as narrowing moves them (the slots left behind are
+    // in no node's range, never read again).
+    graph.set_moved([this](std::size_t from, std::size_t to, std::size_t count) {
+        std::vector<double>& w = task_weights;
+        // Weights past the vector's end are not known yet (NaN): neither is a slot they move to.
+        const std::size_t known = from < w.size() ? std::min(count, w.size() - from) : 0;
+        std::copy(w.begin() + static_cast<std::ptrdiff_t>(from), w.begin() + static_cast<std::ptrdiff_t>(from + known),
+                  w.begin() + static_cast<std::ptrdiff_t>(to));
+        for (std::size_t k = to + known; k < to + count && k < w.size(); ++k) w[k] = std::numeric_limits<double>::quiet_NaN();
+    });
+}
 
 bool RepairDisassembly::serves(const Feasibility& feasibility, const RepairRequest& request) const {
     return &graph.feasibility() == &feasibility && faulty == request.faulty && extra_spares == request.extra_spares &&
            use_modules == request.use_modules;
 }
 
-void RepairDisassembly::narrow(const Feasibility& now, const AndOrGraph::RuledOut& ruled_out) {
-    if (task_weights.empty()) {
-        graph.narrow(now, ruled_out);
-    } else {
-        std::vector<std::size_t> kept_from;
-        graph.narrow(now, ruled_out, &kept_from);
-        std::vector<double> moved(kept_from.size(), std::numeric_limits<double>::quiet_NaN());
-        for (std::size_t k = 0; k < kept_from.size(); ++k)
-            if (kept_from[k] < task_weights.size()) moved[k] = task_weights[kept_from[k]];
-        task_weights = std::move(moved);
-    }
+void RepairDisassembly::narrow(const Feasibility& now, AndOrGraph::RuledOut ruled_out) {
+    graph.narrow(now, std::move(ruled_out));
     space.graph_narrowed();
 }
 

@@ -72,22 +72,37 @@ public:
     // tasks failed): every node built stays, each expanded node keeps its hyperarcs but those
     // `ruled_out` names, in their order, and nodes expand under `now` from here on. `ruled_out`
     // must name exactly the hyperarcs (by their halves) that are no tasks under `now`; `now`
-    // must outlive the graph. Hyperarc indices change; node ids do not. `node` is asked once for
-    // each expanded node: false says that none of its hyperarcs is ruled out, and `task` is not
-    // asked of them (most nodes hold no two parts of an attachment an event seized).
-    // `kept_from`, when given, is set to the index each hyperarc kept had before, in the new
-    // order (for what callers keep by hyperarc index).
+    // must outlive the graph. Node ids do not change.
+    //
+    // Lazily: an expanded node is narrowed when its hyperarcs are next asked for, by every
+    // narrowing since its last, so that a search after an event pays only for the nodes it
+    // looks at, not for the whole graph kept. So `ruled_out` is kept with the graph: `node` is
+    // asked once of each expanded node (false: none of its hyperarcs is ruled out, and `task` is
+    // not asked of them: most nodes hold no two parts of an attachment an event seized), and
+    // `task` is given the graph's feasibility at the time it is asked (that of the latest
+    // narrowing, which rules out at least what `now` does), not `now`, which may be gone.
+    // Narrowing a node moves its hyperarcs kept down within its range, so a hyperarc's index
+    // changes when its node is narrowed and only then; `moved`, when given (set_moved), is told
+    // each move. hyperarc(k) of an index in no node's range, as hyperarcs() gives it now, is a
+    // hyperarc ruled out: walk a narrowed graph by node, not by index.
     struct RuledOut {
         std::function<bool(const PartSet& node)> node;
-        std::function<bool(const PartSet& first, const PartSet& second)> task;
+        std::function<bool(const Feasibility& now, const PartSet& first, const PartSet& second)> task;
     };
-    void narrow(const Feasibility& now, const RuledOut& ruled_out, std::vector<std::size_t>* kept_from = nullptr);
+    void narrow(const Feasibility& now, RuledOut ruled_out);
+    // What keeps data by hyperarc index beside the graph is told that narrowing moved the
+    // `count` hyperarcs from index `from` on to `to` on (always lower, within their node's
+    // range; the ranges may overlap, as for std::copy). It must not throw.
+    using Moved = std::function<void(std::size_t from, std::size_t to, std::size_t count)>;
+    void set_moved(Moved moved) { moved_ = std::move(moved); }
 
     // Expands everything reachable from the root (on the calling thread: see
     // docs/ARCHITECTURE.md, "Threads").
     void expand_all();
 
-    // What has been built so far (everything after expand_all).
+    // What has been built so far (everything after expand_all). hyperarc_count() is one past
+    // the largest hyperarc index (after narrow(), the ruled-out hyperarcs' indices are below it
+    // too).
     [[nodiscard]] std::size_t node_count() const { return nodes_.size(); }
     [[nodiscard]] std::size_t hyperarc_count() const { return arcs_.size(); }
 
@@ -95,9 +110,11 @@ private:
     struct Node {
         PartSet parts;
         bool expanded = false;
+        std::uint32_t narrowed = 0;  // expanded: by the first `narrowed` of narrowings_
         ArcRange arcs;
     };
     NodeId intern(const PartSet& s);
+    void narrow_node(Node& node);  // by the narrowings since its last
     // The slot of `s` in index_: the node there holds it, or the slot is free.
     [[nodiscard]] std::size_t slot_of(const PartSet& s, std::size_t hash) const;
     void grow_index();
@@ -115,6 +132,10 @@ private:
     static constexpr NodeId free_slot = static_cast<NodeId>(-1);
     std::vector<NodeId> index_;
     std::vector<std::uint32_t> tags_;  // per slot, the high bits of the hash, compared first
+    std::vector<RuledOut> narrowings_;  // every narrow() so far, in order
+    std::vector<const RuledOut*> asking_;  // narrow_node's: those of narrowings_ that ask of the node
+    std::vector<std::uint8_t> kept_;       // narrow_node's: per hyperarc of the node, whether it stays
+    Moved moved_;
     const GraphSettings* settings_;
     std::chrono::steady_clock::time_point started_;
     std::chrono::steady_clock::time_point next_progress_;

@@ -89,8 +89,9 @@ struct RepairDisassembly {
     // Whether it is the disassembly of `request` (the same faulty parts, spares and modules)
     // on `feasibility`.
     [[nodiscard]] bool serves(const Feasibility& feasibility, const RepairRequest& request) const;
-    // AndOrGraph::narrow, with the solvable nodes found again.
-    void narrow(const Feasibility& now, const AndOrGraph::RuledOut& ruled_out);
+    // AndOrGraph::narrow (lazy: each node when a search next asks for it), with the solvable
+    // nodes found again.
+    void narrow(const Feasibility& now, AndOrGraph::RuledOut ruled_out);
 
     PartSet faulty;
     PartSet extra_spares;
@@ -107,8 +108,9 @@ struct RepairDisassembly {
     static constexpr std::uint32_t unknown_components = static_cast<std::uint32_t>(-1);
     std::vector<std::uint32_t> healthy_components;
     // By hyperarc index, the best-plan search's weight of the task under `weights_criterion`
-    // (RepairRanker; NaN until asked for), moved along by narrow(): an event changes no task's
-    // cost (DESIGN §3), it only rules tasks out.
+    // (RepairRanker; NaN until asked for), moved along as narrowing moves the hyperarcs
+    // (AndOrGraph::set_moved): an event changes no task's cost (DESIGN §3), it only rules tasks
+    // out.
     std::vector<double> task_weights;
     Criterion weights_criterion = Criterion::time;
 };
