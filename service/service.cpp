@@ -1,5 +1,12 @@
 #include "service.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <future>
+#include <thread>
+#include <vector>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -30,6 +37,61 @@ Reply json_reply(int status, const json& doc) { return {status, doc.dump()}; }
 
 }  // namespace
 
+// Threads kept for the events stored while they are applied, each taking one job at a time, as
+// many as are asked for at once. Not a thread made for each: on a loaded machine a new thread
+// waits behind the busy processes for its first turn (milliseconds), where one woken from sleep
+// runs at once.
+class Service::Writers {
+public:
+    Writers() = default;
+    Writers(const Writers&) = delete;
+    Writers& operator=(const Writers&) = delete;
+    ~Writers() {
+        {
+            std::lock_guard lock(mutex_);
+            stopping_ = true;
+        }
+        wake_.notify_all();
+        for (std::thread& t : threads_) t.join();
+    }
+
+    std::future<std::string> run(std::function<std::string()> job) {
+        std::packaged_task<std::string()> task(std::move(job));
+        std::future<std::string> done = task.get_future();
+        std::lock_guard lock(mutex_);
+        jobs_.push_back(std::move(task));
+        // Every job has a thread: one of those asleep, or a new one.
+        if (jobs_.size() > asleep_)
+            threads_.emplace_back([this] { work(); });
+        else
+            wake_.notify_one();
+        return done;
+    }
+
+private:
+    void work() {
+        std::unique_lock lock(mutex_);
+        for (;;) {
+            ++asleep_;
+            wake_.wait(lock, [&] { return !jobs_.empty() || stopping_; });
+            --asleep_;
+            if (jobs_.empty()) return;  // stopping
+            std::packaged_task<std::string()> task = std::move(jobs_.front());
+            jobs_.pop_front();
+            lock.unlock();
+            task();
+            lock.lock();
+        }
+    }
+
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::deque<std::packaged_task<std::string()>> jobs_;
+    std::vector<std::thread> threads_;
+    std::size_t asleep_ = 0;  // threads waiting for a job
+    bool stopping_ = false;
+};
+
 Reply error_reply(int status, const std::string& message) { return json_reply(status, {{"error", message}, {"status", status}}); }
 
 struct Service::StoredModel {
@@ -45,11 +107,12 @@ struct Service::Repair {
     std::mutex mutex;  // one event at a time, in order
     std::unique_ptr<RepairSession> session;
     std::unique_ptr<RepairAnswerWriter> answer;  // of session, under mutex
-    bool unstored = false;  // an event was applied but could not be stored
+    bool unstored = false;  // an event was applied but could not be stored, or stored and not applied
     bool removed = false;   // deleted while a request held it: answer as for an unknown id
 };
 
-Service::Service(std::unique_ptr<Store> store, ReplanLimits limits) : store_(std::move(store)), limits_(limits) {
+Service::Service(std::unique_ptr<Store> store, ReplanLimits limits)
+    : store_(std::move(store)), writers_(std::make_unique<Writers>()), limits_(limits) {
     if (!store_) return;
     const std::string file = store_->path();
     for (auto& [id, text] : store_->models()) {
@@ -217,7 +280,8 @@ std::shared_ptr<Service::Repair> Service::find_repair(const std::string& id) con
 }
 
 // A repair deleted while the request waited for it is unknown; one whose last event was applied
-// but not stored answers nothing more until a restart gives what was stored.
+// but not stored (or stored but not applied) answers nothing more until a restart gives what was
+// stored.
 std::optional<Reply> Service::unavailable(const Repair& r) {
     if (r.removed) return error_reply(404, fmt::format("unknown repair \"{}\"", r.id));
     if (r.unstored)
@@ -261,17 +325,54 @@ Reply Service::add_event(const std::string& id, const std::string& body) {
         return error_reply(400, e.what());
     }
     try {
-        r->session->apply(event);
+        r->session->check_event(event);
     } catch (const InputError& e) {
         return error_reply(409, e.what());
     }
-    if (store_) {
+    if (!store_) {
+        r->session->apply(event);
+        return {200, answer(*r)};
+    }
+    const auto n = static_cast<std::int64_t>(r->session->events() + 1);
+    const std::string text = to_json(model, event).dump();
+    const auto store = [&] {
         try {
-            store_->add_event(id, static_cast<std::int64_t>(r->session->events()), to_json(model, event).dump());
+            store_->add_event(id, n, text);
+            return std::string();
         } catch (const InputError& e) {
-            r->unstored = true;
-            return error_reply(503, std::string("the event was not stored: ") + e.what());
+            return std::string("the event was not stored: ") + e.what();
         }
+    };
+    // An event that replans is stored while it is applied, on another thread (Writers): the
+    // commit's fsync and the replan take about as long (a tenth to a few milliseconds each), and
+    // handing the write over tens of microseconds, which an event that keeps its plan
+    // (microseconds) does not repay. The event is checked, so applying it cannot refuse it; either way the answer waits
+    // for both, under the repair's lock, so that its events stay in order.
+    std::string not_stored;
+    if (r->session->keeps_plan(event)) {
+        r->session->apply(event);
+        not_stored = store();
+    } else {
+        std::future<std::string> stored = writers_->run(store);
+        try {
+            r->session->apply(event);
+        } catch (...) {
+            // Stored (most likely) and not applied: like an event applied and not stored, the
+            // repair answers nothing more until a restart gives what was stored.
+            stored.wait();
+            r->unstored = true;
+            throw;
+        }
+        try {
+            not_stored = stored.get();
+        } catch (...) {
+            r->unstored = true;  // applied, and whether stored is not known
+            throw;
+        }
+    }
+    if (!not_stored.empty()) {
+        r->unstored = true;
+        return error_reply(503, not_stored);
     }
     return {200, answer(*r)};
 }

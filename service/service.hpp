@@ -55,6 +55,9 @@ private:
     [[nodiscard]] static std::optional<Reply> unavailable(const Repair& r);
 
     std::unique_ptr<Store> store_;
+    // Threads that store events while they are applied (add_event): gone before store_.
+    class Writers;
+    std::unique_ptr<Writers> writers_;
     ReplanLimits limits_;
     mutable std::shared_mutex mutex_;  // the maps; each repair has its own
     // Held shared while a repair is made, so that its model cannot go meanwhile; whole while a

@@ -128,20 +128,24 @@ void AndOrGraph::narrow(const Feasibility& now, RuledOut ruled_out) {
 // down in their order. Whether each stays is worked out before anything moves, so that a
 // throwing test leaves the node as it was.
 void AndOrGraph::narrow_node(Node& node) {
+    parted_.clear();
     asking_.clear();
-    for (std::size_t k = node.narrowed; k < narrowings_.size(); ++k)
-        if (narrowings_[k].node(node.parts)) asking_.push_back(&narrowings_[k]);
-    if (!asking_.empty()) {
+    for (std::size_t k = node.narrowed; k < narrowings_.size(); ++k) {
+        const RuledOut& r = narrowings_[k];
+        for (const PartSet& parts : r.parted)
+            if (parts.common(node.parts) >= 2) parted_.push_back(&parts);
+        if (r.task && (!r.node || r.node(node.parts))) asking_.push_back(&r);
+    }
+    if (!parted_.empty() || !asking_.empty()) {
         const ArcRange arcs = node.arcs;
         kept_.assign(arcs.end - arcs.begin, 1);
         for (std::size_t a = arcs.begin; a < arcs.end; ++a) {
             const PartSet& first = nodes_[arcs_[a].first].parts;
             const PartSet& second = nodes_[arcs_[a].second].parts;
-            for (const RuledOut* r : asking_)
-                if (r->task(*feasibility_, first, second)) {
-                    kept_[a - arcs.begin] = 0;
-                    break;
-                }
+            bool out = false;
+            for (const PartSet* parts : parted_) out = out || (parts->intersects(first) && parts->intersects(second));
+            for (const RuledOut* r : asking_) out = out || r->task(*feasibility_, first, second);
+            kept_[a - arcs.begin] = out ? 0 : 1;
         }
         // Runs of hyperarcs kept move down together.
         std::size_t to = arcs.begin;

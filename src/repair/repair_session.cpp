@@ -66,19 +66,15 @@ AndOrGraph::RuledOut ruled_out(const Feasibility& before, const Feasibility& now
     std::vector<PartSet> failed_nodes;
     for (const FailedTask& t : failed) failed_nodes.push_back(t.first | t.second);
     AndOrGraph::RuledOut out;
-    out.node = [annotated, stopped, failed_nodes = std::move(failed_nodes)](const PartSet& node) {
-        if (annotated) return true;
-        for (const PartSet& parts : stopped)
-            if (parts.common(node) >= 2) return true;
-        return !failed_nodes.empty() && std::find(failed_nodes.begin(), failed_nodes.end(), node) != failed_nodes.end();
+    out.parted = std::move(stopped);
+    if (!annotated && failed.empty()) return out;
+    out.node = [annotated, failed_nodes = std::move(failed_nodes)](const PartSet& node) {
+        return annotated || std::find(failed_nodes.begin(), failed_nodes.end(), node) != failed_nodes.end();
     };
     // Asked later, as the search reaches each node, under the feasibility of the latest event:
     // it rules out at least what `now` does, so judging the annotations under it rules out the
     // same.
-    out.task = [mode, annotated, stopped = std::move(stopped), failed = std::move(failed)](const Feasibility& now, const PartSet& a,
-                                                                                          const PartSet& b) {
-        for (const PartSet& parts : stopped)
-            if (parts.intersects(a) && parts.intersects(b)) return true;
+    out.task = [mode, annotated, failed = std::move(failed)](const Feasibility& now, const PartSet& a, const PartSet& b) {
         for (const FailedTask& t : failed)
             if ((t.first == a && t.second == b) || (t.first == b && t.second == a)) return true;
         return annotated && now.annotation(a, b) != nullptr && !now.is_task(a, b, mode);
@@ -212,10 +208,9 @@ bool RepairSession::plan_stands(const RepairEvent& event) const {
     return true;
 }
 
-void RepairSession::apply(const RepairEvent& event) {
+void RepairSession::check_event(const RepairEvent& event) const {
     const Model& m = *model_;
     const std::string file = event.file.empty() ? std::string("event") : event.file;
-    // Check everything before changing anything.
     if (event.done) check(*event.done, file, "done");
     if (event.failed) check(*event.failed, file, "failed");
     if (event.replacements_done) {
@@ -255,6 +250,10 @@ void RepairSession::apply(const RepairEvent& event) {
             now.tools.erase(tool);
         }
     }
+}
+
+void RepairSession::apply(const RepairEvent& event) {
+    check_event(event);  // everything checked before anything changes
 
     RepairState next_state = state_;
     std::vector<PartSet> pieces = bench();

@@ -29,12 +29,18 @@ Halves halves_of(AndOrGraph& g, NodeId n) {
     return out;
 }
 
-// The hyperarcs that seizing `parts` rules out, as a repair names them: only a node holding two
-// of its parts can lose one; which ones, the feasibility the graph is narrowed to says.
-AndOrGraph::RuledOut seizing(PartSet parts, bool annotated) {
+// The hyperarcs that seizing `parts` rules out, said either way: as a set no task may part
+// (where annotations may rule out more, with the feasibility asked of every node), or by asking
+// the feasibility the graph is narrowed to of the nodes that hold two of its parts.
+AndOrGraph::RuledOut seizing(PartSet parts, bool annotated, bool as_parted) {
     AndOrGraph::RuledOut r;
-    r.node = [parts, annotated](const PartSet& node) { return annotated || parts.common(node) >= 2; };
     r.task = [](const Feasibility& now, const PartSet& a, const PartSet& b) { return !now.is_task(a, b, Mode::disassembly); };
+    if (as_parted) {
+        r.parted.push_back(std::move(parts));
+        if (!annotated) r.task = nullptr;
+    } else {
+        r.node = [parts, annotated](const PartSet& node) { return annotated || parts.common(node) >= 2; };
+    }
     return r;
 }
 
@@ -80,7 +86,7 @@ TEST(AndOrGraph, NarrowedLazilyEveryNodeIsThatOfAFreshGraph) {
             feasibilities.push_back(std::make_unique<Feasibility>(*models.back(), base.resources));
             PartSet parts;
             for (PartIndex p : base.attachments[k].parts) parts.insert(p);
-            graph.narrow(*feasibilities.back(), seizing(parts, !base.tasks.empty()));
+            graph.narrow(*feasibilities.back(), seizing(parts, !base.tasks.empty(), rng() % 2 == 0));
             // A few nodes asked (so narrowed) before the next seizure, the others not.
             for (std::size_t q = 0, n = graph.node_count(); q < n / 3; ++q) {
                 ask(static_cast<NodeId>(rng() % graph.node_count()));

@@ -81,11 +81,16 @@ public:
     // not asked of them: most nodes hold no two parts of an attachment an event seized), and
     // `task` is given the graph's feasibility at the time it is asked (that of the latest
     // narrowing, which rules out at least what `now` does), not `now`, which may be gone.
+    // `parted` says the commonest case without a call per hyperarc: a hyperarc whose two halves
+    // both meet one of its sets is ruled out (an attachment that stops under `now`: its parts
+    // may no longer be parted), and only a node that holds two parts of one can lose one that way.
+    // `task` may be empty (nothing more is ruled out); without `node`, every node asks it.
     // Narrowing a node moves its hyperarcs kept down within its range, so a hyperarc's index
     // changes when its node is narrowed and only then; `moved`, when given (set_moved), is told
     // each move. hyperarc(k) of an index in no node's range, as hyperarcs() gives it now, is a
     // hyperarc ruled out: walk a narrowed graph by node, not by index.
     struct RuledOut {
+        std::vector<PartSet> parted;
         std::function<bool(const PartSet& node)> node;
         std::function<bool(const Feasibility& now, const PartSet& first, const PartSet& second)> task;
     };
@@ -133,8 +138,11 @@ private:
     std::vector<NodeId> index_;
     std::vector<std::uint32_t> tags_;  // per slot, the high bits of the hash, compared first
     std::vector<RuledOut> narrowings_;  // every narrow() so far, in order
-    std::vector<const RuledOut*> asking_;  // narrow_node's: those of narrowings_ that ask of the node
-    std::vector<std::uint8_t> kept_;       // narrow_node's: per hyperarc of the node, whether it stays
+    // narrow_node's: the sets of `parted` the node holds two parts of, the narrowings whose `task`
+    // it asks, and per hyperarc of the node whether it stays.
+    std::vector<const PartSet*> parted_;
+    std::vector<const RuledOut*> asking_;
+    std::vector<std::uint8_t> kept_;
     Moved moved_;
     const GraphSettings* settings_;
     std::chrono::steady_clock::time_point started_;

@@ -87,6 +87,11 @@ public:
 
     // Applies the event, or throws InputError (the session unchanged) when it makes no sense now.
     void apply(const RepairEvent& event);
+    // Throws the InputError apply() would, changing nothing: apply() throws none for an event
+    // this lets through (a service stores the event while it is applied).
+    void check_event(const RepairEvent& event) const;
+    // Whether apply() would keep the plan in force (microseconds) rather than replan.
+    [[nodiscard]] bool keeps_plan(const RepairEvent& event) const { return plan_stands(event); }
 
     // The limits of the replans to come (the service replays stored events without a time
     // limit, so that they make the plans the answers gave, then sets its own).
