@@ -33,12 +33,12 @@ using detail::Word;
 // product: the splits cut it every way), or a table grown past its budget, is left to
 // count_pieces_graph: the bench that needs it is counted there.
 struct BenchCounter::Pass {
-    // Splits one node may give at the level of parts, and bytes of the kept nodes and tasks.
+    // Splits one node may give at the level of parts.
     static constexpr std::size_t max_node_splits = 4096;
-    static constexpr std::size_t max_bytes = std::size_t{64} << 20;
 
     Pass(const Feasibility& f, Mode mode)
         : f(f),
+          max_bytes(kept_budget(f.graph_settings())),
           graph(detail::split_graph<Word>(f)),
           test(f, mode),
           algorithm(detail::algorithm_of(f.graph_settings().generator)),
@@ -73,6 +73,11 @@ struct BenchCounter::Pass {
         found_parts.clear();
         tasks.clear();
         return out;
+    }
+
+    // Of the kept sets and tasks (the hash table half full).
+    [[nodiscard]] std::size_t bytes() const {
+        return kept.size() * (sizeof(Kept) + 2 * (sizeof(Word) + sizeof(std::uint32_t))) + arcs.size() * arc_bytes;
     }
 
 private:
@@ -210,10 +215,11 @@ private:
             const bool from_a = std::popcount(edge_a) <= std::popcount(edge_b);
             const std::uint32_t ia = intern(a), ib = intern(b);
             found_arcs.push_back(from_a ? Found{{b, ia, ib}, edge_a} : Found{{a, ib, ia}, edge_b});
+            // Held to the budget as the halves are kept, so a refused node passes it by one task.
+            if (bytes() + found_arcs.size() * arc_bytes > max_bytes) throw Refused{};
         };
         try {
             detail::splits(graph, algorithm, s, emit, s != whole);  // below the whole product, halves of splits
-            if (bytes() + found_arcs.size() * arc_bytes > max_bytes) throw Refused{};
         } catch (const Refused&) {
             kept[id].begin = Kept::refused;
             return;
@@ -229,9 +235,6 @@ private:
         kept[id].begin = static_cast<std::uint32_t>(arcs_before);
         kept[id].few = static_cast<std::uint16_t>(few - found_arcs.begin());
         kept[id].many = static_cast<std::uint16_t>(found_arcs.end() - few);
-    }
-    [[nodiscard]] std::size_t bytes() const {
-        return kept.size() * (sizeof(Kept) + 2 * (sizeof(Word) + sizeof(std::uint32_t))) + arcs.size() * arc_bytes;  // the table: half full
     }
 
     std::uint32_t intern(Word s) {
@@ -258,6 +261,7 @@ private:
     }
 
     const Feasibility& f;
+    const std::size_t max_bytes;  // of the kept nodes and tasks
     detail::SplitGraph<Word> graph;
     detail::TaskTest<Word> test;
     detail::Algorithm algorithm;
@@ -292,6 +296,15 @@ private:
     std::size_t polls = 0;
     std::chrono::steady_clock::time_point started;
 };
+
+std::size_t BenchCounter::kept_budget(const GraphSettings& settings) {
+    constexpr std::size_t most = std::size_t{64} << 20;
+    if (settings.memory_limit == 0) return most;
+    // One counter a thread; the benches' own nodes and the graphs of the repair take the rest.
+    return std::min(most, settings.memory_limit / (2 * std::max<std::size_t>(settings.threads, 1)));
+}
+
+std::size_t BenchCounter::kept_bytes() const { return pass_ ? pass_->bytes() : 0; }
 
 BenchCounter::BenchCounter(const Feasibility& feasibility, Mode mode) : feasibility_(feasibility), mode_(mode) {
     if (feasibility.part_count() >= 2 && feasibility.part_count() <= 64) pass_ = std::make_unique<Pass>(feasibility, mode);

@@ -6,7 +6,8 @@
 // products with blocking, attachments, covers, annotations, unstable sets and gravity, with
 // each split generator; on chains against the closed forms past 2^64 and past max_pieces; on
 // complete products whose nodes have too many splits to keep (the bench goes to
-// count_pieces_graph); and under the node limit.
+// count_pieces_graph); under the node limit; and under a memory limit, which what is kept
+// stays within.
 
 #include <algorithm>
 #include <cstdint>
@@ -157,6 +158,38 @@ TEST(BenchCounting, TheRepairBenchmarksProductBenchAfterBench) {
         if (::testing::Test::HasFailure()) return;
     }
     EXPECT_GT(beyond, 0u);
+}
+
+TEST(BenchCounting, WhatIsKeptStaysWithinTheMemoryLimitAndTheCountsDoNotChange) {
+    // The benches of sparse40 keep hundreds of kilobytes of sets and tasks; under a memory limit a counter
+    // keeps at most half of it shared by the threads, leaves the nodes past that to
+    // count_pieces_graph, and gives the same counts.
+    const Model model = load_model(testing::examples_dir() + "/sparse40.json");
+    Feasibility unlimited(model, model.resources), limited(model, model.resources);
+    GraphSettings settings;
+    settings.threads = 2;
+    settings.memory_limit = std::size_t{256} << 10;
+    limited.set_graph_settings(settings);
+    const std::size_t budget = BenchCounter::kept_budget(settings);
+    EXPECT_EQ(budget, std::size_t{64} << 10);
+    EXPECT_EQ(BenchCounter::kept_budget(GraphSettings{}), std::size_t{64} << 20);
+    BenchCounter free_counter(unlimited, Mode::assembly), held_counter(limited, Mode::assembly);
+    std::mt19937_64 rng(41);
+    for (std::size_t bench = 0; bench < 40; ++bench) {
+        std::vector<PartSet> pieces;
+        do pieces = random_pieces(unlimited, rng);
+        while (pieces.size() < 12 || pieces.size() > BenchCounter::max_pieces);
+        SCOPED_TRACE(::testing::Message() << "bench " << bench << ", " << pieces.size() << " pieces");
+        const Pieces bench_pieces(model.part_count(), pieces);
+        const GraphCounts expected = count_pieces_graph(unlimited, Mode::assembly, bench_pieces);
+        expect_same(free_counter.count(bench_pieces), expected);
+        expect_same(held_counter.count(bench_pieces), expected);
+        // A refused node passes the budget by the one task it was refused at, no more.
+        ASSERT_LE(held_counter.kept_bytes(), budget + 256);
+        if (::testing::Test::HasFailure()) return;
+    }
+    // Without the limit the same benches keep more than the budget: the limit did the holding.
+    EXPECT_GT(free_counter.kept_bytes(), 2 * budget);
 }
 
 TEST(BenchCounting, ChainsMatchTheClosedFormsPastSixtyFourBitsAndPastMaxPieces) {

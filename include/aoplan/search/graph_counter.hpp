@@ -56,7 +56,8 @@ struct GraphCounts {
 // count_pieces_graph, which it falls back to for a bench of more than max_pieces pieces, a
 // product of more than 64 parts, or a node with too many splits to keep. No dead ends are
 // looked for: `dead_ends` is always empty. The limits of the settings apply to each bench, as
-// there (the kept sets and tasks, at most 64 MB, are not counted against the memory limit).
+// there; the kept sets and tasks stay within kept_budget (a node that would pass it is left to
+// count_pieces_graph, as one with too many splits is).
 class BenchCounter {
 public:
     // Up to 23 pieces no count of trees or sequences exceeds 128 bits: the complete product of
@@ -69,6 +70,12 @@ public:
     BenchCounter& operator=(const BenchCounter&) = delete;
 
     [[nodiscard]] GraphCounts count(const Pieces& pieces);
+
+    // Bytes the kept sets and tasks of one counter may take: 64 MB, or with a memory limit set
+    // at most half of it shared by the settings' threads (one counter each).
+    [[nodiscard]] static std::size_t kept_budget(const GraphSettings& settings);
+    // Bytes they take now (the estimate that is held to the budget).
+    [[nodiscard]] std::size_t kept_bytes() const;
 
 private:
     struct Pass;
