@@ -26,3 +26,6 @@ target_link_libraries(service_load PRIVATE nlohmann_json::nlohmann_json PkgConfi
 add_executable(replan_bench replan_bench.cpp)
 target_link_libraries(replan_bench PRIVATE aoplan)
 target_compile_definitions(replan_bench PRIVATE AOPLAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# The pipe's own bound for bench/stream: lines written from one buffer, nothing spent making them.
+add_executable(pipe_bound pipe_bound.cpp)
