@@ -324,20 +324,10 @@ Reply Service::add_event(const std::string& id, const std::string& body) {
     } catch (const InputError& e) {
         return error_reply(400, e.what());
     }
-    try {
-        r->session->check_event(event);
-    } catch (const InputError& e) {
-        return error_reply(409, e.what());
-    }
-    if (!store_) {
-        r->session->apply(event);
-        return {200, answer(*r)};
-    }
     const auto n = static_cast<std::int64_t>(r->session->events() + 1);
-    const std::string text = to_json(model, event).dump();
     const auto store = [&] {
         try {
-            store_->add_event(id, n, text);
+            store_->add_event(id, n, to_json(model, event).dump());
             return std::string();
         } catch (const InputError& e) {
             return std::string("the event was not stored: ") + e.what();
@@ -346,13 +336,24 @@ Reply Service::add_event(const std::string& id, const std::string& body) {
     // An event that replans is stored while it is applied, on another thread (Writers): the
     // commit's fsync and the replan take about as long (a tenth to a few milliseconds each), and
     // handing the write over tens of microseconds, which an event that keeps its plan
-    // (microseconds) does not repay. The event is checked, so applying it cannot refuse it; either way the answer waits
-    // for both, under the repair's lock, so that its events stay in order.
+    // (microseconds) does not repay: that one is applied, then stored, as without a journal.
+    // The event is checked before it is handed over, so that applying it cannot refuse it;
+    // either way the answer waits for both, under the repair's lock, so that the repair's
+    // events stay in order.
     std::string not_stored;
-    if (r->session->keeps_plan(event)) {
-        r->session->apply(event);
-        not_stored = store();
+    if (!store_ || r->session->keeps_plan(event)) {
+        try {
+            r->session->apply(event);
+        } catch (const InputError& e) {
+            return error_reply(409, e.what());
+        }
+        if (store_) not_stored = store();
     } else {
+        try {
+            r->session->check_event(event);
+        } catch (const InputError& e) {
+            return error_reply(409, e.what());
+        }
         std::future<std::string> stored = writers_->run(store);
         try {
             r->session->apply(event);

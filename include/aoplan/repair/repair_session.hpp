@@ -90,7 +90,8 @@ public:
     // Throws the InputError apply() would, changing nothing: apply() throws none for an event
     // this lets through (a service stores the event while it is applied).
     void check_event(const RepairEvent& event) const;
-    // Whether apply() would keep the plan in force (microseconds) rather than replan.
+    // Whether apply() would keep the plan in force (microseconds) rather than replan; asks
+    // nothing of the event, which apply() may still refuse.
     [[nodiscard]] bool keeps_plan(const RepairEvent& event) const { return plan_stands(event); }
 
     // The limits of the replans to come (the service replays stored events without a time
