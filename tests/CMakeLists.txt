@@ -96,6 +96,7 @@ add_dependencies(limits_test aoplan_cli)
 target_link_libraries(limits_test PRIVATE nlohmann_json::nlohmann_json)
 aoplan_test(threads_test search/threads_test.cpp)
 target_link_libraries(threads_test PRIVATE aoplan_reference)
+target_include_directories(threads_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The dense pass against the depth-first one; src/: its private header (search/dense_counter.hpp).
 aoplan_test(dense_counter_test search/dense_counter_test.cpp)
 target_link_libraries(dense_counter_test PRIVATE aoplan_reference)

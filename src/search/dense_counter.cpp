@@ -15,7 +15,6 @@
 #include <new>
 #include <span>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -27,6 +26,7 @@
 
 #include "aoplan/errors.hpp"
 #include "search/counting.hpp"
+#include "search/thread_team.hpp"
 
 // A node's children are subsets of it, so sizes are a topological order of the graph, and the
 // nodes of one size do not depend on each other: a level of work for the threads, with a
@@ -90,12 +90,14 @@ struct FreeArray {
 template <class T>
 using LargeArray = std::unique_ptr<T[], FreeArray>;
 constexpr std::size_t huge_page = std::size_t{2} << 20;
+// From half a huge page up, a whole one: complete16's nodes and counts, 2 MB each and just
+// short of a huge page, took 1,024 page faults a pass in small pages.
 template <class T>
 LargeArray<T> large_array(std::size_t count) {
     static_assert(std::is_trivial_v<T>);
     const std::size_t bytes = std::max<std::size_t>(1, count * sizeof(T));
     void* p = nullptr;
-    if (bytes < huge_page) {
+    if (bytes < huge_page / 2) {
         p = std::malloc(bytes);
     } else {
         const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
@@ -162,14 +164,14 @@ void each_split_of_clique(Word s, F&& f) {
 
 struct Aborted {};  // another thread failed: unwind quietly
 
-// Runs steps on a fixed number of threads, the calling thread being thread 0: every thread runs
+// Runs steps on the threads of a team, the calling thread being thread 0: every thread runs
 // step(s, thread), and step s + 1 starts when all have finished step s and between(s) has run
 // (on one of them). The first exception stops the work (the threads pass through the steps
 // left without working) and is rethrown by run().
 class Team {
 public:
     explicit Team(std::size_t threads) : threads_(threads) {}
-    [[nodiscard]] std::size_t threads() const { return threads_; }
+    [[nodiscard]] std::size_t threads() const { return threads_.threads(); }
     [[nodiscard]] bool failed() const { return failed_.load(std::memory_order_relaxed); }
 
     template <class Step, class Between>
@@ -187,8 +189,8 @@ public:
             }
             ++finished;
         };
-        std::barrier sync(static_cast<std::ptrdiff_t>(threads_), completion);
-        auto work = [&](std::size_t thread) {
+        std::barrier sync(static_cast<std::ptrdiff_t>(threads()), completion);
+        threads_.run([&](std::size_t thread) {
             for (std::size_t s = 0; s < steps; ++s) {
                 if (!failed()) {
                     try {
@@ -199,20 +201,7 @@ public:
                 }
                 sync.arrive_and_wait();
             }
-        };
-        {
-            std::vector<std::jthread> others;
-            for (std::size_t t = 1; t < threads_; ++t) {
-                try {
-                    others.emplace_back(work, t);
-                } catch (...) {  // no thread to be had: the barrier stops waiting for those missing
-                    fail();
-                    for (std::size_t missing = t; missing < threads_; ++missing) sync.arrive_and_drop();
-                    break;
-                }
-            }
-            work(0);
-        }
+        });
         if (error_) std::rethrow_exception(error_);
     }
 
@@ -223,7 +212,7 @@ private:
         failed_.store(true, std::memory_order_relaxed);
     }
 
-    std::size_t threads_;
+    ThreadTeam threads_;
     std::atomic<bool> failed_{false};
     std::mutex mutex_;
     std::exception_ptr error_;
@@ -238,12 +227,12 @@ struct Counts {
 class DensePass {
 public:
     DensePass(const Feasibility& f, Mode mode, std::size_t stored_bytes)
-        : settings_(f.graph_settings()),
+        : team_(std::max<std::size_t>(1, f.graph_settings().threads)),
+          settings_(f.graph_settings()),
           graph_(split_graph<Word>(f)),
           algorithm_(algorithm_of(f.graph_settings().generator)),
           parts_(f.part_count()),
           whole_((Word{1} << parts_) - 1),
-          team_(std::max<std::size_t>(1, f.graph_settings().threads)),
           index_(zeroed_array<std::uint32_t>(std::size_t{1} << parts_)),
           started_(std::chrono::steady_clock::now()) {
         for (std::size_t t = 0; t < team_.threads(); ++t)
@@ -314,23 +303,30 @@ private:
 
     // --- the levels ---
 
-    // The nodes of `level` in chunks, to whichever thread asks first.
+    // f(begin, end) for chunks of [0, n), each to whichever thread asks first: an eighth of
+    // what is left for each thread, so that the chunks shrink towards the end and the threads
+    // reach the barrier together, one having been held up or not.
+    template <class F>
+    void each_chunk(std::size_t n, const F& f) {
+        std::size_t begin = next_.load(std::memory_order_relaxed);
+        while (begin < n) {
+            const std::size_t chunk = std::max<std::size_t>(1, (n - begin) / (8 * team_.threads()));
+            if (!next_.compare_exchange_weak(begin, begin + chunk, std::memory_order_relaxed)) continue;
+            f(begin, begin + chunk);
+            begin = next_.load(std::memory_order_relaxed);
+        }
+    }
+    // The nodes of `level` in chunks.
     template <class F>
     void share(std::span<Node> level, const F& f) {
-        for (;;) {
-            const std::size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
-            if (begin >= level.size()) return;
-            const std::size_t end = std::min(level.size(), begin + chunk_);
+        each_chunk(level.size(), [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
                 if (team_.failed()) throw Aborted{};
                 f(level[i]);
             }
-        }
+        });
     }
-    void start_level(std::size_t size) {
-        next_.store(0, std::memory_order_relaxed);
-        chunk_ = size <= parts_ ? std::max<std::size_t>(1, levels_[size].size() / (16 * team_.threads())) : 1;
-    }
+    void start_level() { next_.store(0, std::memory_order_relaxed); }
 
     // The number of a set that is a node (after the first sweep, or numbered in it).
     [[nodiscard]] std::uint32_t number_of(Word s) const { return (index_[s] & number_bits) - 1; }
@@ -348,7 +344,7 @@ private:
         levels_[parts_] = found_levels_[parts_];
         index_[whole_] = 1;
         nodes_.store(1, std::memory_order_relaxed);
-        start_level(parts_);
+        start_level();
         team_.run(
             parts_ - 1,
             [&](std::size_t step, std::size_t t) { share(levels_[parts_ - step], [&](Node& n) { reach(n, *workers_[t]); }); },
@@ -365,14 +361,14 @@ private:
                 // other have halves near each other in the index.
                 std::sort(level.begin(), level.end(), [](const Node& x, const Node& y) { return x.set < y.set; });
                 levels_[below] = level;
-                start_level(below);
+                start_level();
             });
     }
 
     // When every split of the whole product is a task, every subset of it is a node, and the
     // first sweep has nothing to find: the sets are numbered as number_below would number them
     // from the whole product (whole - set, in the order of its sub-mask loop), but by that
-    // formula and on all threads, each a contiguous range of sets, each node written straight to
+    // formula and on all threads, in chunks of consecutive sets, each node written straight to
     // its place in its level (levels in increasing order of the sets, as the sweep sorts them).
     // The first sweep, the whole product's number_below on one thread, was a sixth of
     // complete16's pass on two threads (docs/PERFORMANCE.md, "Threads").
@@ -395,27 +391,29 @@ private:
             levels_[size] = std::span<Node>(every_node_.get() + begin, binomial[parts_][size]);
         nodes_.store(whole_, std::memory_order_relaxed);
         std::atomic<std::size_t> hyperarcs{0};
+        start_level();
         team_.run(
             1,
             [&](std::size_t, std::size_t t) {
                 Worker& w = *workers_[t];
-                const Word first = 1 + whole_ / team_.threads() * t;
-                const Word last = t + 1 == team_.threads() ? whole_ : 1 + whole_ / team_.threads() * (t + 1);  // [first, last)
                 std::size_t tasks = 0;
-                for (Word x = first; x < last; ++x) {
-                    if ((++w.polls & poll_mask) == 0) poll(w);
-                    const auto number = static_cast<std::uint32_t>(whole_ - x);
-                    index_[x] = (number + 1) | all_below;
-                    const std::size_t size = count(x);
-                    if (size == 1) continue;
-                    // Its rank among the sets of its size in increasing order (colex): the i-th
-                    // lowest part p_i counts the C(p_i, i) sets of i parts below p_i.
-                    std::size_t rank = 0, i = 0;
-                    each(x, [&](PartIndex p) { rank += binomial[p][++i]; });
-                    const auto splits_of_clique = (std::uint32_t{1} << (size - 1)) - 1;
-                    levels_[size][rank] = Node{x, number, splits_of_clique, nullptr, Kept::every_split};
-                    tasks += splits_of_clique;
-                }
+                // The proper subsets 1 .. whole - 1, as chunks of [0, whole - 1).
+                each_chunk(whole_ - 1, [&](std::size_t begin, std::size_t end) {
+                    for (Word x = begin + 1; x < end + 1; ++x) {
+                        if ((++w.polls & poll_mask) == 0) poll(w);
+                        const auto number = static_cast<std::uint32_t>(whole_ - x);
+                        index_[x] = (number + 1) | all_below;
+                        const std::size_t size = count(x);
+                        if (size == 1) continue;
+                        // Its rank among the sets of its size in increasing order (colex): the i-th
+                        // lowest part p_i counts the C(p_i, i) sets of i parts below p_i.
+                        std::size_t rank = 0, i = 0;
+                        each(x, [&](PartIndex p) { rank += binomial[p][++i]; });
+                        const auto splits_of_clique = (std::uint32_t{1} << (size - 1)) - 1;
+                        levels_[size][rank] = Node{x, number, splits_of_clique, nullptr, Kept::every_split};
+                        tasks += splits_of_clique;
+                    }
+                });
                 hyperarcs.fetch_add(tasks, std::memory_order_relaxed);
             },
             [](std::size_t) {});
@@ -553,7 +551,7 @@ private:
         sequence_bits_.assign(parts_ + 1, 0);
         tree_bits_[1] = sequence_bits_[1] = 1;
         Level level = prepare(2, interleavings);
-        start_level(2);
+        start_level();
         team_.run(
             parts_ - 1,
             [&](std::size_t step, std::size_t t) {
@@ -571,7 +569,7 @@ private:
                     w->tree_bits = w->sequence_bits = 0;
                 }
                 if (size < parts_) level = prepare(size + 1, interleavings);
-                start_level(size + 1);
+                start_level();
             });
         const Counts& root = counts_[0];
         GraphCounts out{nodes_.load(), hyperarcs_.load(), WideNumbers::to_count(root.trees), WideNumbers::to_count(root.sequences), {}};
@@ -682,12 +680,12 @@ private:
         return out;
     }
 
+    Team team_;  // first: its threads start while the pass prepares
     const GraphSettings& settings_;
     SplitGraph<Word> graph_;
     Algorithm algorithm_;
     std::size_t parts_;
     Word whole_;
-    Team team_;
     std::vector<std::unique_ptr<Worker>> workers_;
     bool every_split_is_a_task_ = false;
     std::vector<Word> closed_neighbors_;     // [part]: its neighbours and itself
@@ -704,7 +702,6 @@ private:
     std::atomic<std::size_t> nodes_{0};  // numbered so far
     std::atomic<std::size_t> hyperarcs_{0};
     std::atomic<std::size_t> next_{0};  // of the level being worked on: the first node nobody took
-    std::size_t chunk_ = 1;
     std::chrono::steady_clock::time_point started_;
 };
 

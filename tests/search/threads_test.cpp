@@ -2,7 +2,8 @@
 // any thread count"): count_full_graph against the brute-force reference and the closed forms
 // of DESIGN §8 for 1 to 4 threads, on every kind of node table (subset array up to 20 parts,
 // sharded hash tables of words, four-word sets and general sets beyond), through the 128-bit to
-// GMP fall-back; and the limits stop a parallel pass as they stop one.
+// GMP fall-back; the limits stop a parallel pass as they stop one; and the team of threads
+// the passes run on runs each job once on every thread.
 
 #include <atomic>
 #include <algorithm>
@@ -10,7 +11,9 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -22,6 +25,7 @@
 #include "aoplan/search/graph_counter.hpp"
 #include "aoplan/search/tree_counter.hpp"
 #include "reference/brute_force.hpp"
+#include "search/thread_team.hpp"
 #include "reference/random_model.hpp"
 #include "support/closed_forms.hpp"
 #include "support/loaded.hpp"
@@ -251,6 +255,44 @@ TEST(Threads, ShardedTablesAgreeWithTheOneThreadPass) {
     }
     EXPECT_GT(large, texts.size() / 4);  // threads meet in the tables
     EXPECT_GT(without_plan, 0u);
+}
+
+// The team the parallel passes run on: every job runs once on each thread, the calling thread
+// being thread 0, on the same threads job after job; a job's exception, on any thread, comes
+// back from run() once all have returned, and the team runs the next job as before.
+TEST(Threads, ATeamRunsEachJobOnceOnEveryThread) {
+    for (std::size_t threads : {1, 2, 3, 4}) {
+        SCOPED_TRACE(threads);
+        detail::ThreadTeam team(threads);
+        ASSERT_EQ(team.threads(), threads);
+        const std::thread::id caller = std::this_thread::get_id();
+        std::vector<std::thread::id> first(threads);
+        for (int job = 0; job < 200; ++job) {
+            std::vector<std::atomic<int>> runs(threads);
+            std::vector<std::thread::id> ids(threads);
+            team.run([&](std::size_t t) {
+                runs.at(t).fetch_add(1);
+                ids.at(t) = std::this_thread::get_id();
+            });
+            for (std::size_t t = 0; t < threads; ++t) {
+                EXPECT_EQ(runs[t].load(), 1) << "thread " << t << ", job " << job;
+                if (job == 0) first[t] = ids[t];
+                EXPECT_EQ(ids[t], first[t]) << "thread " << t << " changed at job " << job;
+            }
+            EXPECT_EQ(ids[0], caller);
+            if (job % 50 == 49) {
+                for (std::size_t thrower = 0; thrower < threads; ++thrower) {
+                    std::atomic<int> returned{0};
+                    EXPECT_THROW(team.run([&](std::size_t t) {
+                        if (t == thrower) throw std::runtime_error("thrown");
+                        returned.fetch_add(1);
+                    }),
+                                 std::runtime_error);
+                    EXPECT_EQ(returned.load(), static_cast<int>(threads) - 1);  // the others ran to the end first
+                }
+            }
+        }
+    }
 }
 
 TEST(Threads, LimitsStopAParallelCount) {
