@@ -20,7 +20,6 @@
 
 #include "aoplan/errors.hpp"
 #include "search/counting.hpp"
-#include "search/thread_team.hpp"
 
 // The one-thread pass of src/search/graph_counter.cpp, shared by threads: a depth-first pass from the
 // whole product in which every node is claimed by the one thread that finds it first. The
@@ -260,14 +259,13 @@ class ParallelPass {
 
 public:
     template <class... Args>
-    ParallelPass(const Feasibility& f, Mode mode, const SplitGraph<Set>& g, ThreadTeam& team, Args... nodes_args)
+    ParallelPass(const Feasibility& f, Mode mode, const SplitGraph<Set>& g, std::size_t threads, Args... nodes_args)
         : feasibility_(f),
           mode_(mode),
           settings_(f.graph_settings()),
           graph_(g),
           algorithm_(algorithm_of(f.graph_settings().generator)),
-          team_(team),
-          threads_(team.threads()),
+          threads_(threads),
           nodes_(nodes_args...),
           interleavings_(f.part_count()),
           started_(std::chrono::steady_clock::now()) {}
@@ -276,12 +274,17 @@ public:
         root_ = root;
         for (std::size_t t = 0; t < threads_; ++t) workers_.push_back(std::make_unique<Worker>(*this, t));
         const Ref r = workers_[0]->claim_root(root);
-        team_.run([&](std::size_t t) {
-            guarded([&] {
-                if (t == 0) workers_[0]->compute(root, r);
-                else workers_[t]->help(root, r);
-            });
-        });
+        {
+            std::vector<std::jthread> others;
+            try {
+                for (std::size_t t = 1; t < threads_; ++t)
+                    others.emplace_back([&, t] { guarded([&] { workers_[t]->help(root, r); }); });
+            } catch (...) {  // no thread to be had: those started would wait for the root forever
+                abort_.store(true, std::memory_order_relaxed);
+                throw;
+            }
+            guarded([&] { workers_[0]->compute(root, r); });
+        }
         if (error_) std::rethrow_exception(error_);
         GraphCounts out{nodes(), hyperarcs(), Numbers::to_count(nodes_.trees(r)), Numbers::to_count(nodes_.sequences(r)), {}};
         if (Numbers::zero(nodes_.trees(r))) out.dead_ends = dead_ends(root, r, workers_[0]->tasks_of(root));
@@ -521,7 +524,6 @@ private:
     const GraphSettings& settings_;
     const SplitGraph<Set>& graph_;
     Algorithm algorithm_;
-    ThreadTeam& team_;
     std::size_t threads_;
     Set root_{};
     Nodes nodes_;
@@ -536,14 +538,13 @@ private:
 
 template <class Set, template <class> class Nodes, class... Args>
 GraphCounts count_with(const Feasibility& f, Mode mode, std::size_t threads, const Set& root, Args... args) {
-    ThreadTeam team(threads);  // first: the helpers start while the split graph is made
     const SplitGraph<Set> g = split_graph<Set>(f);
     try {
         using N = Nodes<WideNumbers::Number>;
-        return ParallelPass<Set, N, WideNumbers>(f, mode, g, team, args...).run(root);
+        return ParallelPass<Set, N, WideNumbers>(f, mode, g, threads, args...).run(root);
     } catch (const Overflow&) {
         using N = Nodes<GmpNumbers::Number>;
-        return ParallelPass<Set, N, GmpNumbers>(f, mode, g, team, args...).run(root);
+        return ParallelPass<Set, N, GmpNumbers>(f, mode, g, threads, args...).run(root);
     }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The threads of one counting pass on several (src/search/dense_counter.cpp,
-// src/search/parallel_counter.cpp). Internal to the library.
+// The threads of the dense counting pass (src/search/dense_counter.cpp). Internal to the
+// library.
 
 #include <condition_variable>
 #include <cstddef>
@@ -15,14 +15,16 @@ namespace aoplan::detail {
 
 // A fixed team of threads, started when the team is made and kept until it is destroyed: the
 // calling thread is thread 0, and run(job) runs job(t) on each thread t and returns when all
-// have. A pass makes its team first, so that the helpers start while it prepares (the split
-// graph, its index), and runs every sweep on the same threads: a thread started for each sweep
-// began up to 2.7 ms after the sweep under load, with the calling thread alone until then, and
-// complete16's dense pass started one for each of its two sweeps (docs/PERFORMANCE.md,
-// "Threads").
+// have. The dense pass makes its team first and runs both its sweeps on it: a thread started
+// for each sweep began up to 2.7 ms after the sweep under load, the calling thread alone until
+// then (docs/PERFORMANCE.md, "Threads"). The depth-first pass (parallel_counter.cpp) runs one
+// job and starts its threads for it: so its two threads ran side by side (CPU time at least
+// 1.8 times the wall clock) in more counts of random60 than with a team's helper woken for the
+// job, which the scheduler may put on the core of the thread that woke it (82, 47 and 61 of 200
+// counts against 70, 18 and 56, in turn, under load).
 //
 // Where a helper cannot be started (no thread to be had), the team has fewer threads: the
-// passes give the same counts on any number. The first exception of a job, on any thread, is
+// pass gives the same counts on any number. The first exception of a job, on any thread, is
 // rethrown by run() once every thread has returned from it.
 class ThreadTeam {
 public:
