@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
-#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -29,10 +28,13 @@ namespace aoplan::detail {
 class ThreadTeam {
 public:
     explicit ThreadTeam(std::size_t threads) {
+        // Room first: once a helper runs, only the start of another may fail, and is caught (a
+        // constructor that threw would leave the helpers started waiting for ever).
+        helpers_.reserve(threads > 0 ? threads - 1 : 0);
         for (std::size_t t = 1; t < threads; ++t) {
             try {
                 helpers_.emplace_back([this, t] { serve(t); });
-            } catch (const std::system_error&) {
+            } catch (...) {  // std::system_error, or no memory for its state
                 break;
             }
         }
