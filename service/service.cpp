@@ -59,12 +59,12 @@ public:
         std::packaged_task<std::string()> task(std::move(job));
         std::future<std::string> done = task.get_future();
         std::lock_guard lock(mutex_);
+        // Every job has a thread: one of those asleep, or a new one, started before the job is
+        // queued: if no thread can be had, run() throws with nothing queued, so that no job
+        // outlives the request whose data it refers to.
+        if (jobs_.size() + 1 > asleep_) threads_.emplace_back([this] { work(); });
         jobs_.push_back(std::move(task));
-        // Every job has a thread: one of those asleep, or a new one.
-        if (jobs_.size() > asleep_)
-            threads_.emplace_back([this] { work(); });
-        else
-            wake_.notify_one();
+        wake_.notify_one();
         return done;
     }
 
