@@ -111,6 +111,8 @@ aoplan_test(bench_counter_test search/bench_counter_test.cpp)
 target_link_libraries(bench_counter_test PRIVATE aoplan_reference)
 aoplan_test(graph_counter_test search/graph_counter_test.cpp)
 target_link_libraries(graph_counter_test PRIVATE aoplan_reference)
+aoplan_test(huge_pages_test search/huge_pages_test.cpp)
+target_include_directories(huge_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 aoplan_test(schedule_test plans/schedule_test.cpp)
 target_link_libraries(schedule_test PRIVATE aoplan_reference)
 

@@ -13,6 +13,7 @@
 #include "aoplan/search/tree_counter.hpp"
 #include "feasibility/split_algorithms.hpp"
 #include "feasibility/task_test.hpp"
+#include "search/huge_pages.hpp"
 #include "search/numbers.hpp"
 
 namespace aoplan::detail {
@@ -75,8 +76,8 @@ private:
         return i;
     }
     void grow() {
-        std::vector<Word> keys(keys_.size() * 2, 0);
-        std::vector<std::uint32_t> values(keys.size(), 0);
+        LargeVector<Word> keys(keys_.size() * 2, 0);
+        LargeVector<std::uint32_t> values(keys.size(), 0);
         --shift_;
         keys.swap(keys_);
         values.swap(values_);
@@ -87,8 +88,8 @@ private:
                 values_[i] = values[k];
             }
     }
-    std::vector<Word> keys_;
-    std::vector<std::uint32_t> values_;
+    LargeVector<Word> keys_;
+    LargeVector<std::uint32_t> values_;
     std::size_t used_ = 0;
     unsigned shift_ = 64 - 10;  // 64 - log2 of the size
 };

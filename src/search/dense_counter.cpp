@@ -20,12 +20,11 @@
 #include <utility>
 #include <vector>
 
-#include <sys/mman.h>
-
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
 #include "search/counting.hpp"
+#include "search/huge_pages.hpp"
 #include "search/thread_team.hpp"
 
 // A node's children are subsets of it, so sizes are a topological order of the graph, and the
@@ -80,35 +79,6 @@ struct Node {
 };
 
 constexpr std::size_t poll_mask = 0x3FFF;  // limits are checked every 16,384 splits or so
-
-// Arrays of a pass in transparent huge pages where the system gives them (madvise): a pass
-// writes each page of its counts and stored tasks, and in 4 KiB pages the page faults took a
-// third of its time (docs/PERFORMANCE.md, "Counting near the bound").
-struct FreeArray {
-    void operator()(void* p) const { std::free(p); }
-};
-template <class T>
-using LargeArray = std::unique_ptr<T[], FreeArray>;
-constexpr std::size_t huge_page = std::size_t{2} << 20;
-// From half a huge page up, a whole one: complete16's nodes and counts, 2 MB each and just
-// short of a huge page, took 1,024 page faults a pass in small pages.
-template <class T>
-LargeArray<T> large_array(std::size_t count) {
-    static_assert(std::is_trivial_v<T>);
-    const std::size_t bytes = std::max<std::size_t>(1, count * sizeof(T));
-    void* p = nullptr;
-    if (bytes < huge_page / 2) {
-        p = std::malloc(bytes);
-    } else {
-        const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
-        p = std::aligned_alloc(huge_page, rounded);
-#ifdef MADV_HUGEPAGE
-        if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without it, small pages
-#endif
-    }
-    if (!p) throw std::bad_alloc();
-    return LargeArray<T>(static_cast<T*>(p));
-}
 
 // Full plans of a product of n parts never have more trees or sequences than those of the
 // complete product of n parts (every split of every node a task): the tasks of any other

@@ -222,13 +222,14 @@ private:
     Table table_;
     std::size_t parts_count_;
     detail::Interleavings<Numbers> interleavings_;
-    std::vector<Set> parts_;
-    std::vector<Number> trees_;
-    std::vector<Number> sequences_;
-    std::vector<std::uint8_t> done_;
+    // By node, in huge pages once large (search/huge_pages.hpp).
+    detail::LargeVector<Set> parts_;
+    detail::LargeVector<Number> trees_;
+    detail::LargeVector<Number> sequences_;
+    detail::LargeVector<std::uint8_t> done_;
     static constexpr std::uint32_t no_link = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> link_;      // [node] without a tree: its child on the way to a dead end
-    std::vector<std::uint32_t> distance_;  // [node] without a tree: tasks from it to that dead end
+    detail::LargeVector<std::uint32_t> link_;      // [node] without a tree: its child on the way to a dead end
+    detail::LargeVector<std::uint32_t> distance_;  // [node] without a tree: tasks from it to that dead end
     std::vector<std::vector<std::pair<Set, Set>>> buffers_;  // [depth]; sized once, never moved
     Number scratch_{};
     std::size_t hyperarcs_ = 0;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aoplan/feasibility/pieces.hpp"
 #include "aoplan/search/graph_counter.hpp"
 #include "reference/brute_force.hpp"
 #include "reference/random_model.hpp"
@@ -45,6 +46,22 @@ TEST(LoosePartsTest, RulesThatTieAPartDownRemoveIt) {
     const std::string upright = R"({"parts": [{"id": "p0"}, {"id": "p1"}, {"id": "p2"}],
         "contacts": [{"parts": ["p0", "p1"]}, {"parts": ["p0", "p2"]}], "gravity": "-z"})";
     EXPECT_EQ(aoplan::loose_parts(Loaded(upright).feasibility), 0u);
+}
+
+// The one-thread depth-first pass (count_pieces_graph over single parts) on the star of 19
+// parts, whose 262,162 nodes take its node arrays and table past a huge page
+// (search/huge_pages.hpp) as they grow: each set holding the hub comes apart by taking off any
+// one of its leaves, so a set of k parts has (k - 1)! trees, each with one sequence.
+TEST(GraphCounter, TheOneThreadPassOnAStarPastAHugePageMatchesClosedForms) {
+    const std::size_t n = 19;
+    const Loaded star(aoplan::testing::star_product(n));
+    const aoplan::GraphCounts c = aoplan::count_pieces_graph(star.feasibility, aoplan::Mode::assembly, aoplan::Pieces::singletons(n));
+    aoplan::Count factorial = 1;
+    for (std::size_t k = 2; k < n; ++k) factorial *= static_cast<unsigned long>(k);
+    EXPECT_EQ(c.nodes, (std::size_t{1} << (n - 1)) + n - 1);
+    EXPECT_EQ(c.hyperarcs, (n - 1) << (n - 2));
+    EXPECT_EQ(c.trees, factorial);
+    EXPECT_EQ(c.sequences, factorial);
 }
 
 TEST(LoosePartsTest, NeverAboveTheReferenceNodeCount) {
