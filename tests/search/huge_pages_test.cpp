@@ -3,6 +3,7 @@
 // vector growing across that size keeps its values.
 
 #include <cstdint>
+#include <new>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 namespace aoplan::detail {
 namespace {
 
-TEST(HugePages, LargeArraysStartOnAHugePageAndSmallOnesNeedNot) {
+TEST(HugePages, LargeArraysStartOnAHugePage) {
     for (std::size_t bytes : {huge_page / 2, huge_page, huge_page + 1, 3 * huge_page}) {
         SCOPED_TRACE(bytes);
         const LargeArray<std::uint8_t> a = large_array<std::uint8_t>(bytes);
