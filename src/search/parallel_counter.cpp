@@ -14,12 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include <sys/mman.h>
-
 #include <fmt/format.h>
 
 #include "aoplan/errors.hpp"
 #include "search/counting.hpp"
+#include "search/huge_pages.hpp"
 
 // The one-thread pass of src/search/graph_counter.cpp, shared by threads: a depth-first pass from the
 // whole product in which every node is claimed by the one thread that finds it first. The
@@ -107,11 +106,8 @@ public:
         if (blocks_.empty() || at + bytes > size_) {
             const bool first = blocks_.empty() && bytes <= first_block;
             const std::size_t size = first ? first_block : (std::max(bytes, huge_page) + huge_page - 1) / huge_page * huge_page;
-            void* p = std::aligned_alloc(first ? line : huge_page, size);
+            void* p = first ? std::aligned_alloc(line, size) : allocate_large(size);  // huge pages (search/huge_pages.hpp)
             if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-            if (!first) (void)madvise(p, size, MADV_HUGEPAGE);  // a hint: without it, small pages
-#endif
             blocks_.push_back(p);
             size_ = size;
             at = 0;
@@ -122,7 +118,6 @@ public:
 
 private:
     static constexpr std::size_t first_block = std::size_t{256} << 10;
-    static constexpr std::size_t huge_page = std::size_t{2} << 20;
     std::vector<void*> blocks_;
     std::size_t size_ = 0;  // of the last block
     std::size_t used_ = 0;  // of the last block
