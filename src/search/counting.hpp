@@ -31,8 +31,9 @@ public:
         table_.resize(width_ * width_);
         // By Pascal's rule, C(a + b, a) = C(a + b - 1, a - 1) + C(a + b - 1, a): additions, where
         // a binomial each (by its multiplicative formula, divisions of 128-bit numbers) took
-        // 50 µs of random60's 3.2 ms count. With 128-bit numbers, 0 marks a value that does not
-        // fit; both terms of a value that fits do.
+        // about 50 µs more of every count of a 60-part product (random60: 3.2 ms on one thread).
+        // With 128-bit numbers, 0 marks a value that does not fit; both terms of a value that
+        // fits do.
         for (std::size_t a = 0; a <= size; ++a)
             for (std::size_t b = 0; a + b <= size; ++b) {
                 Number& c = table_[a * width_ + b];
