@@ -4,7 +4,8 @@
 // the page faults cost a third of the dense pass's time (docs/PERFORMANCE.md, "Counting near
 // the bound"). In the one-thread depth-first pass they cost random40 40 % more in some
 // processes and not in others: whether glibc gave the freed arrays back to the system, to be
-// faulted in again by the next pass, depended on what else the process had allocated.
+// faulted in again by the next pass, depended on what else the process had allocated. The
+// parallel depth-first pass takes its blocks of records from allocate_large too.
 // Internal to the library.
 
 #include <cstddef>
