@@ -21,6 +21,11 @@ namespace aoplan::detail {
 
 inline constexpr std::size_t huge_page = std::size_t{2} << 20;
 
+// What an allocation of whole huge pages takes for `bytes`.
+[[nodiscard]] constexpr std::size_t whole_huge_pages(std::size_t bytes) {
+    return (bytes + huge_page - 1) / huge_page * huge_page;
+}
+
 // From half a huge page up, whole huge pages: complete16's nodes and counts, 2 MB each and just
 // short of a huge page, took 1,024 page faults a pass in small pages. Below, malloc.
 [[nodiscard]] inline void* allocate_large(std::size_t bytes) {
@@ -28,7 +33,7 @@ inline constexpr std::size_t huge_page = std::size_t{2} << 20;
     if (bytes < huge_page / 2) {
         p = std::malloc(bytes == 0 ? 1 : bytes);
     } else {
-        const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+        const std::size_t rounded = whole_huge_pages(bytes);
         p = std::aligned_alloc(huge_page, rounded);
 #ifdef MADV_HUGEPAGE
         if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without it, small pages

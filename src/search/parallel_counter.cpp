@@ -105,7 +105,7 @@ public:
         std::size_t at = (used_ + align - 1) & ~(align - 1);
         if (blocks_.empty() || at + bytes > size_) {
             const bool first = blocks_.empty() && bytes <= first_block;
-            const std::size_t size = first ? first_block : (std::max(bytes, huge_page) + huge_page - 1) / huge_page * huge_page;
+            const std::size_t size = first ? first_block : whole_huge_pages(std::max(bytes, huge_page));
             void* p = first ? std::aligned_alloc(line, size) : allocate_large(size);  // huge pages (search/huge_pages.hpp)
             if (!p) throw std::bad_alloc();
             blocks_.push_back(p);

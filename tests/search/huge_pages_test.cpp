@@ -26,6 +26,13 @@ TEST(HugePages, LargeArraysStartOnAHugePage) {
     EXPECT_THROW((void)large_array<std::uint64_t>(static_cast<std::size_t>(-1) / 4), std::bad_array_new_length);
 }
 
+TEST(HugePages, WholeHugePagesRoundUp) {
+    EXPECT_EQ(whole_huge_pages(0), 0u);
+    EXPECT_EQ(whole_huge_pages(1), std::size_t{2} << 20);
+    EXPECT_EQ(whole_huge_pages(std::size_t{2} << 20), std::size_t{2} << 20);
+    EXPECT_EQ(whole_huge_pages((std::size_t{2} << 20) + 1), std::size_t{4} << 20);
+}
+
 TEST(HugePages, AVectorGrowingIntoHugePagesKeepsItsValues) {
     LargeVector<std::uint64_t> v;
     const std::size_t n = 3 * huge_page / sizeof(std::uint64_t);
